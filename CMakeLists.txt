@@ -1,0 +1,78 @@
+cmake_minimum_required(VERSION 3.18)
+project(ismpc VERSION 0.1.0 LANGUAGES C)
+
+# Build options -------------------------------------------------------------------------------
+option(ISMPC_WERROR "Treat warnings as errors (CI)" OFF)
+option(ISMPC_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(ISMPC_TESTS "Build the Check unit tests" ON)
+
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+set(ISMPC_WARNINGS -Wall -Wextra -pedantic -Wshadow -Wstrict-prototypes -Wmissing-prototypes)
+if(ISMPC_WERROR)
+  list(APPEND ISMPC_WARNINGS -Werror)
+endif()
+add_compile_options(${ISMPC_WARNINGS})
+if(ISMPC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+
+# Library: plain C99, libm only ---------------------------------------------------------------
+set(ISMPC_LIB_SOURCES
+  lib/ismpc_status.c
+  lib/ismpc_params.c
+  lib/ismpc_lip.c
+  lib/ismpc_qp.c
+  lib/ismpc_timeline.c
+  lib/ismpc_mpc.c
+  lib/ismpc_feasibility.c
+  lib/ismpc_scenario.c
+  lib/ismpc_runner.c
+)
+add_library(ismpc STATIC ${ISMPC_LIB_SOURCES})
+target_include_directories(ismpc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lib)
+target_compile_definitions(ismpc PRIVATE ISMPC_BUILDING_LIB)
+set_target_properties(ismpc PROPERTIES C_VISIBILITY_PRESET hidden POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(ismpc PUBLIC m)
+
+# Tools ---------------------------------------------------------------------------------------
+add_library(ismpc_toolsupport STATIC tools/ismpc_qp_file.c tools/ismpc_stats.c)
+target_include_directories(ismpc_toolsupport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools)
+target_compile_definitions(ismpc_toolsupport PUBLIC _POSIX_C_SOURCE=200809L)
+target_link_libraries(ismpc_toolsupport PUBLIC ismpc)
+
+add_executable(ismpc-qpsolve tools/ismpc_qpsolve.c)
+target_link_libraries(ismpc-qpsolve ismpc_toolsupport)
+
+add_executable(ismpc-plan tools/ismpc_plan.c)
+target_link_libraries(ismpc-plan ismpc_toolsupport)
+target_compile_definitions(ismpc-plan PRIVATE ISMPC_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+add_executable(ismpc-bench tools/ismpc_bench.c)
+target_link_libraries(ismpc-bench ismpc_toolsupport)
+
+# Tests ---------------------------------------------------------------------------------------
+if(ISMPC_TESTS)
+  enable_testing()
+  pkg_check_modules(CHECK REQUIRED IMPORTED_TARGET check)
+  set(ISMPC_UNIT_TESTS qp params lip mpc feasibility scenario paper_sims alloc)
+  foreach(t ${ISMPC_UNIT_TESTS})
+    add_executable(test_${t} tests/test_${t}.c tests/ismpc_test_util.c)
+    target_link_libraries(test_${t} ismpc_toolsupport PkgConfig::CHECK)
+    target_compile_definitions(test_${t} PRIVATE ISMPC_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests")
+    add_test(NAME ${t} COMMAND test_${t})
+    set_tests_properties(${t} PROPERTIES ENVIRONMENT "CK_DEFAULT_TIMEOUT=600" TIMEOUT 900)
+  endforeach()
+  # The command-line tools on shipped fixtures and on bad input.
+  add_test(NAME tools_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_tools.sh
+           $<TARGET_FILE:ismpc-plan> $<TARGET_FILE:ismpc-qpsolve> ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  set_tests_properties(tools_cli PROPERTIES TIMEOUT 600)
+endif()
