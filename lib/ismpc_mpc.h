@@ -1,0 +1,141 @@
+/**
+ * @file ismpc_mpc.h
+ * @brief The IS-MPC QP of Sec. VI-A (and the 'standard MPC' comparator of Sec. VII-A), built and
+ *        solved for one tick, and one MPC iteration of Sec. VI-B.
+ *
+ * Variable stacking of the QP (n = 2C + 2F):
+ *
+ *     x = ( xdot_z[0..C-1], ydot_z[0..C-1], x_f[0..F-1], y_f[0..F-1] )
+ *
+ * xdot_z[i] is the ZMP velocity over [t_{k+i}, t_{k+i+1}); x_f, y_f are the positions of the F
+ * footsteps that have not touched down at t_k but do so before t_{k+C} (none when beta = inf).
+ *
+ * Row layout: inequality rows 2(i-1), 2(i-1)+1 are the ZMP constraint (6) at sample i = 1..C along
+ * the region's own x and y axes (moving constraint in double support); rows 2C + 2f, 2C + 2f + 1
+ * are the kinematic constraint (7) of free footstep f in the frame of its predecessor. Equality
+ * rows 0 and 1 are the stability constraint for x and y (IS-MPC only).
+ *
+ * Stability constraint, written for each axis as
+ *
+ *     sum_i a_i zdot_i + sum_{t=C..P} w_t c(t_{k+t}) = kappa (x_u^k - x_z^k) + rho x_z^k
+ *
+ * with c(t) the centre of the ZMP admissible region (linear in the footsteps):
+ * truncated (20): a_i = lambda^i, kappa = eta / (1 - lambda), w = 0, rho = 0;
+ * periodic (22): a_i = lambda^i, kappa = eta (1 - lambda^C) / (1 - lambda);
+ * anticipative, velocity form (18): the tail velocities (c_{t+1} - c_t) / delta for t in [C, P);
+ * anticipative, position form (25): the tail position c(t) itself, with the integral of the planned
+ * ZMP over [t_k, t_{k+C}] only, so a_i = lambda^i - kappa delta lambda^C and rho = kappa lambda^C.
+ * Here lambda = exp(-eta delta).
+ */
+#ifndef ISMPC_MPC_H
+#define ISMPC_MPC_H
+
+#include <stddef.h>
+
+#include "ismpc_export.h"
+#include "ismpc_params.h"
+#include "ismpc_qp.h"
+#include "ismpc_status.h"
+#include "ismpc_timeline.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/** Most footstep variables any workspace holds. */
+#define ISMPC_MPC_MAX_FREE 64
+
+/** LIP state of both axes: (CoM position m, CoM velocity m/s, ZMP position m). */
+typedef struct {
+    double x[3]; /**< sagittal (world x) */
+    double y[3]; /**< coronal (world y) */
+} ismpc_mpc_state_t;
+
+/** Outcome of one tick. */
+typedef struct {
+    ismpc_qp_info_t qp;          /**< QP verdict and counters */
+    double zmp_velocity[2];      /**< m/s, first input (x, y); valid when solved */
+    int first_free;              /**< plan index of the first footstep variable */
+    int n_free;                  /**< footstep variables F */
+    double step_x[ISMPC_MPC_MAX_FREE]; /**< m, adapted footstep positions, [n_free] */
+    double step_y[ISMPC_MPC_MAX_FREE]; /**< m */
+    int n_variables;             /**< n of the QP */
+    int n_inequalities;          /**< inequality rows */
+} ismpc_mpc_result_t;
+
+/** Opaque workspace. */
+typedef struct ismpc_mpc ismpc_mpc_t;
+
+/** @return bytes needed for @p p (validated parameters), 0 if @p p is invalid. */
+ISMPC_EXPORT size_t ismpc_mpc_work_size(const ismpc_params_t *p);
+
+/**
+ * Create the workspace in caller memory (any alignment).
+ * @param[out] err message naming the invalid parameter (may be NULL)
+ */
+ISMPC_EXPORT ismpc_status ismpc_mpc_init(ismpc_mpc_t **mpc, void *mem, size_t mem_size,
+                                         const ismpc_params_t *p, char *err, size_t errlen);
+
+/**
+ * Build and solve the QP at tick @p tick (t_k = tick * delta) from the state @p s.
+ * @param plan  footsteps: those down at t_k with their actual positions, the others with their
+ *              candidate positions (the targets of the beta term)
+ * @return ISMPC_OK when a QP was solved or found infeasible (see res->qp.status);
+ *         ISMPC_ERR_DIMS if more footstep variables are needed than max_footsteps;
+ *         ISMPC_ERR_NUMERIC for NaN/inf in the state.
+ */
+ISMPC_EXPORT ismpc_status ismpc_mpc_solve(ismpc_mpc_t *mpc, long tick, const ismpc_mpc_state_t *s,
+                                          const ismpc_footplan_t *plan, ismpc_mpc_result_t *res);
+
+/**
+ * One MPC iteration (Sec. VI-B): solve, apply the first ZMP velocity, integrate (4) over delta.
+ * @param accel     m/s^2, extra constant CoM acceleration over the interval (x, y), e.g. a push
+ *                  force divided by the mass; NULL for none (the model itself)
+ * @param[out] next state at t_{k+1}; unchanged unless res->qp.status is ISMPC_QP_SOLVED
+ * @param[out] com_acc m/s^2, CoM acceleration at t_{k+1} (x, y) (may be NULL)
+ */
+ISMPC_EXPORT ismpc_status ismpc_mpc_iterate(ismpc_mpc_t *mpc, long tick, const ismpc_mpc_state_t *s,
+                                            const ismpc_footplan_t *plan, const double accel[2],
+                                            ismpc_mpc_state_t *next, double com_acc[2],
+                                            ismpc_mpc_result_t *res);
+
+/**
+ * Predicted trajectory of the last solve over the control horizon.
+ * @param axis 0 = x, 1 = y
+ * @return pointer to (C + 1) states of 3 doubles (CoM, CoM velocity, ZMP) at t_k .. t_{k+C}, or
+ *         NULL before the first successful solve
+ */
+ISMPC_EXPORT const double *ismpc_mpc_prediction(const ismpc_mpc_t *mpc, int axis);
+
+/** @return C, the control-horizon samples. */
+ISMPC_EXPORT int ismpc_mpc_control_ticks(const ismpc_mpc_t *mpc);
+
+/** @return the QP of the last build (valid until the next solve), e.g. to dump it. */
+ISMPC_EXPORT const ismpc_qp_problem_t *ismpc_mpc_last_qp(const ismpc_mpc_t *mpc);
+
+/** Forget the QP working set: the next solve starts cold. */
+ISMPC_EXPORT void ismpc_mpc_reset(ismpc_mpc_t *mpc);
+
+/**
+ * The stability constraint of the last build for one axis, in the form of the file comment with
+ * the fixed footsteps' tail contribution moved to the right-hand side:
+ * sum_i a[i] zdot_i (+ free-footstep terms) = kappa (x_u - x_z^k) + rho x_z^k - tail_const.
+ * Only for IS-MPC. @return ISMPC_ERR_UNSUPPORTED for the standard MPC or before the first build.
+ */
+typedef struct {
+    const double *a;   /**< [C] coefficients of the ZMP velocities */
+    double kappa;      /**< coefficient of x_u - x_z^k */
+    double rho;        /**< coefficient of x_z^k */
+    double tail_const; /**< tail contribution of the fixed footsteps */
+    int has_free_terms;/**< 1 when free footsteps enter the tail */
+} ismpc_mpc_stability_t;
+
+/** Stability row of the last build, axis 0 = x, 1 = y. */
+ISMPC_EXPORT ismpc_status ismpc_mpc_stability_row(const ismpc_mpc_t *mpc, int axis,
+                                                  ismpc_mpc_stability_t *out);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif
