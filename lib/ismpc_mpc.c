@@ -51,6 +51,8 @@ struct ismpc_mpc {
     int built;
     int first_free, n_free;
     long tick;
+    ismpc_clock_us_fn clock;
+    void *clock_ctx;
 };
 
 static void set_msg(char *err, size_t errlen, const char *fmt, ...)
@@ -281,6 +283,8 @@ ismpc_status ismpc_mpc_init(ismpc_mpc_t **mpc, void *mem, size_t mem_size, const
     w->n_saved = 0;
     w->have_pred = 0;
     w->built = 0;
+    w->clock = NULL;
+    w->clock_ctx = NULL;
     *mpc = w;
     return ISMPC_OK;
 }
@@ -558,7 +562,11 @@ ismpc_status ismpc_mpc_solve(ismpc_mpc_t *w, long tick, const ismpc_mpc_state_t 
     if (st != ISMPC_OK)
         return st;
     restore_working_set(w);
-    st = ismpc_qp_solve(w->qp, &w->prob, w->x, w->y_eq, w->y_in, &res->qp);
+    {
+        const double t0 = w->clock ? w->clock(w->clock_ctx) : 0.0;
+        st = ismpc_qp_solve(w->qp, &w->prob, w->x, w->y_eq, w->y_in, &res->qp);
+        res->qp_us = w->clock ? w->clock(w->clock_ctx) - t0 : 0.0;
+    }
     res->first_free = w->first_free;
     res->n_free = w->n_free;
     res->n_variables = w->prob.dims.n;
@@ -642,4 +650,12 @@ ismpc_status ismpc_mpc_stability_row(const ismpc_mpc_t *w, int axis, ismpc_mpc_s
     out->tail_const = w->tail_const[axis];
     out->has_free_terms = w->tail_has_free;
     return ISMPC_OK;
+}
+
+void ismpc_mpc_set_clock(ismpc_mpc_t *w, ismpc_clock_us_fn clock, void *ctx)
+{
+    if (!w)
+        return;
+    w->clock = clock;
+    w->clock_ctx = ctx;
 }

@@ -61,7 +61,11 @@ typedef struct {
     double step_y[ISMPC_MPC_MAX_FREE]; /**< m */
     int n_variables;             /**< n of the QP */
     int n_inequalities;          /**< inequality rows */
+    double qp_us;                /**< us, time in the QP solver (0 without a clock) */
 } ismpc_mpc_result_t;
+
+/** Monotonic clock in microseconds, supplied by the caller (the library has no clock of its own). */
+typedef double (*ismpc_clock_us_fn)(void *ctx);
 
 /** Opaque workspace. */
 typedef struct ismpc_mpc ismpc_mpc_t;
@@ -115,6 +119,9 @@ ISMPC_EXPORT const ismpc_qp_problem_t *ismpc_mpc_last_qp(const ismpc_mpc_t *mpc)
 
 /** Forget the QP working set: the next solve starts cold. */
 ISMPC_EXPORT void ismpc_mpc_reset(ismpc_mpc_t *mpc);
+
+/** Time the QP solves with @p clock (NULL: no timing). */
+ISMPC_EXPORT void ismpc_mpc_set_clock(ismpc_mpc_t *mpc, ismpc_clock_us_fn clock, void *ctx);
 
 /**
  * The stability constraint of the last build for one axis, in the form of the file comment with

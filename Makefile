@@ -1,0 +1,51 @@
+# Thin user-facing wrapper around CMake. Every verb installs what is missing and builds first.
+#   make test    unit + scenario tests, release build and an ASan/UBSan build
+#   make demo    the main job: run a preset scenario on the LIP and write its plots
+#   make bench   solve and tick times (median / p99 / max)
+# Options: WERROR=ON (CI), JOBS=N.
+
+BUILD   ?= build
+JOBS    ?= 2
+WERROR  ?= OFF
+RELEASE := $(BUILD)/release
+ASAN    := $(BUILD)/asan
+DEMO    := $(BUILD)/demo
+
+.PHONY: all deps build asan test bench demo clean
+
+all: build
+
+deps:
+	@tools/deps.sh
+
+build: deps
+	@cmake -S . -B $(RELEASE) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DISMPC_WERROR=$(WERROR) >/dev/null
+	@cmake --build $(RELEASE) -j $(JOBS)
+
+asan: deps
+	@cmake -S . -B $(ASAN) -DCMAKE_BUILD_TYPE=Debug -DISMPC_SANITIZE=ON -DISMPC_WERROR=$(WERROR) >/dev/null
+	@cmake --build $(ASAN) -j $(JOBS)
+
+test: build asan
+	@echo "== tests (release build)"
+	@cd $(RELEASE) && ctest --output-on-failure -j $(JOBS)
+	@echo "== tests (AddressSanitizer + UBSan build)"
+	@cd $(ASAN) && ISMPC_SANITIZED=1 ctest --output-on-failure -j $(JOBS)
+	@echo "== plot tool"
+	@tests/test_plot.sh .venv/bin/python tools/ismpc_plot_plan.py
+
+bench: build
+	@$(RELEASE)/ismpc-bench
+
+demo: build
+	@mkdir -p $(DEMO)
+	@for s in sim2_ismpc_periodic sim2_standard sim4_anticipative sim4_periodic; do \
+	  echo "== $$s"; \
+	  $(RELEASE)/ismpc-plan tests/scenarios/$$s.scn --summary --csv $(DEMO)/$$s.csv \
+	    --footsteps $(DEMO)/$$s.footsteps.csv --plot $(DEMO)/$$s.png; rc=$$?; \
+	  [ $$rc -eq 0 ] || [ $$rc -eq 3 ] || exit $$rc; \
+	done
+	@echo "demo: plots in $(DEMO)/*.png"
+
+clean:
+	rm -rf $(BUILD)

@@ -1,0 +1,264 @@
+#include "ismpc_runner.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "ismpc_feasibility.h"
+#include "ismpc_lip.h"
+
+struct ismpc_runner {
+    ismpc_params_t p;
+    ismpc_runner_settings_t settings;
+    ismpc_footplan_t plan;       /* executed / latest adapted footsteps */
+    ismpc_footplan_t candidates; /* the scenario's footsteps */
+    ismpc_push_t push[ISMPC_SCENARIO_MAX_PUSH];
+    int n_push;
+    ismpc_mpc_state_t state;
+    ismpc_mpc_t *mpc;
+    double eta;
+    long tick, total_ticks;
+    int run_state;
+};
+
+static void set_msg(char *err, size_t errlen, const char *fmt, ...)
+{
+    va_list ap;
+    if (!err || errlen == 0)
+        return;
+    va_start(ap, fmt);
+    vsnprintf(err, errlen, fmt, ap);
+    va_end(ap);
+}
+
+static size_t runner_offset(void)
+{
+    return (sizeof(struct ismpc_runner) + 15u) & ~(size_t)15u;
+}
+
+size_t ismpc_runner_work_size(const ismpc_scenario_t *sc)
+{
+    size_t m;
+    if (!sc)
+        return 0;
+    m = ismpc_mpc_work_size(&sc->params);
+    return m ? runner_offset() + m + 16u : 0;
+}
+
+ismpc_status ismpc_runner_init(ismpc_runner_t **out, void *mem, size_t mem_size,
+                               const ismpc_scenario_t *sc, const ismpc_runner_settings_t *settings,
+                               char *err, size_t errlen)
+{
+    ismpc_runner_t *r;
+    char *base;
+    size_t pad, need;
+    ismpc_status st;
+    int i;
+    if (!out || !mem || !sc)
+        return ISMPC_ERR_ARG;
+    need = ismpc_runner_work_size(sc);
+    if (need == 0) {
+        st = ismpc_params_validate(&sc->params, err, errlen);
+        return st != ISMPC_OK ? st : ISMPC_ERR_PARAM;
+    }
+    if (mem_size < need) {
+        set_msg(err, errlen, "runner workspace needs %zu bytes, got %zu", need, mem_size);
+        return ISMPC_ERR_MEMORY;
+    }
+    if (sc->n_footsteps < 2) {
+        set_msg(err, errlen, "the scenario has no explicit footsteps: velocity-command scenarios "
+                             "need the footstep generator, which this build does not have yet");
+        return ISMPC_ERR_UNSUPPORTED;
+    }
+    base = (char *)mem;
+    pad = (size_t)((16u - ((uintptr_t)base & 15u)) & 15u);
+    r = (ismpc_runner_t *)(void *)(base + pad);
+    memset(r, 0, sizeof *r);
+    r->p = sc->params;
+    if (settings)
+        r->settings = *settings;
+    st = ismpc_footplan_build(&r->candidates, sc->footsteps, sc->n_footsteps, r->p.delta, r->p.T_ds,
+                              r->p.T_init_ds, r->p.d_zx, r->p.d_zy, err, errlen);
+    if (st != ISMPC_OK)
+        return st;
+    r->plan = r->candidates;
+    st = ismpc_mpc_init(&r->mpc, base + pad + runner_offset(), mem_size - pad - runner_offset(),
+                        &r->p, err, errlen);
+    if (st != ISMPC_OK)
+        return st;
+    ismpc_mpc_set_clock(r->mpc, r->settings.clock, r->settings.clock_ctx);
+    r->n_push = sc->n_push;
+    for (i = 0; i < sc->n_push; i++)
+        r->push[i] = sc->push[i];
+    /* at rest, ZMP under the CoM, by default midway between the initial feet */
+    {
+        double cx = 0.5 * (r->plan.step[0].x + r->plan.step[1].x);
+        double cy = 0.5 * (r->plan.step[0].y + r->plan.step[1].y);
+        if (sc->has_com) {
+            cx = sc->com[0];
+            cy = sc->com[1];
+        }
+        r->state.x[0] = cx;
+        r->state.x[1] = 0.0;
+        r->state.x[2] = cx;
+        r->state.y[0] = cy;
+        r->state.y[1] = 0.0;
+        r->state.y[2] = cy;
+    }
+    r->eta = ismpc_params_eta(&r->p);
+    r->tick = 0;
+    r->total_ticks = ismpc_params_ticks(sc->duration, r->p.delta);
+    r->run_state = r->total_ticks > 0 ? ISMPC_RUN_RUNNING : ISMPC_RUN_DONE;
+    *out = r;
+    return ISMPC_OK;
+}
+
+/* Push acceleration over [t_k, t_{k+1}): pushes act over whole ticks, from the tick nearest to
+ * their start for round(dt / delta) ticks. */
+static void push_accel(const ismpc_runner_t *r, double acc[2])
+{
+    int i;
+    acc[0] = acc[1] = 0.0;
+    for (i = 0; i < r->n_push; i++) {
+        const long start = ismpc_params_ticks(r->push[i].t, r->p.delta);
+        long len = ismpc_params_ticks(r->push[i].duration, r->p.delta);
+        if (len < 1)
+            len = 1;
+        if (r->tick >= start && r->tick < start + len) {
+            acc[0] += r->push[i].fx / r->p.mass;
+            acc[1] += r->push[i].fy / r->p.mass;
+        }
+    }
+}
+
+static double now(const ismpc_runner_t *r)
+{
+    return r->settings.clock ? r->settings.clock(r->settings.clock_ctx) : 0.0;
+}
+
+/* Worst violation of the predicted ZMP samples against the (adapted) regions. */
+static double predicted_violation(const ismpc_runner_t *r)
+{
+    const double *px = ismpc_mpc_prediction(r->mpc, 0), *py = ismpc_mpc_prediction(r->mpc, 1);
+    const int C = ismpc_mpc_control_ticks(r->mpc);
+    double worst = 0.0;
+    int i;
+    if (!px || !py)
+        return 0.0;
+    for (i = 1; i <= C; i++) {
+        const double v = ismpc_timeline_violation(&r->plan, r->tick + i, px[3 * i + 2], py[3 * i + 2]);
+        if (v > worst)
+            worst = v;
+    }
+    return worst;
+}
+
+ismpc_status ismpc_runner_step(ismpc_runner_t *r, ismpc_runner_record_t *rec)
+{
+    ismpc_mpc_state_t next;
+    double acc[2], com_acc[2], t0;
+    ismpc_region_t region;
+    ismpc_status st;
+    int j, axis;
+    if (!r || !rec)
+        return ISMPC_ERR_ARG;
+    memset(rec, 0, sizeof *rec);
+    if (r->run_state != ISMPC_RUN_RUNNING)
+        return ISMPC_ERR_ARG;
+    /* footsteps not down yet are offered at their candidate positions */
+    for (j = 2; j < r->plan.count; j++) {
+        if (r->plan.step[j].land_tick > r->tick) {
+            r->plan.step[j].x = r->candidates.step[j].x;
+            r->plan.step[j].y = r->candidates.step[j].y;
+        }
+    }
+    push_accel(r, acc);
+    rec->tick = r->tick;
+    rec->t = (double)r->tick * r->p.delta;
+    rec->state = r->state;
+    rec->dcm[0] = ismpc_lip_dcm(r->eta, r->state.x[0], r->state.x[1]);
+    rec->dcm[1] = ismpc_lip_dcm(r->eta, r->state.y[0], r->state.y[1]);
+    rec->com_acc[0] = r->eta * r->eta * (r->state.x[0] - r->state.x[2]) + acc[0];
+    rec->com_acc[1] = r->eta * r->eta * (r->state.y[0] - r->state.y[2]) + acc[1];
+    rec->com_minus_zmp[0] = r->state.x[0] - r->state.x[2];
+    rec->com_minus_zmp[1] = r->state.y[0] - r->state.y[2];
+    ismpc_timeline_region(&r->plan, r->tick, &region);
+    rec->support = ismpc_timeline_support_code(&r->plan, &region);
+    ismpc_timeline_bbox(&r->plan, &region, &rec->zmp_lo[0], &rec->zmp_hi[0], &rec->zmp_lo[1],
+                        &rec->zmp_hi[1]);
+
+    t0 = now(r);
+    st = ismpc_mpc_iterate(r->mpc, r->tick, &r->state, &r->plan, acc, &next, com_acc, &rec->mpc);
+    rec->tick_us = now(r) - t0;
+    rec->call_status = st;
+    if (st != ISMPC_OK && st != ISMPC_ERR_NUMERIC) {
+        r->run_state = ISMPC_RUN_ERROR;
+        return st;
+    }
+    if (r->settings.analyse_feasibility) {
+        const double zmp[2] = {r->state.x[2], r->state.y[2]};
+        rec->has_interval = 1;
+        rec->has_bounds26 = 1;
+        for (axis = 0; axis < 2; axis++) {
+            if (ismpc_feasibility_sampled_interval(r->mpc, axis, zmp[axis], &rec->xu_lo[axis],
+                                                   &rec->xu_hi[axis]) != ISMPC_OK)
+                rec->has_interval = 0;
+            if (!isinf(r->p.beta) ||
+                ismpc_feasibility_bounds(&r->p, &r->plan, r->tick, axis, &rec->bounds26_lo[axis],
+                                         &rec->bounds26_hi[axis]) != ISMPC_OK)
+                rec->has_bounds26 = 0;
+        }
+    }
+    if (rec->mpc.qp.status != ISMPC_QP_SOLVED) {
+        r->run_state = rec->mpc.qp.status == ISMPC_QP_BAD_INPUT ? ISMPC_RUN_ERROR : ISMPC_RUN_INFEASIBLE;
+        return st;
+    }
+    /* the solve's footsteps become the plan; those touching down keep it */
+    for (j = 0; j < rec->mpc.n_free; j++) {
+        r->plan.step[rec->mpc.first_free + j].x = rec->mpc.step_x[j];
+        r->plan.step[rec->mpc.first_free + j].y = rec->mpc.step_y[j];
+    }
+    rec->zmp_violation = predicted_violation(r);
+    r->state = next;
+    r->tick++;
+    if (fabs(r->state.x[0] - r->state.x[2]) > ISMPC_RUNNER_DIVERGED ||
+        fabs(r->state.y[0] - r->state.y[2]) > ISMPC_RUNNER_DIVERGED)
+        r->run_state = ISMPC_RUN_DIVERGED;
+    else if (r->tick >= r->total_ticks)
+        r->run_state = ISMPC_RUN_DONE;
+    return ISMPC_OK;
+}
+
+int ismpc_runner_state(const ismpc_runner_t *r)
+{
+    return r ? r->run_state : ISMPC_RUN_ERROR;
+}
+
+const ismpc_footplan_t *ismpc_runner_plan(const ismpc_runner_t *r)
+{
+    return r ? &r->plan : NULL;
+}
+
+const ismpc_mpc_t *ismpc_runner_mpc(const ismpc_runner_t *r)
+{
+    return r ? r->mpc : NULL;
+}
+
+long ismpc_runner_total_ticks(const ismpc_runner_t *r)
+{
+    return r ? r->total_ticks : 0;
+}
+
+const char *ismpc_run_state_str(int state)
+{
+    switch (state) {
+    case ISMPC_RUN_RUNNING: return "running";
+    case ISMPC_RUN_DONE: return "done";
+    case ISMPC_RUN_INFEASIBLE: return "infeasible";
+    case ISMPC_RUN_DIVERGED: return "diverged";
+    case ISMPC_RUN_ERROR: return "error";
+    }
+    return "unknown";
+}

@@ -1,0 +1,66 @@
+/**
+ * @file ismpc_scenario.h
+ * @brief The scenario text format (`key = value`, `#` comments), parsed from a buffer.
+ *
+ * The library does no file I/O: callers read the file and pass its text and name. Rules:
+ * `robot` must be the first key (it selects the preset every later key overrides); scalar keys
+ * may appear once; `vel`, `footstep` and `push` repeat; unknown keys, malformed values and
+ * missing fields are errors that name the source, the line and the key.
+ */
+#ifndef ISMPC_SCENARIO_H
+#define ISMPC_SCENARIO_H
+
+#include <stddef.h>
+
+#include "ismpc_export.h"
+#include "ismpc_params.h"
+#include "ismpc_status.h"
+#include "ismpc_timeline.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/** Most velocity segments a scenario holds. */
+#define ISMPC_SCENARIO_MAX_VEL 64
+/** Most pushes a scenario holds. */
+#define ISMPC_SCENARIO_MAX_PUSH 16
+
+/** Piecewise-constant velocity reference from t on (`vel = t vx vy omega`). */
+typedef struct {
+    double t, vx, vy, omega; /**< s, m/s, m/s, rad/s */
+} ismpc_velocity_segment_t;
+
+/** Force on the CoM (`push = t fx fy dt`). */
+typedef struct {
+    double t, fx, fy, duration; /**< s, N, N, s */
+} ismpc_push_t;
+
+/** A parsed scenario. */
+typedef struct {
+    ismpc_params_t params;  /**< preset + overrides, validated */
+    double duration;        /**< s, > 0 */
+    int n_footsteps;        /**< explicit footsteps (0 = velocity commands) */
+    ismpc_footstep_input_t footsteps[ISMPC_MAX_FOOTSTEPS];
+    int n_vel;
+    ismpc_velocity_segment_t vel[ISMPC_SCENARIO_MAX_VEL];
+    int has_com;            /**< 1 if `com` was given */
+    double com[2];          /**< m, initial CoM (at rest) */
+    int n_push;
+    ismpc_push_t push[ISMPC_SCENARIO_MAX_PUSH];
+} ismpc_scenario_t;
+
+/**
+ * Parse @p text (NUL-terminated) into @p sc and validate it.
+ * @param source  name used in messages (e.g. the file path)
+ * @param[out] err "source:line: key 'k': what is wrong" (or "source: ..." for whole-file checks)
+ * @return ISMPC_ERR_PARSE for syntax errors, ISMPC_ERR_PARAM for values out of range.
+ */
+ISMPC_EXPORT ismpc_status ismpc_scenario_parse(ismpc_scenario_t *sc, const char *text,
+                                               const char *source, char *err, size_t errlen);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif
