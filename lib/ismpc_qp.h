@@ -27,7 +27,12 @@
  * settings.warm_start, the next solve begins from it (or from the set given with
  * ismpc_qp_set_active_set(), e.g. shifted by the caller for an MPC time shift): the rows are added
  * first, those whose multipliers come out with the wrong sign are dropped, and the dual iterations
- * continue from there. Rows that have become linearly dependent are skipped.
+ * continue from there. Rows that have become linearly dependent, rows beyond the current min and
+ * sides whose bound is now infinite are skipped; the optimum is the same as from a cold start.
+ *
+ * Tolerances: a row counts as violated when its violation divided by its 2-norm exceeds
+ * settings.feas_tol; a new working-set row is linearly dependent when the part of L^{-1} n outside
+ * the span of the working set (H = L L') is below settings.dep_tol times |L^{-1} n|.
  */
 #ifndef ISMPC_QP_H
 #define ISMPC_QP_H
@@ -51,7 +56,8 @@ typedef struct {
 /** One QP instance; the solver reads the arrays and never keeps the pointers. */
 typedef struct {
     ismpc_qp_dims_t dims;
-    const double *H;   /**< [n*n] Hessian, row-major, symmetric positive definite */
+    const double *H;   /**< [n*n] Hessian, row-major, symmetric positive definite (symmetry is
+                            not checked: the factorisation reads the lower triangle) */
     const double *f;   /**< [n] linear cost */
     const double *Aeq; /**< [meq*n] equality matrix, row-major (may be NULL if meq = 0) */
     const double *beq; /**< [meq] equality right-hand side */
@@ -82,16 +88,19 @@ typedef enum {
     ISMPC_QP_INFEASIBLE,        /**< the constraints admit no point (x is the last iterate) */
     ISMPC_QP_ITERATION_LIMIT,   /**< max_iterations reached; x is the last (dual-feasible,
                                      primal-infeasible) iterate, never returned as a solution */
-    ISMPC_QP_BAD_INPUT          /**< NaN/inf in the data, lb > ub, or H not positive definite */
+    ISMPC_QP_BAD_INPUT          /**< NaN/inf in the data, NaN bound, lb > ub, lb = +inf, ub = -inf,
+                                     or H not (numerically) positive definite */
 } ismpc_qp_result_t;
 
 /** Outcome of one solve. */
 typedef struct {
     ismpc_qp_result_t status; /**< solver verdict */
-    int iterations;           /**< working-set changes made (adds + drops, warm start included) */
+    int iterations;           /**< working-set changes made (adds + drops, equality rows and warm
+                                   start included) */
     int n_active;             /**< inequality rows in the final working set */
     double objective;         /**< 1/2 x'Hx + f'x at the returned x */
-    double max_violation;     /**< largest constraint violation at the returned x */
+    double max_violation;     /**< largest constraint violation at the returned x (absolute, not
+                                   scaled by the row norm; equalities and inequalities) */
 } ismpc_qp_info_t;
 
 /** Opaque workspace. */
@@ -106,7 +115,9 @@ ISMPC_EXPORT size_t ismpc_qp_work_size(const ismpc_qp_dims_t *max_dims);
 /**
  * Create a workspace inside @p mem (at least ismpc_qp_work_size() bytes, any alignment).
  * @param[out] qp       handle, valid as long as @p mem is
- * @return ISMPC_ERR_MEMORY if @p mem_size is too small, ISMPC_ERR_PARAM for invalid settings.
+ * @param settings      NULL means ismpc_qp_settings_default()
+ * @return ISMPC_ERR_MEMORY if @p mem_size is too small, ISMPC_ERR_PARAM for invalid settings,
+ *         ISMPC_ERR_ARG for NULL pointers or invalid @p max_dims.
  */
 ISMPC_EXPORT ismpc_status ismpc_qp_init(ismpc_qp_t **qp, void *mem, size_t mem_size,
                                         const ismpc_qp_dims_t *max_dims,
@@ -117,14 +128,16 @@ ISMPC_EXPORT ismpc_status ismpc_qp_set_settings(ismpc_qp_t *qp, const ismpc_qp_s
 
 /**
  * Solve one QP.
- * @param[out] x     [n] solution (or last iterate when not solved)
+ * @param[out] x     [n] solution (or last iterate when not solved; untouched when the call
+ *                   returns an error code)
  * @param[out] y_eq  [meq] equality multipliers (may be NULL)
  * @param[out] y_in  [min] inequality multipliers, signed as in the file comment (may be NULL)
  * @param[out] info  verdict and counters
  * @return ISMPC_OK when the solver ran (the verdict is in info->status, which may be infeasible
  *         or iteration limit); ISMPC_ERR_DIMS if the problem exceeds the workspace;
  *         ISMPC_ERR_ARG for NULL pointers; ISMPC_ERR_NUMERIC for bad data (info->status is then
- *         ISMPC_QP_BAD_INPUT).
+ *         ISMPC_QP_BAD_INPUT, as it is for every other error return). After an error the stored
+ *         working set is left as it was.
  */
 ISMPC_EXPORT ismpc_status ismpc_qp_solve(ismpc_qp_t *qp, const ismpc_qp_problem_t *prob, double *x,
                                          double *y_eq, double *y_in, ismpc_qp_info_t *info);
@@ -137,14 +150,21 @@ ISMPC_EXPORT ismpc_status ismpc_qp_solve(ismpc_qp_t *qp, const ismpc_qp_problem_
  */
 ISMPC_EXPORT int ismpc_qp_active_set(const ismpc_qp_t *qp, int *rows, int *sides, int cap);
 
-/** Set the working set the next warm-started solve begins from (rows >= 0, sides -1/+1). */
+/**
+ * Set the working set the next warm-started solve begins from (rows >= 0, sides -1/+1).
+ * Rows beyond the next problem's min are skipped then, not here.
+ * @return ISMPC_ERR_ARG for a NULL pointer with count > 0, count < 0, a negative row or a side
+ *         other than -1/+1; ISMPC_ERR_DIMS if count exceeds the workspace's max n (a working set
+ *         never holds more than n rows). Nothing is stored on error.
+ */
 ISMPC_EXPORT ismpc_status ismpc_qp_set_active_set(ismpc_qp_t *qp, const int *rows,
                                                   const int *sides, int count);
 
 /** Forget the stored working set: the next solve starts cold. */
 ISMPC_EXPORT void ismpc_qp_reset(ismpc_qp_t *qp);
 
-/** KKT residuals of a candidate solution; every field is >= 0 and 0 at an exact optimum. */
+/** KKT residuals of a candidate solution (absolute, unscaled); every field is >= 0 and 0 at an
+ *  exact optimum. */
 typedef struct {
     double stationarity;    /**< max |H x + f + Aeq' y_eq + A' y_in| */
     double primal_eq;       /**< max |Aeq x - beq| */
@@ -156,6 +176,7 @@ typedef struct {
 
 /**
  * KKT residuals of (x, y_eq, y_in) for @p prob. Usable on any solver's answer; allocates nothing.
+ * @p y_eq may be NULL only if meq = 0, @p y_in only if min = 0.
  * @return ISMPC_ERR_ARG for NULL pointers.
  */
 ISMPC_EXPORT ismpc_status ismpc_qp_kkt_residual(const ismpc_qp_problem_t *prob, const double *x,

@@ -1,0 +1,120 @@
+/*
+ * ismpc-qpsolve: solve one QP file (tools/ismpc_qp_file.h format) cold, with default settings.
+ *
+ * stdout, one item per line:
+ *     status <solved|infeasible|iteration_limit|bad_input>
+ *     iterations <k>
+ *     objective <v>
+ *     x <n numbers>
+ *     time_us <t>          (ismpc_qp_solve() only, CLOCK_MONOTONIC)
+ * Exit codes: 0 solved, 1 solver did not solve (the lines are still printed), 2 usage or file error.
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "ismpc_qp.h"
+#include "ismpc_qp_file.h"
+
+enum { EXIT_SOLVED = 0, EXIT_NOT_SOLVED = 1, EXIT_USAGE = 2 };
+
+static void usage(FILE *out, const char *prog)
+{
+    fprintf(out,
+            "usage: %s [--help] FILE\n"
+            "Solve the QP in FILE (format 'ismpc-qp 1', see tools/ismpc_qp_file.h) from a cold\n"
+            "start with the default settings and print status, iterations, objective, x and\n"
+            "time_us, one per line.\n"
+            "Exit status: 0 solved, 1 not solved (infeasible, iteration limit, bad input),\n"
+            "2 usage or file error.\n",
+            prog);
+}
+
+static double elapsed_us(const struct timespec *a, const struct timespec *b)
+{
+    return (double)(b->tv_sec - a->tv_sec) * 1e6 + (double)(b->tv_nsec - a->tv_nsec) * 1e-3;
+}
+
+int main(int argc, char **argv)
+{
+    const char *path = NULL;
+    char err[512];
+    ismpc_qp_file_t file;
+    ismpc_qp_settings_t settings = ismpc_qp_settings_default();
+    ismpc_qp_info_t info;
+    ismpc_qp_t *qp = NULL;
+    struct timespec t0, t1;
+    size_t size;
+    void *mem;
+    double *x;
+    int i, rc;
+
+    for (i = 1; i < argc; ++i) {
+        if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
+            usage(stdout, argv[0]);
+            return EXIT_SOLVED;
+        }
+        if (strcmp(argv[i], "--") == 0 && i + 1 < argc && path == NULL) {
+            path = argv[++i];
+        } else if (argv[i][0] == '-' && argv[i][1] != '\0') {
+            fprintf(stderr, "%s: unknown option '%s'\n", argv[0], argv[i]);
+            usage(stderr, argv[0]);
+            return EXIT_USAGE;
+        } else if (path == NULL) {
+            path = argv[i];
+        } else {
+            fprintf(stderr, "%s: only one FILE expected\n", argv[0]);
+            usage(stderr, argv[0]);
+            return EXIT_USAGE;
+        }
+    }
+    if (path == NULL) {
+        usage(stderr, argv[0]);
+        return EXIT_USAGE;
+    }
+    if (ismpc_qp_file_read(path, &file, err, sizeof(err)) != ISMPC_OK) {
+        fprintf(stderr, "%s: %s\n", argv[0], err);
+        return EXIT_USAGE;
+    }
+
+    settings.warm_start = 0;
+    size = ismpc_qp_work_size(&file.prob.dims);
+    mem = size > 0 ? malloc(size) : NULL;
+    x = calloc((size_t)file.prob.dims.n, sizeof(double));
+    if (mem == NULL || x == NULL
+        || ismpc_qp_init(&qp, mem, size, &file.prob.dims, &settings) != ISMPC_OK) {
+        fprintf(stderr, "%s: %s: cannot set up a solver for dims %d %d %d\n", argv[0], path,
+                file.prob.dims.n, file.prob.dims.meq, file.prob.dims.min);
+        free(mem);
+        free(x);
+        ismpc_qp_file_free(&file);
+        return EXIT_USAGE;
+    }
+
+    clock_gettime(CLOCK_MONOTONIC, &t0);
+    rc = ismpc_qp_solve(qp, &file.prob, x, NULL, NULL, &info);
+    clock_gettime(CLOCK_MONOTONIC, &t1);
+    if (rc != ISMPC_OK && rc != ISMPC_ERR_NUMERIC) {
+        fprintf(stderr, "%s: %s: solver call failed: %s\n", argv[0], path, ismpc_status_str(rc));
+        free(mem);
+        free(x);
+        ismpc_qp_file_free(&file);
+        return EXIT_USAGE;
+    }
+
+    printf("status %s\n", ismpc_qp_result_str(info.status));
+    printf("iterations %d\n", info.iterations);
+    printf("objective %.17g\n", info.objective);
+    printf("x");
+    for (i = 0; i < file.prob.dims.n; ++i) {
+        printf(" %.17g", x[i]);
+    }
+    printf("\n");
+    printf("time_us %.0f\n", elapsed_us(&t0, &t1));
+
+    free(mem);
+    free(x);
+    ismpc_qp_file_free(&file);
+    return info.status == ISMPC_QP_SOLVED ? EXIT_SOLVED : EXIT_NOT_SOLVED;
+}
