@@ -659,3 +659,16 @@ void ismpc_mpc_set_clock(ismpc_mpc_t *w, ismpc_clock_us_fn clock, void *ctx)
     w->clock = clock;
     w->clock_ctx = ctx;
 }
+
+ismpc_status ismpc_mpc_last_solution(const ismpc_mpc_t *w, const double **x, const double **y_eq,
+                                     const double **y_in)
+{
+    if (!w || !x || !y_eq || !y_in)
+        return ISMPC_ERR_ARG;
+    if (!w->built)
+        return ISMPC_ERR_UNSUPPORTED;
+    *x = w->x;
+    *y_eq = w->y_eq;
+    *y_in = w->y_in;
+    return ISMPC_OK;
+}

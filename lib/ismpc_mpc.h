@@ -117,6 +117,13 @@ ISMPC_EXPORT int ismpc_mpc_control_ticks(const ismpc_mpc_t *mpc);
 /** @return the QP of the last build (valid until the next solve), e.g. to dump it. */
 ISMPC_EXPORT const ismpc_qp_problem_t *ismpc_mpc_last_qp(const ismpc_mpc_t *mpc);
 
+/**
+ * Primal and dual solution of the last solve (valid until the next solve): x [n], y_eq [meq],
+ * y_in [min] with the signs of ismpc_qp.h. @return ISMPC_ERR_UNSUPPORTED before the first build.
+ */
+ISMPC_EXPORT ismpc_status ismpc_mpc_last_solution(const ismpc_mpc_t *mpc, const double **x,
+                                                  const double **y_eq, const double **y_in);
+
 /** Forget the QP working set: the next solve starts cold. */
 ISMPC_EXPORT void ismpc_mpc_reset(ismpc_mpc_t *mpc);
 

@@ -1,0 +1,95 @@
+#include "ismpc_test_util.h"
+
+#include <check.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ismpc_stats.h"
+
+#ifndef ISMPC_TEST_DATA
+#define ISMPC_TEST_DATA "tests"
+#endif
+
+void tu_load_scenario(ismpc_scenario_t *sc, const char *relpath)
+{
+    char path[1024], err[512];
+    char *text;
+    snprintf(path, sizeof path, "%s/%s", ISMPC_TEST_DATA, relpath);
+    text = ismpc_read_text_file(path, err, sizeof err);
+    ck_assert_msg(text != NULL, "%s", err);
+    if (ismpc_scenario_parse(sc, text, path, err, sizeof err) != ISMPC_OK) {
+        free(text);
+        ck_abort_msg("%s", err);
+    }
+    free(text);
+}
+
+void tu_parse_scenario(ismpc_scenario_t *sc, const char *text)
+{
+    char err[512];
+    ck_assert_msg(ismpc_scenario_parse(sc, text, "inline", err, sizeof err) == ISMPC_OK, "%s", err);
+}
+
+void tu_run(const ismpc_scenario_t *sc, tu_run_t *out, tu_tick_hook hook, void *ctx)
+{
+    ismpc_runner_settings_t rs;
+    ismpc_runner_t *r;
+    size_t need = ismpc_runner_work_size(sc);
+    void *mem = malloc(need);
+    char err[256];
+    int axis;
+    ck_assert(mem != NULL);
+    memset(out, 0, sizeof *out);
+    memset(&rs, 0, sizeof rs);
+    rs.analyse_feasibility = 1;
+    ck_assert_msg(ismpc_runner_init(&r, mem, need, sc, &rs, err, sizeof err) == ISMPC_OK, "%s", err);
+    while (ismpc_runner_state(r) == ISMPC_RUN_RUNNING) {
+        ismpc_runner_record_t rec;
+        ismpc_status st = ismpc_runner_step(r, &rec);
+        ck_assert_msg(st == ISMPC_OK, "tick %ld: %s", rec.tick, ismpc_status_str(st));
+        out->ticks++;
+        out->end_t = rec.t;
+        for (axis = 0; axis < 2; axis++)
+            if (fabs(rec.com_minus_zmp[axis]) > out->max_com_minus_zmp[axis])
+                out->max_com_minus_zmp[axis] = fabs(rec.com_minus_zmp[axis]);
+        if (rec.mpc.qp.status == ISMPC_QP_SOLVED) {
+            const ismpc_mpc_t *m = ismpc_runner_mpc(r);
+            const double *x, *y_eq, *y_in;
+            ismpc_qp_kkt_t kkt;
+            /* the solver's answer satisfies the KKT conditions of the QP it was given */
+            ck_assert(ismpc_mpc_last_solution(m, &x, &y_eq, &y_in) == ISMPC_OK);
+            ck_assert(ismpc_qp_kkt_residual(ismpc_mpc_last_qp(m), x, y_eq, y_in, &kkt) == ISMPC_OK);
+            if (kkt.max > out->max_kkt)
+                out->max_kkt = kkt.max;
+            if (rec.zmp_violation > out->max_zmp_violation)
+                out->max_zmp_violation = rec.zmp_violation;
+        }
+        if (rec.has_interval) {
+            const double tol = 1e-7;
+            int inside = 1, clear = 1;
+            for (axis = 0; axis < 2; axis++) {
+                if (rec.dcm[axis] < rec.xu_lo[axis] || rec.dcm[axis] > rec.xu_hi[axis])
+                    inside = 0;
+                if (fabs(rec.dcm[axis] - rec.xu_lo[axis]) < tol ||
+                    fabs(rec.dcm[axis] - rec.xu_hi[axis]) < tol)
+                    clear = 0;
+            }
+            if (clear) {
+                out->feas_checked++;
+                if (inside != (rec.mpc.qp.status == ISMPC_QP_SOLVED))
+                    out->feas_disagreements++;
+            }
+        }
+        if (hook)
+            hook(r, &rec, ctx);
+    }
+    out->run_state = ismpc_runner_state(r);
+    free(mem);
+}
+
+double tu_time_scale(void)
+{
+    return getenv("ISMPC_SANITIZED") ? 20.0 : 1.0;
+}

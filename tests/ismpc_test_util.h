@@ -1,0 +1,34 @@
+/* Shared helpers of the Check tests: scenario loading and closed-loop runs with invariants. */
+#ifndef ISMPC_TEST_UTIL_H
+#define ISMPC_TEST_UTIL_H
+
+#include "ismpc.h"
+
+/** Parse tests/<relpath> (ISMPC_TEST_DATA) into @p sc; aborts the test on error. */
+void tu_load_scenario(ismpc_scenario_t *sc, const char *relpath);
+
+/** Parse scenario text; aborts the test on error. */
+void tu_parse_scenario(ismpc_scenario_t *sc, const char *text);
+
+/** Called after every tick with the runner and the tick's record. */
+typedef void (*tu_tick_hook)(const ismpc_runner_t *r, const ismpc_runner_record_t *rec, void *ctx);
+
+/** What a run did. */
+typedef struct {
+    int run_state;             /* ismpc_run_state_t at the end */
+    long ticks;                /* ticks run (including a failing one) */
+    double end_t;              /* s, time of the last tick */
+    double max_com_minus_zmp[2];
+    double max_zmp_violation;  /* of the predicted ZMP over every solved horizon */
+    double max_kkt;            /* largest KKT residual of the solved QPs */
+    long feas_checked;         /* ticks where the exact interval and the solver were compared */
+    long feas_disagreements;
+} tu_run_t;
+
+/** Run @p sc to its end with the feasibility analysis on; calls @p hook (may be NULL). */
+void tu_run(const ismpc_scenario_t *sc, tu_run_t *out, tu_tick_hook hook, void *ctx);
+
+/** Scale factor for deadlines in instrumented builds (ISMPC_SANITIZED set: 20, else 1). */
+double tu_time_scale(void);
+
+#endif
