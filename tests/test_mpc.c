@@ -1,0 +1,321 @@
+/* The IS-MPC QP: stability-row coefficients per tail, standing, rotated regions, footstep
+ * adaptation with the kinematic constraints (7), warm start, and the error paths. */
+#include <check.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ismpc.h"
+#include "ismpc_test_util.h"
+
+/* A small workspace: hrp4 with delta 0.1, Tc 0.5, Tp 1.0, fixed footsteps. */
+static ismpc_mpc_t *make_mpc(ismpc_params_t *p, void **mem)
+{
+    ismpc_mpc_t *m = NULL;
+    char err[256];
+    size_t need = ismpc_mpc_work_size(p);
+    ck_assert_msg(need > 0, "work size 0");
+    *mem = malloc(need);
+    ck_assert_msg(ismpc_mpc_init(&m, *mem, need, p, err, sizeof err) == ISMPC_OK, "%s", err);
+    return m;
+}
+
+static void small_params(ismpc_params_t *p)
+{
+    ismpc_params_preset(p, "hrp4");
+    p->delta = 0.1;
+    p->Tc = 0.5;
+    p->Tp = 1.0;
+    p->beta = INFINITY;
+}
+
+static void standing_plan(ismpc_footplan_t *plan)
+{
+    const ismpc_footstep_input_t in[2] = {{0.0, -0.09, 0.0, 0.0}, {0.0, 0.09, 0.0, 0.0}};
+    char err[128];
+    ck_assert_int_eq(ismpc_footplan_build(plan, in, 2, 0.1, 0.1, 1.0, 0.04, 0.04, err, sizeof err),
+                     ISMPC_OK);
+}
+
+static void rest_state(ismpc_mpc_state_t *s, double x, double y)
+{
+    s->x[0] = s->x[2] = x;
+    s->y[0] = s->y[2] = y;
+    s->x[1] = s->y[1] = 0.0;
+}
+
+START_TEST(stability_row_per_tail)
+{
+    const double eta = sqrt(9.81 / 0.78), lam = exp(-eta * 0.1);
+    const int tails[4] = {ISMPC_TAIL_TRUNCATED, ISMPC_TAIL_PERIODIC, ISMPC_TAIL_ANTICIPATIVE,
+                          ISMPC_TAIL_ANTICIPATIVE};
+    int k, i;
+    for (k = 0; k < 4; k++) {
+        ismpc_params_t p;
+        ismpc_footplan_t plan;
+        ismpc_mpc_state_t s;
+        ismpc_mpc_result_t res;
+        ismpc_mpc_stability_t row;
+        void *mem;
+        ismpc_mpc_t *m;
+        small_params(&p);
+        p.tail = tails[k];
+        p.tail_form = k == 3 ? ISMPC_TAIL_FORM_VELOCITY : ISMPC_TAIL_FORM_POSITION;
+        m = make_mpc(&p, &mem);
+        standing_plan(&plan);
+        rest_state(&s, 0.0, 0.0);
+        ck_assert_int_eq(ismpc_mpc_solve(m, 0, &s, &plan, &res), ISMPC_OK);
+        ck_assert_int_eq(res.qp.status, ISMPC_QP_SOLVED);
+        ck_assert_int_eq(ismpc_mpc_stability_row(m, 0, &row), ISMPC_OK);
+        ck_assert_int_eq(res.n_variables, 10);
+        ck_assert_int_eq(res.n_inequalities, 10);
+        for (i = 0; i < 5; i++) {
+            double expect = pow(lam, i);
+            if (k == 2)
+                expect -= eta / (1 - lam) * 0.1 * pow(lam, 5); /* position form, from (25) */
+            ck_assert_double_eq_tol(row.a[i], expect, 1e-12);
+        }
+        if (k == 1)
+            ck_assert_double_eq_tol(row.kappa, eta * (1 - pow(lam, 5)) / (1 - lam), 1e-12); /* (22) */
+        else
+            ck_assert_double_eq_tol(row.kappa, eta / (1 - lam), 1e-12); /* (18), (20) */
+        ck_assert_double_eq_tol(row.rho, k == 2 ? eta / (1 - lam) * pow(lam, 5) : 0.0, 1e-12);
+        free(mem);
+    }
+}
+END_TEST
+
+START_TEST(standing_stays_at_rest)
+{
+    ismpc_params_t p;
+    ismpc_footplan_t plan;
+    ismpc_mpc_state_t s, next;
+    ismpc_mpc_result_t res;
+    void *mem;
+    ismpc_mpc_t *m;
+    int k;
+    small_params(&p);
+    m = make_mpc(&p, &mem);
+    standing_plan(&plan);
+    rest_state(&s, 0.0, 0.0);
+    for (k = 0; k < 50; k++) {
+        ck_assert_int_eq(ismpc_mpc_iterate(m, k, &s, &plan, NULL, &next, NULL, &res), ISMPC_OK);
+        ck_assert_int_eq(res.qp.status, ISMPC_QP_SOLVED);
+        s = next;
+    }
+    ck_assert_double_eq_tol(s.x[0], 0.0, 1e-12);
+    ck_assert_double_eq_tol(s.y[0], 0.0, 1e-12);
+    ck_assert_double_eq_tol(s.y[1], 0.0, 1e-12);
+    free(mem);
+}
+END_TEST
+
+START_TEST(error_paths)
+{
+    ismpc_params_t p;
+    ismpc_footplan_t plan;
+    ismpc_mpc_state_t s;
+    ismpc_mpc_result_t res;
+    void *mem;
+    ismpc_mpc_t *m;
+    char err[256];
+    char small[64];
+    small_params(&p);
+    m = make_mpc(&p, &mem);
+    standing_plan(&plan);
+    rest_state(&s, 0.0, NAN);
+    ck_assert_int_eq(ismpc_mpc_solve(m, 0, &s, &plan, &res), ISMPC_ERR_NUMERIC);
+    ck_assert_int_eq(ismpc_mpc_solve(m, 0, NULL, &plan, &res), ISMPC_ERR_ARG);
+    ck_assert_int_eq(ismpc_mpc_init(&m, small, sizeof small, &p, err, sizeof err), ISMPC_ERR_MEMORY);
+    p.Tc = 2.0;
+    ck_assert_int_eq(ismpc_mpc_work_size(&p), 0);
+    ck_assert_int_eq(ismpc_mpc_init(&m, mem, 16, &p, err, sizeof err), ISMPC_ERR_PARAM);
+    ck_assert_ptr_nonnull(strstr(err, "Tc"));
+    free(mem);
+}
+END_TEST
+
+START_TEST(too_many_footstep_variables)
+{
+    ismpc_params_t p;
+    ismpc_footplan_t plan;
+    ismpc_mpc_state_t s;
+    ismpc_mpc_result_t res;
+    const ismpc_footstep_input_t in[5] = {{0.0, -0.09, 0.0, 0.0}, {0.0, 0.09, 0.0, 0.0},
+                                          {0.05, -0.09, 0.0, 0.3}, {0.1, 0.09, 0.0, 0.5},
+                                          {0.15, -0.09, 0.0, 0.7}};
+    void *mem;
+    ismpc_mpc_t *m;
+    char err[128];
+    small_params(&p);
+    p.beta = 1e4;
+    p.max_footsteps = 1;
+    m = make_mpc(&p, &mem);
+    ck_assert_int_eq(ismpc_footplan_build(&plan, in, 5, 0.1, 0.1, 0.1, 0.04, 0.04, err, sizeof err), ISMPC_OK);
+    rest_state(&s, 0.0, 0.0);
+    ck_assert_int_eq(ismpc_mpc_solve(m, 1, &s, &plan, &res), ISMPC_ERR_DIMS);
+    free(mem);
+}
+END_TEST
+
+/* Turning walk: every region rotated; all QPs solved, ZMP inside the rotated regions. */
+START_TEST(rotated_regions)
+{
+    char text[4096];
+    int n, j;
+    ismpc_scenario_t *sc = malloc(sizeof *sc);
+    tu_run_t run;
+    n = snprintf(text, sizeof text,
+                 "robot = hrp4\nbeta = inf\nTc = 0.8\nTp = 1.6\nduration = 6\n"
+                 "footstep = 0 -0.09 0 0\nfootstep = 0 0.09 0 0\n");
+    /* walk on a circle of radius 1 m about (0, 1), 0.15 rad per step */
+    for (j = 1; j <= 10; j++) {
+        const double th = 0.15 * j, side = (j % 2) ? -0.09 : 0.09;
+        const double cx = sin(th) * 1.0, cy = 1.0 - cos(th) * 1.0;
+        n += snprintf(text + n, sizeof text - n, "footstep = %.6f %.6f %.6f %.2f\n",
+                      cx - sin(th) * side, cy + cos(th) * side, th, 1.4 + 0.5 * (j - 1));
+    }
+    tu_parse_scenario(sc, text);
+    tu_run(sc, &run, NULL, NULL);
+    ck_assert_msg(run.run_state == ISMPC_RUN_DONE, "ended '%s' at %g", ismpc_run_state_str(run.run_state), run.end_t);
+    ck_assert_msg(run.max_zmp_violation < 1e-9, "violation %g", run.max_zmp_violation);
+    ck_assert_msg(run.max_kkt < 1e-6, "kkt %g", run.max_kkt);
+    free(sc);
+}
+END_TEST
+
+/* Footstep adaptation: a lateral push moves the footsteps; every executed footstep satisfies (7). */
+static const char *ADAPT =
+    "robot = hrp4\nTc = 1.6\nTp = 3.2\nduration = 5\n"
+    "footstep = 0 -0.09 0 0\nfootstep = 0 0.09 0 0\n"
+    "footstep = 0.1 -0.09 0 1.4\nfootstep = 0.2 0.09 0 1.9\nfootstep = 0.3 -0.09 0 2.4\n"
+    "footstep = 0.4 0.09 0 2.9\nfootstep = 0.5 -0.09 0 3.4\nfootstep = 0.6 0.09 0 3.9\n"
+    "footstep = 0.7 -0.09 0 4.4\n";
+
+typedef struct {
+    const ismpc_footplan_t *plan;
+    ismpc_footplan_t copy;
+} plan_ctx_t;
+
+static void keep_plan(const ismpc_runner_t *r, const ismpc_runner_record_t *rec, void *vctx)
+{
+    plan_ctx_t *ctx = vctx;
+    (void)rec;
+    ctx->copy = *ismpc_runner_plan(r);
+}
+
+static double adapted_run(const char *extra, int *state, plan_ctx_t *ctx)
+{
+    char text[2048];
+    ismpc_scenario_t *sc = malloc(sizeof *sc);
+    tu_run_t run;
+    double moved = 0.0;
+    int j;
+    snprintf(text, sizeof text, "%s%s", ADAPT, extra);
+    tu_parse_scenario(sc, text);
+    tu_run(sc, &run, keep_plan, ctx);
+    *state = run.run_state;
+    ck_assert_msg(run.max_kkt < 1e-6, "kkt %g", run.max_kkt);
+    ck_assert_msg(run.max_zmp_violation < 1e-8, "ZMP violation %g", run.max_zmp_violation);
+    for (j = 2; j < sc->n_footsteps; j++) {
+        const double d = hypot(ctx->copy.step[j].x - sc->footsteps[j].x,
+                               ctx->copy.step[j].y - sc->footsteps[j].y);
+        if (d > moved)
+            moved = d;
+    }
+    free(sc);
+    return moved;
+}
+
+/* HRP-4 (Tc 1.6 s, Tp 3.2 s, beta 1e4) on 0.5 s steps, pushed outwards (-y, 40 N for 0.1 s) in
+ * single support on the left foot: adapting footsteps survive, fixed footsteps lose feasibility. */
+START_TEST(footstep_adaptation_respects_kinematics)
+{
+    plan_ctx_t ctx;
+    int state, j;
+    double calm, pushed;
+    calm = adapted_run("beta = 1e4\n", &state, &ctx);
+    ck_assert_int_eq(state, ISMPC_RUN_DONE);
+    pushed = adapted_run("beta = 1e4\npush = 2.1 0 -40 0.1\n", &state, &ctx);
+    ck_assert_msg(state == ISMPC_RUN_DONE, "pushed run ended '%s'", ismpc_run_state_str(state));
+    ck_assert_msg(pushed > calm + 0.01, "push moved footsteps by %g m (calm %g m)", pushed, calm);
+    for (j = 2; j < ctx.copy.count; j++) {
+        const ismpc_footstep_t *a = &ctx.copy.step[j - 1], *b = &ctx.copy.step[j];
+        const double c = cos(a->theta), s = sin(a->theta);
+        const double lx = c * (b->x - a->x) + s * (b->y - a->y);
+        const double ly = -s * (b->x - a->x) + c * (b->y - a->y);
+        const double sign = b->foot == ISMPC_FOOT_LEFT ? 1.0 : -1.0;
+        ck_assert_msg(fabs(lx) <= 0.15 + 1e-9, "footstep %d: sagittal %g", j, lx);
+        ck_assert_msg(fabs(ly - sign * 0.18) <= 0.035 + 1e-9, "footstep %d: coronal %g", j, ly);
+    }
+    adapted_run("beta = inf\npush = 2.1 0 -40 0.1\n", &state, &ctx);
+    ck_assert_msg(state == ISMPC_RUN_INFEASIBLE, "fixed footsteps ended '%s'", ismpc_run_state_str(state));
+}
+END_TEST
+
+START_TEST(warm_start_gives_the_cold_answer)
+{
+    ismpc_scenario_t *sc = malloc(sizeof *sc);
+    ismpc_runner_t *r;
+    ismpc_runner_record_t rec;
+    size_t need;
+    void *mem;
+    char err[256];
+    int k;
+    tu_load_scenario(sc, "scenarios/sim3_anticipative.scn");
+    need = ismpc_runner_work_size(sc);
+    mem = malloc(need);
+    ck_assert_int_eq(ismpc_runner_init(&r, mem, need, sc, NULL, err, sizeof err), ISMPC_OK);
+    for (k = 0; k < 250; k++)
+        ck_assert_int_eq(ismpc_runner_step(r, &rec), ISMPC_OK);
+    {
+        /* re-solve tick 250's QP cold with the solver and compare with the warm answer */
+        ismpc_mpc_t *m = (ismpc_mpc_t *)ismpc_runner_mpc(r);
+        const ismpc_qp_problem_t *qp;
+        const double *x, *ye, *yi;
+        double *warm;
+        ismpc_mpc_result_t res;
+        ismpc_footplan_t *plan = malloc(sizeof *plan);
+        int i, n;
+        *plan = *ismpc_runner_plan(r);
+        ck_assert_int_eq(ismpc_mpc_solve(m, 250, &rec.state, plan, &res), ISMPC_OK);
+        qp = ismpc_mpc_last_qp(m);
+        n = qp->dims.n;
+        ismpc_mpc_last_solution(m, &x, &ye, &yi);
+        warm = malloc(n * sizeof *warm);
+        memcpy(warm, x, n * sizeof *warm);
+        ismpc_mpc_reset(m);
+        ck_assert_int_eq(ismpc_mpc_solve(m, 250, &rec.state, plan, &res), ISMPC_OK);
+        ismpc_mpc_last_solution(m, &x, &ye, &yi);
+        for (i = 0; i < n; i++)
+            ck_assert_double_eq_tol(warm[i], x[i], 1e-9);
+        free(warm);
+        free(plan);
+    }
+    free(mem);
+    free(sc);
+}
+END_TEST
+
+int main(void)
+{
+    Suite *s = suite_create("mpc");
+    TCase *tc = tcase_create("mpc");
+    SRunner *sr;
+    int failed;
+    tcase_add_test(tc, stability_row_per_tail);
+    tcase_add_test(tc, standing_stays_at_rest);
+    tcase_add_test(tc, error_paths);
+    tcase_add_test(tc, too_many_footstep_variables);
+    tcase_add_test(tc, rotated_regions);
+    tcase_add_test(tc, footstep_adaptation_respects_kinematics);
+    tcase_add_test(tc, warm_start_gives_the_cold_answer);
+    suite_add_tcase(s, tc);
+    sr = srunner_create(s);
+    srunner_set_fork_status(sr, CK_NOFORK);
+    srunner_run_all(sr, CK_VERBOSE);
+    failed = srunner_ntests_failed(sr);
+    srunner_free(sr);
+    return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+}
