@@ -4,6 +4,8 @@
 #   make bench   solve and tick times (median / p99 / max)
 # Options: WERROR=ON (CI), JOBS=N.
 
+MAKEFLAGS += --no-print-directory
+
 BUILD   ?= build
 JOBS    ?= 2
 WERROR  ?= OFF
@@ -23,7 +25,7 @@ build: deps
 	@cmake --build $(RELEASE) -j $(JOBS)
 
 asan: deps
-	@cmake -S . -B $(ASAN) -DCMAKE_BUILD_TYPE=Debug -DISMPC_SANITIZE=ON -DISMPC_WERROR=$(WERROR) >/dev/null
+	@cmake -S . -B $(ASAN) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DISMPC_SANITIZE=ON -DISMPC_WERROR=$(WERROR) >/dev/null
 	@cmake --build $(ASAN) -j $(JOBS)
 
 test: build asan

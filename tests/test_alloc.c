@@ -1,0 +1,134 @@
+/*
+ * The per-tick path allocates nothing: malloc/calloc/realloc are counted while the runner steps
+ * (MPC build, QP solve, integration, feasibility analysis). In a plain build the allocator is
+ * interposed; under AddressSanitizer its malloc hooks do the counting.
+ */
+#include <check.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ismpc.h"
+#include "ismpc_test_util.h"
+
+static volatile int counting;
+static volatile long allocations;
+
+#if defined(__SANITIZE_ADDRESS__)
+/* from the sanitizer runtime (sanitizer/allocator_interface.h, which gcc does not install) */
+int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void *, size_t),
+                                              void (*free_hook)(const volatile void *));
+static void on_malloc(const volatile void *p, size_t n)
+{
+    (void)p;
+    (void)n;
+    if (counting)
+        allocations++;
+}
+static void on_free(const volatile void *p)
+{
+    (void)p;
+}
+static void install_counter(void)
+{
+    __sanitizer_install_malloc_and_free_hooks(on_malloc, on_free);
+}
+#else
+extern void *__libc_malloc(size_t n);
+extern void *__libc_calloc(size_t n, size_t size);
+extern void *__libc_realloc(void *p, size_t n);
+void *malloc(size_t n)
+{
+    if (counting)
+        allocations++;
+    return __libc_malloc(n);
+}
+void *calloc(size_t n, size_t size)
+{
+    if (counting)
+        allocations++;
+    return __libc_calloc(n, size);
+}
+void *realloc(void *p, size_t n)
+{
+    if (counting)
+        allocations++;
+    return __libc_realloc(p, n);
+}
+static void install_counter(void)
+{
+}
+#endif
+
+START_TEST(the_counter_counts)
+{
+    void *volatile p;
+    install_counter();
+    allocations = 0;
+    counting = 1;
+    p = malloc(64);
+    counting = 0;
+    free(p);
+    ck_assert_int_eq(allocations, 1);
+}
+END_TEST
+
+static void run_without_allocating(const char *file, const char *extra_beta)
+{
+    ismpc_scenario_t *sc = malloc(sizeof *sc);
+    ismpc_runner_settings_t rs;
+    ismpc_runner_t *r;
+    ismpc_runner_record_t rec;
+    size_t need;
+    void *mem;
+    char err[256];
+    int k;
+    tu_load_scenario(sc, file);
+    if (extra_beta) {
+        sc->params.beta = atof(extra_beta);
+        sc->push[0].t = 2.0;
+        sc->push[0].fx = 0.0;
+        sc->push[0].fy = -20.0;
+        sc->push[0].duration = 0.1;
+        sc->n_push = 1;
+    }
+    need = ismpc_runner_work_size(sc);
+    mem = malloc(need);
+    memset(&rs, 0, sizeof rs);
+    rs.analyse_feasibility = 1;
+    ck_assert_int_eq(ismpc_runner_init(&r, mem, need, sc, &rs, err, sizeof err), ISMPC_OK);
+    install_counter();
+    allocations = 0;
+    counting = 1;
+    for (k = 0; k < 300 && ismpc_runner_state(r) == ISMPC_RUN_RUNNING; k++)
+        ismpc_runner_step(r, &rec);
+    counting = 0;
+    ck_assert_int_eq(k, 300);
+    ck_assert_msg(allocations == 0, "%s: %ld allocations in 300 ticks", file, allocations);
+    free(mem);
+    free(sc);
+}
+
+START_TEST(ticks_allocate_nothing)
+{
+    run_without_allocating("scenarios/sim3_anticipative.scn", NULL);
+    run_without_allocating("scenarios/sim1_standard.scn", NULL);
+    run_without_allocating("scenarios/sim3_anticipative.scn", "1e4"); /* footstep variables */
+}
+END_TEST
+
+int main(void)
+{
+    Suite *s = suite_create("alloc");
+    TCase *tc = tcase_create("alloc");
+    SRunner *sr;
+    int failed;
+    tcase_add_test(tc, the_counter_counts);
+    tcase_add_test(tc, ticks_allocate_nothing);
+    suite_add_tcase(s, tc);
+    sr = srunner_create(s);
+    srunner_set_fork_status(sr, CK_NOFORK);
+    srunner_run_all(sr, CK_VERBOSE);
+    failed = srunner_ntests_failed(sr);
+    srunner_free(sr);
+    return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+}
