@@ -48,6 +48,11 @@ struct ismpc_qp {
     int *saved_row;  /* [nmax] stored working set (inequality rows) for warm start */
     int *saved_side; /* [nmax] -1 lower, +1 upper */
     int n_saved;
+    double *H_prev;   /* [nmax*nmax] H of the last solve that left a valid factorisation */
+    double *Aeq_prev; /* [meq_max*nmax] */
+    double *A_prev;   /* [mmax*nmax] */
+    ismpc_qp_dims_t dims_prev;
+    int fact_valid;   /* J, R and the working set describe the last solve's optimum */
     int q;           /* working-set size */
     int q_eq;        /* equalities at the front of the working set */
     int n;           /* dimension of the current solve (leading dimension of J, R) */
@@ -169,6 +174,9 @@ static size_t layout_size(const ismpc_qp_dims_t *d)
     total += round_up(m * sizeof(double));           /* row_norm */
     total += 5u * round_up(n * sizeof(int));         /* ws_kind, ws_row, ws_sign, saved x2 */
     total += round_up(m * sizeof(int));              /* in_ws */
+    total += round_up(n * n * sizeof(double));       /* H_prev */
+    total += round_up((size_t)d->meq * n * sizeof(double)); /* Aeq_prev */
+    total += round_up(m * n * sizeof(double));       /* A_prev */
     return total;
 }
 
@@ -176,7 +184,8 @@ static int settings_valid(const ismpc_qp_settings_t *s)
 {
     return s->max_iterations > 0 && isfinite(s->feas_tol) && s->feas_tol > 0.0
            && isfinite(s->dep_tol) && s->dep_tol > 0.0 && s->dep_tol < 1.0
-           && (s->warm_start == 0 || s->warm_start == 1);
+           && (s->warm_start == 0 || s->warm_start == 1)
+           && (s->reuse_factorisation == 0 || s->reuse_factorisation == 1);
 }
 
 ismpc_qp_settings_t ismpc_qp_settings_default(void)
@@ -186,6 +195,7 @@ ismpc_qp_settings_t ismpc_qp_settings_default(void)
     s.feas_tol = ISMPC_QP_DEFAULT_FEAS_TOL;
     s.dep_tol = ISMPC_QP_DEFAULT_DEP_TOL;
     s.warm_start = 1;
+    s.reuse_factorisation = 1;
     return s;
 }
 
@@ -253,7 +263,11 @@ ismpc_status ismpc_qp_init(ismpc_qp_t **qp, void *mem, size_t mem_size,
     w->saved_row = (int *)carve(&cursor, n * sizeof(int));
     w->saved_side = (int *)carve(&cursor, n * sizeof(int));
     w->in_ws = (int *)carve(&cursor, m * sizeof(int));
+    w->H_prev = (double *)carve(&cursor, n * n * sizeof(double));
+    w->Aeq_prev = (double *)carve(&cursor, (size_t)max_dims->meq * n * sizeof(double));
+    w->A_prev = (double *)carve(&cursor, m * n * sizeof(double));
     w->n_saved = 0;
+    w->fact_valid = 0;
     *qp = w;
     return ISMPC_OK;
 }
@@ -314,6 +328,7 @@ void ismpc_qp_reset(ismpc_qp_t *qp)
 {
     if (qp != NULL) {
         qp->n_saved = 0;
+        qp->fact_valid = 0;
     }
 }
 
@@ -628,6 +643,68 @@ static int add_equalities(ismpc_qp_t *qp, const ismpc_qp_problem_t *p, run_state
     return 1;
 }
 
+static int drop_wrong_signs(ismpc_qp_t *qp, const ismpc_qp_problem_t *p, run_state_t *st);
+
+/*
+ * The factorisation of the last solve can be reused when warm starting, the last solve ended
+ * solved, every equality made it into its working set, the matrices are bit-identical and every
+ * working-set row still has a finite bound on its side. A working set given with
+ * ismpc_qp_set_active_set() is then not needed: the last optimum's own set is the better start.
+ */
+static int can_reuse_factorisation(const ismpc_qp_t *qp, const ismpc_qp_problem_t *p)
+{
+    const size_t n = (size_t)p->dims.n, meq = (size_t)p->dims.meq, min = (size_t)p->dims.min;
+    int k;
+    if (!qp->settings.warm_start || !qp->settings.reuse_factorisation || !qp->fact_valid)
+        return 0;
+    if (p->dims.n != qp->dims_prev.n || p->dims.meq != qp->dims_prev.meq
+        || p->dims.min != qp->dims_prev.min || qp->q_eq != p->dims.meq)
+        return 0;
+    if (memcmp(p->H, qp->H_prev, n * n * sizeof(double)) != 0
+        || (meq > 0 && memcmp(p->Aeq, qp->Aeq_prev, meq * n * sizeof(double)) != 0)
+        || (min > 0 && memcmp(p->A, qp->A_prev, min * n * sizeof(double)) != 0))
+        return 0;
+    for (k = qp->q_eq; k < qp->q; ++k) {
+        const int row = qp->ws_row[k];
+        if (!isfinite(qp->ws_sign[k] > 0 ? p->lb[row] : p->ub[row]))
+            return 0;
+    }
+    return 1;
+}
+
+/* Largest residual of the working-set rows at x, each divided by its row norm: it grows when the
+ * Givens/Householder updates of J and R accumulate rounding over many reused solves. */
+static double working_set_residual(const ismpc_qp_t *qp, const ismpc_qp_problem_t *p)
+{
+    const int n = p->dims.n;
+    double worst = 0.0;
+    int k;
+    for (k = 0; k < qp->q; ++k) {
+        const double *a = row_ptr(p, qp->ws_kind[k], qp->ws_row[k]);
+        const double nrm = qp->ws_kind[k] == KIND_IN ? qp->row_norm[qp->ws_row[k]] : norm2(a, n);
+        const double b = ws_rhs(p, qp->ws_kind[k], qp->ws_row[k], qp->ws_sign[k]);
+        const double r = fabs(qp->ws_sign[k] * dot(a, qp->x, n) - b) / (nrm > 0.0 ? nrm : 1.0);
+        worst = r > worst ? r : worst;
+    }
+    return worst;
+}
+
+/* Keep a copy of the matrices whose factorisation the workspace now holds. */
+static void remember_matrices(ismpc_qp_t *qp, const ismpc_qp_problem_t *p, int reused, int valid)
+{
+    const size_t n = (size_t)p->dims.n, meq = (size_t)p->dims.meq, min = (size_t)p->dims.min;
+    qp->fact_valid = valid && qp->settings.reuse_factorisation
+                     && working_set_residual(qp, p) <= ISMPC_QP_REFRESH_TOL;
+    if (!qp->fact_valid || reused)
+        return;
+    memcpy(qp->H_prev, p->H, n * n * sizeof(double));
+    if (meq > 0)
+        memcpy(qp->Aeq_prev, p->Aeq, meq * n * sizeof(double));
+    if (min > 0)
+        memcpy(qp->A_prev, p->A, min * n * sizeof(double));
+    qp->dims_prev = p->dims;
+}
+
 /* Warm start: add the stored rows as equalities, solve, drop wrong-sign multipliers. */
 static int warm_start(ismpc_qp_t *qp, const ismpc_qp_problem_t *p, run_state_t *st)
 {
@@ -657,6 +734,12 @@ static int warm_start(ismpc_qp_t *qp, const ismpc_qp_problem_t *p, run_state_t *
     if (added == 0) {
         return 1;
     }
+    return drop_wrong_signs(qp, p, st);
+}
+
+/* Solve on the working set as equalities; drop the most negative multiplier until none is. */
+static int drop_wrong_signs(ismpc_qp_t *qp, const ismpc_qp_problem_t *p, run_state_t *st)
+{
     for (;;) {
         int k, worst = -1;
         double worst_u = 0.0;
@@ -773,7 +856,7 @@ static double objective(const ismpc_qp_problem_t *p, const double *x)
 ismpc_status ismpc_qp_solve(ismpc_qp_t *qp, const ismpc_qp_problem_t *prob, double *x,
                             double *y_eq, double *y_in, ismpc_qp_info_t *info)
 {
-    int n, meq, min, i, k;
+    int n, meq, min, i, k, reuse;
     ismpc_status rc;
     run_state_t st;
 
@@ -802,8 +885,10 @@ ismpc_status ismpc_qp_solve(ismpc_qp_t *qp, const ismpc_qp_problem_t *prob, doub
     if (rc != ISMPC_OK) {
         return rc;
     }
+    reuse = can_reuse_factorisation(qp, prob);
     qp->n = n;
-    if (!factor_hessian(qp, prob->H, n)) {
+    if (!reuse && !factor_hessian(qp, prob->H, n)) {
+        qp->fact_valid = 0;
         return ISMPC_ERR_NUMERIC;
     }
 
@@ -816,27 +901,35 @@ ismpc_status ismpc_qp_solve(ismpc_qp_t *qp, const ismpc_qp_problem_t *prob, doub
         axpy(-qp->w[i], qp->J + (size_t)i * n, qp->x0, n);
     }
     memcpy(qp->x, qp->x0, (size_t)n * sizeof(double));
-    memset(qp->R, 0, (size_t)n * n * sizeof(double));
-    qp->q = 0;
-    qp->q_eq = 0;
-    for (i = 0; i < min; ++i) {
-        qp->in_ws[i] = 0;
-        qp->row_norm[i] = norm2(prob->A + (size_t)i * n, n);
-    }
-
     st.status = ISMPC_QP_SOLVED;
     st.iterations = 0;
-    /* a zero row cannot be repaired by any x */
-    for (i = 0; i < min; ++i) {
-        if (qp->row_norm[i] == 0.0
-            && (prob->lb[i] > qp->settings.feas_tol || prob->ub[i] < -qp->settings.feas_tol)) {
-            st.status = ISMPC_QP_INFEASIBLE;
+    if (reuse) {
+        /* same matrices: J, R and the working set of the last optimum stay valid; only the
+         * right-hand sides moved, so re-solve on the working set and continue from there */
+        if (drop_wrong_signs(qp, prob, &st)) {
+            dual_iterations(qp, prob, &st);
+        }
+    } else {
+        memset(qp->R, 0, (size_t)n * n * sizeof(double));
+        qp->q = 0;
+        qp->q_eq = 0;
+        for (i = 0; i < min; ++i) {
+            qp->in_ws[i] = 0;
+            qp->row_norm[i] = norm2(prob->A + (size_t)i * n, n);
+        }
+        /* a zero row cannot be repaired by any x */
+        for (i = 0; i < min; ++i) {
+            if (qp->row_norm[i] == 0.0
+                && (prob->lb[i] > qp->settings.feas_tol || prob->ub[i] < -qp->settings.feas_tol)) {
+                st.status = ISMPC_QP_INFEASIBLE;
+            }
+        }
+        if (st.status == ISMPC_QP_SOLVED && add_equalities(qp, prob, &st)
+            && (!qp->settings.warm_start || warm_start(qp, prob, &st))) {
+            dual_iterations(qp, prob, &st);
         }
     }
-    if (st.status == ISMPC_QP_SOLVED && add_equalities(qp, prob, &st)
-        && (!qp->settings.warm_start || warm_start(qp, prob, &st))) {
-        dual_iterations(qp, prob, &st);
-    }
+    remember_matrices(qp, prob, reuse, st.status == ISMPC_QP_SOLVED);
 
     memcpy(x, qp->x, (size_t)n * sizeof(double));
     if (y_eq != NULL) {

@@ -29,6 +29,13 @@
  * first, those whose multipliers come out with the wrong sign are dropped, and the dual iterations
  * continue from there. Rows that have become linearly dependent, rows beyond the current min and
  * sides whose bound is now infinite are skipped; the optimum is the same as from a cold start.
+ * When H, Aeq and A are bit-identical to those of the last solve (which ended solved) only the
+ * vectors changed: the solver then keeps its factorisation and the last optimum's working set
+ * (a set given with ismpc_qp_set_active_set() is not used), re-solves on it, drops wrong-sign
+ * multipliers and continues. This costs one comparison of the matrices with a stored copy and
+ * saves the Cholesky factorisation and every re-added row. Rounding in the updated factors is
+ * watched: when a working-set row's residual at the solution exceeds ISMPC_QP_REFRESH_TOL (times
+ * its norm) the next solve factorises afresh. settings.reuse_factorisation = 0 turns this off.
  *
  * Tolerances: a row counts as violated when its violation divided by its 2-norm exceeds
  * settings.feas_tol; a new working-set row is linearly dependent when the part of L^{-1} n outside
@@ -73,7 +80,13 @@ typedef struct {
     double dep_tol;        /**< a row whose component outside the working set's span is below this
                                 (relative to its norm) is treated as linearly dependent; > 0 */
     int warm_start;        /**< 1: start from the stored working set; 0: cold start every time */
+    int reuse_factorisation; /**< 1: with warm_start, keep the factorisation when the matrices
+                                  are unchanged (see the file comment); 0: never */
 } ismpc_qp_settings_t;
+
+/** Working-set residual (relative to the row norm) above which a reused factorisation is
+ *  refreshed at the next solve. */
+#define ISMPC_QP_REFRESH_TOL 1e-12
 
 /** Default iteration cap. */
 #define ISMPC_QP_DEFAULT_MAX_ITERATIONS 2000

@@ -1043,7 +1043,9 @@ START_TEST(test_warm_start_garbage)
     sp.h_shift = 0.2;
     plant(&q, &sp, 8080u);
     r.s = 99u;
-    solver_open(&s, 30, 1, 100, NULL);
+    ismpc_qp_settings_t readd = ismpc_qp_settings_default();
+    readd.reuse_factorisation = 0; /* exercise the re-add path: the matrices never change here */
+    solver_open(&s, 30, 1, 100, &readd);
     ck_assert_int_eq(ismpc_qp_solve(s.qp, &q.prob, x0, yeq, yin, &info), ISMPC_OK);
     ck_assert_int_eq(info.status, ISMPC_QP_SOLVED);
     ck_assert(max_abs_diff(x0, q.x_star, sp.n) <= 1e-8);
@@ -1118,7 +1120,8 @@ START_TEST(test_warm_start_iteration_cap)
     sp.p_inf = 0.0;
     sp.h_shift = 0.3;
     plant(&q, &sp, 1234u);
-    solver_open(&s, 20, 0, 40, NULL);
+    set.reuse_factorisation = 0; /* the re-add path; the reused factorisation needs no adds */
+    solver_open(&s, 20, 0, 40, &set);
     ck_assert_int_eq(ismpc_qp_solve(s.qp, &q.prob, x, NULL, NULL, &info), ISMPC_OK);
     ck_assert_int_eq(info.status, ISMPC_QP_SOLVED);
     set.max_iterations = 5;
@@ -1127,6 +1130,63 @@ START_TEST(test_warm_start_iteration_cap)
     ck_assert_int_eq(info.status, ISMPC_QP_ITERATION_LIMIT);
     ck_assert_int_le(info.iterations, 5);
     solver_close(&s);
+    plant_free(&q);
+}
+END_TEST
+
+START_TEST(test_reused_factorisation)
+{
+    /* Same matrices, new vectors (as in an MPC with fixed footsteps): the factorisation and working
+     * set are kept; answers match a cold solve. Changed matrices fall back to a fresh start. */
+    plant_t q;
+    plant_spec_t sp;
+    solver_t warm, cold;
+    ismpc_qp_settings_t cs = ismpc_qp_settings_default();
+    double x[40], xc[40], yeq[2], yin[120], f0[40], lb0[120], ub0[120];
+    ismpc_qp_info_t info, cinfo;
+    rng_t r;
+    int t, i, reused_iters = 0, cold_iters = 0;
+    sp.n = 40;
+    sp.meq = 2;
+    sp.min = 120;
+    sp.n_active = 15;
+    sp.n_weak = 2;
+    sp.n_dup = 0;
+    sp.p_inf = 0.1;
+    sp.h_shift = 0.3;
+    plant(&q, &sp, 4321u);
+    cs.warm_start = 0;
+    solver_open(&warm, 40, 2, 120, NULL);
+    solver_open(&cold, 40, 2, 120, &cs);
+    memcpy(f0, q.f, sizeof f0);
+    memcpy(lb0, q.lb, sizeof lb0);
+    memcpy(ub0, q.ub, sizeof ub0);
+    r.s = 99u;
+    for (t = 0; t < 40; ++t) {
+        for (i = 0; i < 40; ++i)
+            q.f[i] = f0[i] + 0.05 * (rng_unit(&r) - 0.5);
+        for (i = 0; i < 120; ++i) {
+            const double shift = 0.02 * (rng_unit(&r) - 0.5);
+            q.lb[i] = lb0[i] + shift;
+            q.ub[i] = ub0[i] + shift;
+        }
+        if (t == 20)
+            q.A[5] += 1e-3; /* a matrix change: no reuse this time */
+        ck_assert_int_eq(ismpc_qp_solve(warm.qp, &q.prob, x, yeq, yin, &info), ISMPC_OK);
+        ck_assert_int_eq(ismpc_qp_solve(cold.qp, &q.prob, xc, NULL, NULL, &cinfo), ISMPC_OK);
+        ck_assert_int_eq(info.status, ISMPC_QP_SOLVED);
+        ck_assert_int_eq(cinfo.status, ISMPC_QP_SOLVED);
+        ck_assert_msg(max_abs_diff(x, xc, 40) <= 1e-9, "trial %d: %.3e", t, max_abs_diff(x, xc, 40));
+        assert_kkt(&q.prob, x, yeq, yin, 1e-8 * (1.0 + max_abs(q.f, 40)));
+        if (t > 0 && t != 20) {
+            reused_iters += info.iterations;
+            cold_iters += cinfo.iterations;
+        }
+    }
+    ck_assert_msg(reused_iters * 2 < cold_iters, "reused %d vs cold %d iterations", reused_iters,
+                  cold_iters);
+    solver_close(&warm);
+    solver_close(&cold);
     plant_free(&q);
 }
 END_TEST
@@ -1335,6 +1395,7 @@ static Suite *qp_suite(void)
     tcase_add_test(warm, test_warm_start_perturbed);
     tcase_add_test(warm, test_warm_start_garbage);
     tcase_add_test(warm, test_warm_start_iteration_cap);
+    tcase_add_test(warm, test_reused_factorisation);
     suite_add_tcase(s, warm);
 
     tcase_add_test(kkt, test_kkt_residual_fields);
