@@ -53,6 +53,8 @@ struct ismpc_qp {
     double *A_prev;   /* [mmax*nmax] */
     ismpc_qp_dims_t dims_prev;
     int fact_valid;   /* J, R and the working set describe the last solve's optimum */
+    int ws_from_user; /* ismpc_qp_set_active_set() was called since the last solve */
+    int *want;        /* [mmax] scratch: side of each row in the requested working set */
     int q;           /* working-set size */
     int q_eq;        /* equalities at the front of the working set */
     int n;           /* dimension of the current solve (leading dimension of J, R) */
@@ -177,6 +179,7 @@ static size_t layout_size(const ismpc_qp_dims_t *d)
     total += round_up(n * n * sizeof(double));       /* H_prev */
     total += round_up((size_t)d->meq * n * sizeof(double)); /* Aeq_prev */
     total += round_up(m * n * sizeof(double));       /* A_prev */
+    total += round_up(m * sizeof(int));              /* want */
     return total;
 }
 
@@ -268,6 +271,8 @@ ismpc_status ismpc_qp_init(ismpc_qp_t **qp, void *mem, size_t mem_size,
     w->A_prev = (double *)carve(&cursor, m * n * sizeof(double));
     w->n_saved = 0;
     w->fact_valid = 0;
+    w->ws_from_user = 0;
+    w->want = (int *)carve(&cursor, m * sizeof(int));
     *qp = w;
     return ISMPC_OK;
 }
@@ -321,6 +326,7 @@ ismpc_status ismpc_qp_set_active_set(ismpc_qp_t *qp, const int *rows, const int 
         qp->saved_side[k] = sides[k];
     }
     qp->n_saved = count;
+    qp->ws_from_user = 1;
     return ISMPC_OK;
 }
 
@@ -762,6 +768,30 @@ static int drop_wrong_signs(ismpc_qp_t *qp, const ismpc_qp_problem_t *p, run_sta
     }
 }
 
+/* With a reused factorisation: drop working-set rows that the requested set (saved_row/side)
+ * lacks, then add its missing rows and fix multiplier signs as a warm start does. */
+static int move_to_requested_set(ismpc_qp_t *qp, const ismpc_qp_problem_t *p, run_state_t *st)
+{
+    int e, k;
+    for (e = 0; e < p->dims.min; ++e)
+        qp->want[e] = 0;
+    for (e = 0; e < qp->n_saved; ++e)
+        if (qp->saved_row[e] < p->dims.min)
+            qp->want[qp->saved_row[e]] = qp->saved_side[e] > 0 ? -1 : 1;
+    for (k = qp->q - 1; k >= qp->q_eq; --k) {
+        if (qp->want[qp->ws_row[k]] == qp->ws_sign[k])
+            continue;
+        if (st->iterations >= qp->settings.max_iterations) {
+            st->status = ISMPC_QP_ITERATION_LIMIT;
+            return 0;
+        }
+        drop_constraint(qp, k);
+        st->iterations++;
+    }
+    /* warm_start() adds the missing rows; the re-solve on the new right-hand sides follows */
+    return warm_start(qp, p, st) && drop_wrong_signs(qp, p, st);
+}
+
 /* The dual iterations: add the most violated constraint, dropping blocking ones on the way. */
 static void dual_iterations(ismpc_qp_t *qp, const ismpc_qp_problem_t *p, run_state_t *st)
 {
@@ -905,8 +935,9 @@ ismpc_status ismpc_qp_solve(ismpc_qp_t *qp, const ismpc_qp_problem_t *prob, doub
     st.iterations = 0;
     if (reuse) {
         /* same matrices: J, R and the working set of the last optimum stay valid; only the
-         * right-hand sides moved, so re-solve on the working set and continue from there */
-        if (drop_wrong_signs(qp, prob, &st)) {
+         * right-hand sides moved. A working set given since (an MPC's time shift, say) is reached
+         * by dropping and adding the rows that differ; then re-solve and continue from there. */
+        if ((qp->ws_from_user ? move_to_requested_set(qp, prob, &st) : drop_wrong_signs(qp, prob, &st))) {
             dual_iterations(qp, prob, &st);
         }
     } else {
@@ -930,6 +961,7 @@ ismpc_status ismpc_qp_solve(ismpc_qp_t *qp, const ismpc_qp_problem_t *prob, doub
         }
     }
     remember_matrices(qp, prob, reuse, st.status == ISMPC_QP_SOLVED);
+    qp->ws_from_user = 0;
 
     memcpy(x, qp->x, (size_t)n * sizeof(double));
     if (y_eq != NULL) {

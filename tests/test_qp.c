@@ -1172,13 +1172,21 @@ START_TEST(test_reused_factorisation)
         }
         if (t == 20)
             q.A[5] += 1e-3; /* a matrix change: no reuse this time */
+        if (t % 5 == 3) {
+            /* a requested working set (as an MPC time shift gives): reached from the kept one */
+            int rows[12], sides[12], k, cnt = ismpc_qp_active_set(warm.qp, rows, sides, 12);
+            cnt = cnt < 12 ? cnt : 12;
+            for (k = 0; k < cnt; ++k)
+                rows[k] = (rows[k] + 1) % 120;
+            ck_assert_int_eq(ismpc_qp_set_active_set(warm.qp, rows, sides, cnt), ISMPC_OK);
+        }
         ck_assert_int_eq(ismpc_qp_solve(warm.qp, &q.prob, x, yeq, yin, &info), ISMPC_OK);
         ck_assert_int_eq(ismpc_qp_solve(cold.qp, &q.prob, xc, NULL, NULL, &cinfo), ISMPC_OK);
         ck_assert_int_eq(info.status, ISMPC_QP_SOLVED);
         ck_assert_int_eq(cinfo.status, ISMPC_QP_SOLVED);
         ck_assert_msg(max_abs_diff(x, xc, 40) <= 1e-9, "trial %d: %.3e", t, max_abs_diff(x, xc, 40));
         assert_kkt(&q.prob, x, yeq, yin, 1e-8 * (1.0 + max_abs(q.f, 40)));
-        if (t > 0 && t != 20) {
+        if (t > 0 && t != 20 && t % 5 != 3) {
             reused_iters += info.iterations;
             cold_iters += cinfo.iterations;
         }
