@@ -28,6 +28,7 @@ find_package(PkgConfig REQUIRED)
 # Library: plain C99, libm only ---------------------------------------------------------------
 set(ISMPC_LIB_SOURCES
   lib/ismpc_status.c
+  lib/ismpc_internal.c
   lib/ismpc_params.c
   lib/ismpc_lip.c
   lib/ismpc_qp.c

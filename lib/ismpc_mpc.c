@@ -1,10 +1,10 @@
 #include "ismpc_mpc.h"
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdint.h>
-#include <stdio.h>
 #include <string.h>
+
+#include "ismpc_internal.h"
 
 #include "ismpc_lip.h"
 
@@ -54,16 +54,6 @@ struct ismpc_mpc {
     ismpc_clock_us_fn clock;
     void *clock_ctx;
 };
-
-static void set_msg(char *err, size_t errlen, const char *fmt, ...)
-{
-    va_list ap;
-    if (!err || errlen == 0)
-        return;
-    va_start(ap, fmt);
-    vsnprintf(err, errlen, fmt, ap);
-    va_end(ap);
-}
 
 /* ---- memory layout ------------------------------------------------------------------------ */
 
@@ -258,12 +248,12 @@ ismpc_status ismpc_mpc_init(ismpc_mpc_t **mpc, void *mem, size_t mem_size, const
     if (st != ISMPC_OK)
         return st;
     if (mem_size < ismpc_mpc_work_size(p)) {
-        set_msg(err, errlen, "MPC workspace needs %zu bytes, got %zu", ismpc_mpc_work_size(p),
+        ismpc_internal_msg(err, errlen, "MPC workspace needs %zu bytes, got %zu", ismpc_mpc_work_size(p),
                 mem_size);
         return ISMPC_ERR_MEMORY;
     }
     if (layout(p, mem, mem_size, &w) == 0 || !w) {
-        set_msg(err, errlen, "MPC workspace layout failed");
+        ismpc_internal_msg(err, errlen, "MPC workspace layout failed");
         return ISMPC_ERR_MEMORY;
     }
     s = sizes_of(p);

@@ -2,12 +2,11 @@
 
 #include <errno.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#define PI 3.14159265358979323846
+#include "ismpc_internal.h"
 
 /* Field table: one row per key of the scenario format. */
 typedef enum { FIELD_DOUBLE, FIELD_INT, FIELD_ENUM } field_kind;
@@ -38,16 +37,6 @@ static const field_t fields[] = {
 };
 #undef DBL
 
-static void set_msg(char *err, size_t errlen, const char *fmt, ...)
-{
-    va_list ap;
-    if (!err || errlen == 0)
-        return;
-    va_start(ap, fmt);
-    vsnprintf(err, errlen, fmt, ap);
-    va_end(ap);
-}
-
 static void common_defaults(ismpc_params_t *p)
 {
     memset(p, 0, sizeof *p);
@@ -58,7 +47,7 @@ static void common_defaults(ismpc_params_t *p)
     p->delta = 0.01;
     p->g = 9.81;
     p->beta = 1e4;
-    p->theta_max = PI / 8.0;
+    p->theta_max = ISMPC_PI / 8.0;
     p->alpha = 0.1;
     p->v_bar = 0.15;
     p->ss_fraction = 0.6;
@@ -124,7 +113,7 @@ ismpc_status ismpc_params_set(ismpc_params_t *p, const char *key, const char *va
     if (!p || !key || !value)
         return ISMPC_ERR_ARG;
     if (strcmp(key, "robot") == 0) {
-        set_msg(err, errlen, "key 'robot' selects a preset and cannot be set as a field");
+        ismpc_internal_msg(err, errlen, "key 'robot' selects a preset and cannot be set as a field");
         return ISMPC_ERR_PARSE;
     }
     for (i = 0; i < sizeof fields / sizeof fields[0]; i++) {
@@ -135,7 +124,7 @@ ismpc_status ismpc_params_set(ismpc_params_t *p, const char *key, const char *va
         if (f->kind == FIELD_DOUBLE) {
             double v;
             if (!parse_double(value, &v)) {
-                set_msg(err, errlen, "key '%s': '%s' is not a number", key, value);
+                ismpc_internal_msg(err, errlen, "key '%s': '%s' is not a number", key, value);
                 return ISMPC_ERR_PARSE;
             }
             memcpy(base, &v, sizeof v);
@@ -143,7 +132,7 @@ ismpc_status ismpc_params_set(ismpc_params_t *p, const char *key, const char *va
             double v;
             int iv;
             if (!parse_double(value, &v) || v != floor(v) || fabs(v) > 1e9) {
-                set_msg(err, errlen, "key '%s': '%s' is not an integer", key, value);
+                ismpc_internal_msg(err, errlen, "key '%s': '%s' is not an integer", key, value);
                 return ISMPC_ERR_PARSE;
             }
             iv = (int)v;
@@ -160,7 +149,7 @@ ismpc_status ismpc_params_set(ismpc_params_t *p, const char *key, const char *va
                     strncat(list, k ? " | " : "", sizeof list - strlen(list) - 1);
                     strncat(list, f->words[k], sizeof list - strlen(list) - 1);
                 }
-                set_msg(err, errlen, "key '%s': '%s' is not one of %s", key, value, list);
+                ismpc_internal_msg(err, errlen, "key '%s': '%s' is not one of %s", key, value, list);
                 return ISMPC_ERR_PARSE;
             }
             /* enums are stored as int-sized C enums */
@@ -168,7 +157,7 @@ ismpc_status ismpc_params_set(ismpc_params_t *p, const char *key, const char *va
         }
         return ISMPC_OK;
     }
-    set_msg(err, errlen, "unknown key '%s'", key);
+    ismpc_internal_msg(err, errlen, "unknown key '%s'", key);
     return ISMPC_ERR_PARSE;
 }
 
@@ -205,7 +194,7 @@ static int check_range(const char *name, double v, double lo, int lo_open, doubl
 {
     int ok = isfinite(v) && (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
     if (!ok) {
-        set_msg(err, errlen, "%s = %g is out of range: must be in %c%g, %g%c", name, v,
+        ismpc_internal_msg(err, errlen, "%s = %g is out of range: must be in %c%g, %g%c", name, v,
                 lo_open ? '(' : '[', lo, hi, hi_open ? ')' : ']');
     }
     return ok;
@@ -224,32 +213,32 @@ ismpc_status ismpc_params_validate(const ismpc_params_t *p, char *err, size_t er
     if ((unsigned)p->controller > ISMPC_CONTROLLER_STANDARD || (unsigned)p->tail > ISMPC_TAIL_ANTICIPATIVE ||
         (unsigned)p->tail_form > ISMPC_TAIL_FORM_VELOCITY ||
         (unsigned)p->tail_residual > ISMPC_RESIDUAL_PERIODIC) {
-        set_msg(err, errlen, "controller, tail, tail_form or tail_residual holds an unknown value");
+        ismpc_internal_msg(err, errlen, "controller, tail, tail_form or tail_residual holds an unknown value");
         return ISMPC_ERR_PARAM;
     }
     RANGE(delta, 0.0, 1, 1.0, 0);
     RANGE(Tc, 0.0, 1, 100.0, 0);
     RANGE(Tp, 0.0, 1, 200.0, 0);
     if (!is_multiple(p->Tc, p->delta)) {
-        set_msg(err, errlen, "Tc = %g is not a multiple of delta = %g", p->Tc, p->delta);
+        ismpc_internal_msg(err, errlen, "Tc = %g is not a multiple of delta = %g", p->Tc, p->delta);
         return ISMPC_ERR_PARAM;
     }
     if (!is_multiple(p->Tp, p->delta)) {
-        set_msg(err, errlen, "Tp = %g is not a multiple of delta = %g", p->Tp, p->delta);
+        ismpc_internal_msg(err, errlen, "Tp = %g is not a multiple of delta = %g", p->Tp, p->delta);
         return ISMPC_ERR_PARAM;
     }
     if (p->Tc > p->Tp + 0.5 * p->delta) {
-        set_msg(err, errlen, "Tc = %g exceeds Tp = %g (the control horizon lies within the preview)",
+        ismpc_internal_msg(err, errlen, "Tc = %g exceeds Tp = %g (the control horizon lies within the preview)",
                 p->Tc, p->Tp);
         return ISMPC_ERR_PARAM;
     }
     if (p->tail == ISMPC_TAIL_ANTICIPATIVE && p->tail_residual == ISMPC_RESIDUAL_PERIODIC &&
         ismpc_params_preview_ticks(p) == ismpc_params_control_ticks(p)) {
-        set_msg(err, errlen, "tail_residual = periodic needs Tp > Tc (got Tp = Tc = %g)", p->Tc);
+        ismpc_internal_msg(err, errlen, "tail_residual = periodic needs Tp > Tc (got Tp = Tc = %g)", p->Tc);
         return ISMPC_ERR_PARAM;
     }
     if (isnan(p->beta) || !(p->beta > 0.0)) {
-        set_msg(err, errlen, "beta = %g is out of range: must be > 0 (or inf for fixed footsteps)",
+        ismpc_internal_msg(err, errlen, "beta = %g is out of range: must be > 0 (or inf for fixed footsteps)",
                 p->beta);
         return ISMPC_ERR_PARAM;
     }
@@ -261,7 +250,7 @@ ismpc_status ismpc_params_validate(const ismpc_params_t *p, char *err, size_t er
     RANGE(d_ax, 0.0, 1, 5.0, 0);
     RANGE(d_ay, 0.0, 1, 5.0, 0);
     RANGE(ell, 0.0, 1, 5.0, 0);
-    RANGE(theta_max, 0.0, 1, PI, 1);
+    RANGE(theta_max, 0.0, 1, ISMPC_PI, 1);
     RANGE(Ts_bar, 0.0, 1, big, 0);
     RANGE(Ls_bar, 0.0, 1, big, 0);
     RANGE(v_bar, 0.0, 1, big, 0);
@@ -270,12 +259,12 @@ ismpc_status ismpc_params_validate(const ismpc_params_t *p, char *err, size_t er
     RANGE(T_ds, 0.0, 0, 100.0, 0);
     RANGE(T_init_ds, 0.0, 1, 100.0, 0);
     if (p->max_footsteps < 1 || p->max_footsteps > 64) {
-        set_msg(err, errlen, "max_footsteps = %d is out of range: must be in [1, 64]",
+        ismpc_internal_msg(err, errlen, "max_footsteps = %d is out of range: must be in [1, 64]",
                 p->max_footsteps);
         return ISMPC_ERR_PARAM;
     }
     if (p->qp_max_iterations < 1) {
-        set_msg(err, errlen, "qp_max_iterations = %d is out of range: must be >= 1",
+        ismpc_internal_msg(err, errlen, "qp_max_iterations = %d is out of range: must be >= 1",
                 p->qp_max_iterations);
         return ISMPC_ERR_PARAM;
     }

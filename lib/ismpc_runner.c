@@ -1,10 +1,10 @@
 #include "ismpc_runner.h"
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdint.h>
-#include <stdio.h>
 #include <string.h>
+
+#include "ismpc_internal.h"
 
 #include "ismpc_feasibility.h"
 #include "ismpc_lip.h"
@@ -22,16 +22,6 @@ struct ismpc_runner {
     long tick, total_ticks;
     int run_state;
 };
-
-static void set_msg(char *err, size_t errlen, const char *fmt, ...)
-{
-    va_list ap;
-    if (!err || errlen == 0)
-        return;
-    va_start(ap, fmt);
-    vsnprintf(err, errlen, fmt, ap);
-    va_end(ap);
-}
 
 static size_t runner_offset(void)
 {
@@ -64,11 +54,11 @@ ismpc_status ismpc_runner_init(ismpc_runner_t **out, void *mem, size_t mem_size,
         return st != ISMPC_OK ? st : ISMPC_ERR_PARAM;
     }
     if (mem_size < need) {
-        set_msg(err, errlen, "runner workspace needs %zu bytes, got %zu", need, mem_size);
+        ismpc_internal_msg(err, errlen, "runner workspace needs %zu bytes, got %zu", need, mem_size);
         return ISMPC_ERR_MEMORY;
     }
     if (sc->n_footsteps < 2) {
-        set_msg(err, errlen, "the scenario has no explicit footsteps: velocity-command scenarios "
+        ismpc_internal_msg(err, errlen, "the scenario has no explicit footsteps: velocity-command scenarios "
                              "need the footstep generator, which this build does not have yet");
         return ISMPC_ERR_UNSUPPORTED;
     }
@@ -155,6 +145,22 @@ static double predicted_violation(const ismpc_runner_t *r)
     return worst;
 }
 
+/* The feasibility interval's prediction for the tick's QP (see interval_verdict in the header). */
+static int interval_verdict(const ismpc_runner_record_t *rec)
+{
+    int axis, inside = 1;
+    if (!rec->has_interval)
+        return -1;
+    for (axis = 0; axis < 2; axis++) {
+        if (fabs(rec->dcm[axis] - rec->xu_lo[axis]) < ISMPC_RUNNER_VERDICT_TOL ||
+            fabs(rec->dcm[axis] - rec->xu_hi[axis]) < ISMPC_RUNNER_VERDICT_TOL)
+            return -1;
+        if (rec->dcm[axis] < rec->xu_lo[axis] || rec->dcm[axis] > rec->xu_hi[axis])
+            inside = 0;
+    }
+    return inside;
+}
+
 ismpc_status ismpc_runner_step(ismpc_runner_t *r, ismpc_runner_record_t *rec)
 {
     ismpc_mpc_state_t next;
@@ -211,6 +217,7 @@ ismpc_status ismpc_runner_step(ismpc_runner_t *r, ismpc_runner_record_t *rec)
                 rec->has_bounds26 = 0;
         }
     }
+    rec->interval_verdict = interval_verdict(rec);
     if (rec->mpc.qp.status != ISMPC_QP_SOLVED) {
         r->run_state = rec->mpc.qp.status == ISMPC_QP_BAD_INPUT ? ISMPC_RUN_ERROR : ISMPC_RUN_INFEASIBLE;
         return st;

@@ -24,6 +24,9 @@
 extern "C" {
 #endif
 
+/** m, distance from an end of the feasibility interval within which no verdict is given. */
+#define ISMPC_RUNNER_VERDICT_TOL 1e-7
+
 /** m, |CoM - ZMP| beyond which a run counts as diverged. */
 #define ISMPC_RUNNER_DIVERGED 1.0
 
@@ -57,6 +60,9 @@ typedef struct {
     double zmp_lo[2], zmp_hi[2];/**< m, axis-aligned bounds of the ZMP region at t_k */
     int has_interval;          /**< 1 if xu_lo/xu_hi hold the sampled feasibility interval */
     double xu_lo[2], xu_hi[2]; /**< m, exact feasible DCM interval of this tick's sampled QP */
+    int interval_verdict;      /**< what the interval predicts for this tick's QP: 1 feasible,
+                                    0 infeasible, -1 no interval, or the DCM within
+                                    ISMPC_RUNNER_VERDICT_TOL of an end (too close to call) */
     int has_bounds26;          /**< 1 if bounds26 hold the continuous-time bounds (26) */
     double bounds26_lo[2], bounds26_hi[2]; /**< m */
     double zmp_violation;      /**< m, worst region violation of the predicted ZMP (solved QPs) */

@@ -3,23 +3,14 @@
 #include <ctype.h>
 #include <errno.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "ismpc_internal.h"
+
 #define LINE_MAX_LEN 512
 #define MAX_SEEN 64
-
-static void set_msg(char *err, size_t errlen, const char *fmt, ...)
-{
-    va_list ap;
-    if (!err || errlen == 0)
-        return;
-    va_start(ap, fmt);
-    vsnprintf(err, errlen, fmt, ap);
-    va_end(ap);
-}
 
 static char *trim(char *s)
 {
@@ -87,7 +78,7 @@ ismpc_status ismpc_scenario_parse(ismpc_scenario_t *sc, const char *text, const 
         int k, is_repeat;
         line_no++;
         if (len > LINE_MAX_LEN) {
-            set_msg(err, errlen, "%s:%d: line longer than %d characters", source, line_no,
+            ismpc_internal_msg(err, errlen, "%s:%d: line longer than %d characters", source, line_no,
                     LINE_MAX_LEN);
             return ISMPC_ERR_PARSE;
         }
@@ -104,30 +95,30 @@ ismpc_status ismpc_scenario_parse(ismpc_scenario_t *sc, const char *text, const 
             continue;
         eq = strchr(key, '=');
         if (!eq) {
-            set_msg(err, errlen, "%s:%d: expected 'key = value', got '%.60s'", source, line_no, key);
+            ismpc_internal_msg(err, errlen, "%s:%d: expected 'key = value', got '%.60s'", source, line_no, key);
             return ISMPC_ERR_PARSE;
         }
         *eq = '\0';
         value = trim(eq + 1);
         key = trim(key);
         if (*key == '\0') {
-            set_msg(err, errlen, "%s:%d: missing key before '='", source, line_no);
+            ismpc_internal_msg(err, errlen, "%s:%d: missing key before '='", source, line_no);
             return ISMPC_ERR_PARSE;
         }
         if (*value == '\0') {
-            set_msg(err, errlen, "%s:%d: key '%s': missing value", source, line_no, key);
+            ismpc_internal_msg(err, errlen, "%s:%d: key '%s': missing value", source, line_no, key);
             return ISMPC_ERR_PARSE;
         }
         if (!have_robot) {
             if (strcmp(key, "robot") != 0) {
-                set_msg(err, errlen,
+                ismpc_internal_msg(err, errlen,
                         "%s:%d: key '%s': the first key must be 'robot' (nao | hrp4), which "
                         "selects the preset the other keys override",
                         source, line_no, key);
                 return ISMPC_ERR_PARSE;
             }
             if (ismpc_params_preset(&sc->params, value) != ISMPC_OK) {
-                set_msg(err, errlen, "%s:%d: key 'robot': '%s' is not a preset (nao | hrp4)",
+                ismpc_internal_msg(err, errlen, "%s:%d: key 'robot': '%s' is not a preset (nao | hrp4)",
                         source, line_no, value);
                 return ISMPC_ERR_PARSE;
             }
@@ -138,7 +129,7 @@ ismpc_status ismpc_scenario_parse(ismpc_scenario_t *sc, const char *text, const 
         if (!is_repeat) {
             for (k = 0; k < n_seen; k++) {
                 if (strcmp(seen[k].key, key) == 0) {
-                    set_msg(err, errlen, "%s:%d: key '%s' given twice (first at line %d)", source,
+                    ismpc_internal_msg(err, errlen, "%s:%d: key '%s' given twice (first at line %d)", source,
                             line_no, key, seen[k].line);
                     return ISMPC_ERR_PARSE;
                 }
@@ -152,16 +143,16 @@ ismpc_status ismpc_scenario_parse(ismpc_scenario_t *sc, const char *text, const 
         if (!strcmp(key, "vel")) {
             double v[4];
             if (sc->n_vel >= ISMPC_SCENARIO_MAX_VEL) {
-                set_msg(err, errlen, "%s:%d: key 'vel': more than %d segments", source, line_no,
+                ismpc_internal_msg(err, errlen, "%s:%d: key 'vel': more than %d segments", source, line_no,
                         ISMPC_SCENARIO_MAX_VEL);
                 return ISMPC_ERR_PARSE;
             }
             if (!parse_numbers(value, v, 4, why, sizeof why)) {
-                set_msg(err, errlen, "%s:%d: key 'vel' (t vx vy omega): %s", source, line_no, why);
+                ismpc_internal_msg(err, errlen, "%s:%d: key 'vel' (t vx vy omega): %s", source, line_no, why);
                 return ISMPC_ERR_PARSE;
             }
             if (sc->n_vel > 0 && v[0] <= sc->vel[sc->n_vel - 1].t) {
-                set_msg(err, errlen, "%s:%d: key 'vel': start time %g is not after the previous "
+                ismpc_internal_msg(err, errlen, "%s:%d: key 'vel': start time %g is not after the previous "
                                      "segment's %g", source, line_no, v[0], sc->vel[sc->n_vel - 1].t);
                 return ISMPC_ERR_PARSE;
             }
@@ -173,16 +164,16 @@ ismpc_status ismpc_scenario_parse(ismpc_scenario_t *sc, const char *text, const 
         } else if (!strcmp(key, "footstep")) {
             double v[4];
             if (sc->n_footsteps >= ISMPC_MAX_FOOTSTEPS) {
-                set_msg(err, errlen, "%s:%d: key 'footstep': more than %d footsteps", source,
+                ismpc_internal_msg(err, errlen, "%s:%d: key 'footstep': more than %d footsteps", source,
                         line_no, ISMPC_MAX_FOOTSTEPS);
                 return ISMPC_ERR_PARSE;
             }
             if (!parse_numbers(value, v, 4, why, sizeof why)) {
-                set_msg(err, errlen, "%s:%d: key 'footstep' (x y theta t): %s", source, line_no, why);
+                ismpc_internal_msg(err, errlen, "%s:%d: key 'footstep' (x y theta t): %s", source, line_no, why);
                 return ISMPC_ERR_PARSE;
             }
             if (sc->n_footsteps > 0 && v[3] < sc->footsteps[sc->n_footsteps - 1].t) {
-                set_msg(err, errlen, "%s:%d: key 'footstep': t = %g is before the previous "
+                ismpc_internal_msg(err, errlen, "%s:%d: key 'footstep': t = %g is before the previous "
                                      "footstep's %g", source, line_no, v[3],
                         sc->footsteps[sc->n_footsteps - 1].t);
                 return ISMPC_ERR_PARSE;
@@ -195,16 +186,16 @@ ismpc_status ismpc_scenario_parse(ismpc_scenario_t *sc, const char *text, const 
         } else if (!strcmp(key, "push")) {
             double v[4];
             if (sc->n_push >= ISMPC_SCENARIO_MAX_PUSH) {
-                set_msg(err, errlen, "%s:%d: key 'push': more than %d pushes", source, line_no,
+                ismpc_internal_msg(err, errlen, "%s:%d: key 'push': more than %d pushes", source, line_no,
                         ISMPC_SCENARIO_MAX_PUSH);
                 return ISMPC_ERR_PARSE;
             }
             if (!parse_numbers(value, v, 4, why, sizeof why)) {
-                set_msg(err, errlen, "%s:%d: key 'push' (t fx fy dt): %s", source, line_no, why);
+                ismpc_internal_msg(err, errlen, "%s:%d: key 'push' (t fx fy dt): %s", source, line_no, why);
                 return ISMPC_ERR_PARSE;
             }
             if (v[0] < 0.0 || v[3] <= 0.0) {
-                set_msg(err, errlen, "%s:%d: key 'push' (t fx fy dt): t must be >= 0 and dt > 0",
+                ismpc_internal_msg(err, errlen, "%s:%d: key 'push' (t fx fy dt): t must be >= 0 and dt > 0",
                         source, line_no);
                 return ISMPC_ERR_PARSE;
             }
@@ -215,48 +206,48 @@ ismpc_status ismpc_scenario_parse(ismpc_scenario_t *sc, const char *text, const 
             sc->n_push++;
         } else if (!strcmp(key, "com")) {
             if (!parse_numbers(value, sc->com, 2, why, sizeof why)) {
-                set_msg(err, errlen, "%s:%d: key 'com' (x y): %s", source, line_no, why);
+                ismpc_internal_msg(err, errlen, "%s:%d: key 'com' (x y): %s", source, line_no, why);
                 return ISMPC_ERR_PARSE;
             }
             sc->has_com = 1;
         } else if (!strcmp(key, "duration")) {
             if (!parse_numbers(value, &sc->duration, 1, why, sizeof why) || !(sc->duration > 0.0)) {
-                set_msg(err, errlen, "%s:%d: key 'duration': must be a number > 0 (s)", source,
+                ismpc_internal_msg(err, errlen, "%s:%d: key 'duration': must be a number > 0 (s)", source,
                         line_no);
                 return ISMPC_ERR_PARSE;
             }
             have_duration = 1;
         } else if (!strcmp(key, "robot")) {
-            set_msg(err, errlen, "%s:%d: key 'robot' must be the first key", source, line_no);
+            ismpc_internal_msg(err, errlen, "%s:%d: key 'robot' must be the first key", source, line_no);
             return ISMPC_ERR_PARSE;
         } else {
             st = ismpc_params_set(&sc->params, key, value, why, sizeof why);
             if (st != ISMPC_OK) {
-                set_msg(err, errlen, "%s:%d: %s", source, line_no, why);
+                ismpc_internal_msg(err, errlen, "%s:%d: %s", source, line_no, why);
                 return ISMPC_ERR_PARSE;
             }
         }
     }
     if (!have_robot) {
-        set_msg(err, errlen, "%s: no 'robot' key (the file is empty or holds only comments)", source);
+        ismpc_internal_msg(err, errlen, "%s: no 'robot' key (the file is empty or holds only comments)", source);
         return ISMPC_ERR_PARSE;
     }
     if (!have_duration) {
-        set_msg(err, errlen, "%s: missing key 'duration'", source);
+        ismpc_internal_msg(err, errlen, "%s: missing key 'duration'", source);
         return ISMPC_ERR_PARSE;
     }
     st = ismpc_params_validate(&sc->params, why, sizeof why);
     if (st != ISMPC_OK) {
-        set_msg(err, errlen, "%s: %s", source, why);
+        ismpc_internal_msg(err, errlen, "%s: %s", source, why);
         return st;
     }
     if (sc->n_footsteps == 1) {
-        set_msg(err, errlen, "%s: key 'footstep': one footstep given; the first two are the "
+        ismpc_internal_msg(err, errlen, "%s: key 'footstep': one footstep given; the first two are the "
                              "initial feet", source);
         return ISMPC_ERR_PARAM;
     }
     if (sc->n_footsteps == 0 && sc->n_vel == 0) {
-        set_msg(err, errlen, "%s: neither 'footstep' nor 'vel' lines: nothing to walk", source);
+        ismpc_internal_msg(err, errlen, "%s: neither 'footstep' nor 'vel' lines: nothing to walk", source);
         return ISMPC_ERR_PARAM;
     }
     return ISMPC_OK;

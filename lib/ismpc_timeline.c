@@ -1,28 +1,16 @@
 #include "ismpc_timeline.h"
 
 #include <math.h>
-#include <stdarg.h>
-#include <stdio.h>
 
-#define PI 3.14159265358979323846
-
-static void set_msg(char *err, size_t errlen, const char *fmt, ...)
-{
-    va_list ap;
-    if (!err || errlen == 0)
-        return;
-    va_start(ap, fmt);
-    vsnprintf(err, errlen, fmt, ap);
-    va_end(ap);
-}
+#include "ismpc_internal.h"
 
 double ismpc_angle_diff(double a, double b)
 {
-    double d = fmod(a - b, 2.0 * PI);
-    if (d > PI)
-        d -= 2.0 * PI;
-    else if (d <= -PI)
-        d += 2.0 * PI;
+    double d = fmod(a - b, 2.0 * ISMPC_PI);
+    if (d > ISMPC_PI)
+        d -= 2.0 * ISMPC_PI;
+    else if (d <= -ISMPC_PI)
+        d += 2.0 * ISMPC_PI;
     return d;
 }
 
@@ -35,22 +23,22 @@ ismpc_status ismpc_footplan_build(ismpc_footplan_t *plan, const ismpc_footstep_i
     if (!plan || !in || !(delta > 0.0))
         return ISMPC_ERR_ARG;
     if (count < 2 || count > ISMPC_MAX_FOOTSTEPS) {
-        set_msg(err, errlen, "%d footsteps given: need 2 initial feet and at most %d in all", count,
+        ismpc_internal_msg(err, errlen, "%d footsteps given: need 2 initial feet and at most %d in all", count,
                 ISMPC_MAX_FOOTSTEPS);
         return ISMPC_ERR_PARAM;
     }
     if (!(T_ds >= 0.0) || !(T_init_ds > 0.0) || !(d_zx > 0.0) || !(d_zy > 0.0)) {
-        set_msg(err, errlen, "T_ds must be >= 0, T_init_ds, d_zx and d_zy > 0");
+        ismpc_internal_msg(err, errlen, "T_ds must be >= 0, T_init_ds, d_zx and d_zy > 0");
         return ISMPC_ERR_PARAM;
     }
     for (j = 0; j < count; j++) {
         if (!isfinite(in[j].x) || !isfinite(in[j].y) || !isfinite(in[j].theta) || !isfinite(in[j].t)) {
-            set_msg(err, errlen, "footstep %d: values must be finite", j + 1);
+            ismpc_internal_msg(err, errlen, "footstep %d: values must be finite", j + 1);
             return ISMPC_ERR_PARAM;
         }
     }
     if (in[0].t != 0.0 || in[1].t != 0.0) {
-        set_msg(err, errlen, "footsteps 1 and 2 are the initial feet and must have t = 0");
+        ismpc_internal_msg(err, errlen, "footsteps 1 and 2 are the initial feet and must have t = 0");
         return ISMPC_ERR_PARAM;
     }
     plan->count = count;
@@ -67,13 +55,13 @@ ismpc_status ismpc_footplan_build(ismpc_footplan_t *plan, const ismpc_footstep_i
     plan->step[0].ss_tick = 0;
     plan->step[1].ss_tick = lround(T_init_ds / delta);
     if (plan->step[1].ss_tick < 1) {
-        set_msg(err, errlen, "T_init_ds = %g is shorter than one tick (%g s)", T_init_ds, delta);
+        ismpc_internal_msg(err, errlen, "T_init_ds = %g is shorter than one tick (%g s)", T_init_ds, delta);
         return ISMPC_ERR_PARAM;
     }
     for (j = 2; j < count; j++) {
         const ismpc_footstep_t *prev = &plan->step[j - 1];
         if (plan->step[j].land_tick <= prev->ss_tick) {
-            set_msg(err, errlen,
+            ismpc_internal_msg(err, errlen,
                     "footstep %d lands at t = %g s, before single support on footstep %d starts "
                     "(t = %g s): every footstep needs a single support of at least one tick",
                     j + 1, in[j].t, j, prev->ss_tick * delta);
@@ -85,7 +73,7 @@ ismpc_status ismpc_footplan_build(ismpc_footplan_t *plan, const ismpc_footstep_i
     s = sin(in[0].theta);
     rel_y = -s * (in[1].x - in[0].x) + c * (in[1].y - in[0].y);
     if (fabs(rel_y) < 1e-9) {
-        set_msg(err, errlen, "the initial feet (footsteps 1 and 2) must be side by side, not at the "
+        ismpc_internal_msg(err, errlen, "the initial feet (footsteps 1 and 2) must be side by side, not at the "
                              "same lateral position");
         return ISMPC_ERR_PARAM;
     }

@@ -66,21 +66,10 @@ void tu_run(const ismpc_scenario_t *sc, tu_run_t *out, tu_tick_hook hook, void *
             if (rec.zmp_violation > out->max_zmp_violation)
                 out->max_zmp_violation = rec.zmp_violation;
         }
-        if (rec.has_interval) {
-            const double tol = 1e-7;
-            int inside = 1, clear = 1;
-            for (axis = 0; axis < 2; axis++) {
-                if (rec.dcm[axis] < rec.xu_lo[axis] || rec.dcm[axis] > rec.xu_hi[axis])
-                    inside = 0;
-                if (fabs(rec.dcm[axis] - rec.xu_lo[axis]) < tol ||
-                    fabs(rec.dcm[axis] - rec.xu_hi[axis]) < tol)
-                    clear = 0;
-            }
-            if (clear) {
-                out->feas_checked++;
-                if (inside != (rec.mpc.qp.status == ISMPC_QP_SOLVED))
-                    out->feas_disagreements++;
-            }
+        if (rec.interval_verdict >= 0) {
+            out->feas_checked++;
+            if (rec.interval_verdict != (rec.mpc.qp.status == ISMPC_QP_SOLVED))
+                out->feas_disagreements++;
         }
         if (hook)
             hook(r, &rec, ctx);
@@ -92,4 +81,15 @@ void tu_run(const ismpc_scenario_t *sc, tu_run_t *out, tu_tick_hook hook, void *
 double tu_time_scale(void)
 {
     return getenv("ISMPC_SANITIZED") ? 20.0 : 1.0;
+}
+
+int tu_run_suite(Suite *s)
+{
+    SRunner *sr = srunner_create(s);
+    int failed;
+    srunner_set_fork_status(sr, CK_NOFORK);
+    srunner_run_all(sr, CK_VERBOSE);
+    failed = srunner_ntests_failed(sr);
+    srunner_free(sr);
+    return failed ? EXIT_FAILURE : EXIT_SUCCESS;
 }

@@ -2,6 +2,8 @@
 #ifndef ISMPC_TEST_UTIL_H
 #define ISMPC_TEST_UTIL_H
 
+#include <check.h>
+
 #include "ismpc.h"
 
 /** Parse tests/<relpath> (ISMPC_TEST_DATA) into @p sc; aborts the test on error. */
@@ -27,6 +29,9 @@ typedef struct {
 
 /** Run @p sc to its end with the feasibility analysis on; calls @p hook (may be NULL). */
 void tu_run(const ismpc_scenario_t *sc, tu_run_t *out, tu_tick_hook hook, void *ctx);
+
+/** Run @p s in this process (no fork, so sanitizers see everything); @return the exit status. */
+int tu_run_suite(Suite *s);
 
 /** Scale factor for deadlines in instrumented builds (ISMPC_SANITIZED set: 20, else 1). */
 double tu_time_scale(void);

@@ -180,18 +180,11 @@ int main(void)
 {
     Suite *s = suite_create("feasibility");
     TCase *tc = tcase_create("feasibility");
-    SRunner *sr;
-    int failed;
     tcase_add_test(tc, width_27_of_the_continuous_bounds);
     tcase_add_test(tc, preview_condition_28);
     tcase_add_test(tc, max_center_speed_of_the_plan);
     tcase_add_test(tc, sampled_interval_matches_the_solver);
     tcase_add_test(tc, interval_unsupported_cases);
     suite_add_tcase(s, tc);
-    sr = srunner_create(s);
-    srunner_set_fork_status(sr, CK_NOFORK);
-    srunner_run_all(sr, CK_VERBOSE);
-    failed = srunner_ntests_failed(sr);
-    srunner_free(sr);
-    return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+    return tu_run_suite(s);
 }

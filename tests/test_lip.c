@@ -4,6 +4,7 @@
 #include <stdlib.h>
 
 #include "ismpc.h"
+#include "ismpc_test_util.h"
 
 static const double ETA = 3.5464; /* sqrt(9.81 / 0.78) */
 
@@ -163,18 +164,11 @@ int main(void)
 {
     Suite *s = suite_create("lip");
     TCase *tc = tcase_create("lip");
-    SRunner *sr;
-    int failed;
     tcase_add_test(tc, test_init_rejects_bad_args);
     tcase_add_test(tc, test_exact_discretisation_matches_integration);
     tcase_add_test(tc, test_dcm_dynamics);
     tcase_add_test(tc, test_closed_forms_14_15_against_quadrature);
     tcase_add_test(tc, test_stable_initialisation_bounds_the_com);
     suite_add_tcase(s, tc);
-    sr = srunner_create(s);
-    srunner_set_fork_status(sr, CK_NOFORK);
-    srunner_run_all(sr, CK_NORMAL);
-    failed = srunner_ntests_failed(sr);
-    srunner_free(sr);
-    return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+    return tu_run_suite(s);
 }

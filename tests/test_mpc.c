@@ -302,8 +302,6 @@ int main(void)
 {
     Suite *s = suite_create("mpc");
     TCase *tc = tcase_create("mpc");
-    SRunner *sr;
-    int failed;
     tcase_add_test(tc, stability_row_per_tail);
     tcase_add_test(tc, standing_stays_at_rest);
     tcase_add_test(tc, error_paths);
@@ -312,10 +310,5 @@ int main(void)
     tcase_add_test(tc, footstep_adaptation_respects_kinematics);
     tcase_add_test(tc, warm_start_gives_the_cold_answer);
     suite_add_tcase(s, tc);
-    sr = srunner_create(s);
-    srunner_set_fork_status(sr, CK_NOFORK);
-    srunner_run_all(sr, CK_VERBOSE);
-    failed = srunner_ntests_failed(sr);
-    srunner_free(sr);
-    return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+    return tu_run_suite(s);
 }

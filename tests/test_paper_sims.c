@@ -192,8 +192,6 @@ int main(void)
 {
     Suite *s = suite_create("paper_sims");
     TCase *tc = tcase_create("paper_sims");
-    SRunner *sr;
-    int failed;
     tcase_add_test(tc, sim1_both_bounded_with_long_horizon);
     tcase_add_test(tc, sim2_standard_diverges_ismpc_bounded);
     tcase_add_test(tc, sim2bis_high_com_standard_diverges_ismpc_bounded);
@@ -202,10 +200,5 @@ int main(void)
     tcase_add_test(tc, stability_constraints_equal_terminal_constraints);
     tcase_add_test(tc, anticipative_position_form_is_recursively_feasible);
     suite_add_tcase(s, tc);
-    sr = srunner_create(s);
-    srunner_set_fork_status(sr, CK_NOFORK);
-    srunner_run_all(sr, CK_VERBOSE);
-    failed = srunner_ntests_failed(sr);
-    srunner_free(sr);
-    return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+    return tu_run_suite(s);
 }

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "ismpc.h"
+#include "ismpc_test_util.h"
 
 #define PI 3.14159265358979323846
 
@@ -121,17 +122,10 @@ int main(void)
 {
     Suite *s = suite_create("params");
     TCase *tc = tcase_create("params");
-    SRunner *sr;
-    int failed;
     tcase_add_test(tc, test_presets_hold_the_papers_values);
     tcase_add_test(tc, test_set_parses_values_and_names_bad_ones);
     tcase_add_test(tc, test_validation_names_the_field);
     tcase_add_test(tc, test_periodic_residual_needs_a_preview);
     suite_add_tcase(s, tc);
-    sr = srunner_create(s);
-    srunner_set_fork_status(sr, CK_NOFORK);
-    srunner_run_all(sr, CK_NORMAL);
-    failed = srunner_ntests_failed(sr);
-    srunner_free(sr);
-    return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+    return tu_run_suite(s);
 }

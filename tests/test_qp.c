@@ -15,6 +15,7 @@
 #include <string.h>
 
 #include "ismpc_qp.h"
+#include "ismpc_test_util.h"
 #include "ismpc_qp_file.h"
 
 /* ---------------------------------------------------------------------------------------------
@@ -1415,11 +1416,5 @@ static Suite *qp_suite(void)
 
 int main(void)
 {
-    SRunner *sr = srunner_create(qp_suite());
-    int failed;
-    srunner_set_fork_status(sr, CK_NOFORK);
-    srunner_run_all(sr, CK_NORMAL);
-    failed = srunner_ntests_failed(sr);
-    srunner_free(sr);
-    return failed == 0 ? 0 : 1;
+    return tu_run_suite(qp_suite());
 }

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "ismpc.h"
+#include "ismpc_test_util.h"
 
 static const char *GOOD =
     "# a comment line\n"
@@ -158,18 +159,11 @@ int main(void)
 {
     Suite *s = suite_create("scenario");
     TCase *tc = tcase_create("scenario");
-    SRunner *sr;
-    int failed;
     tcase_add_test(tc, test_parses_a_scenario);
     tcase_add_test(tc, test_errors_name_line_and_key);
     tcase_add_test(tc, test_long_line_is_an_error);
     tcase_add_test(tc, test_footplan_timing_and_sides);
     tcase_add_test(tc, test_footplan_rejects_bad_timing);
     suite_add_tcase(s, tc);
-    sr = srunner_create(s);
-    srunner_set_fork_status(sr, CK_NOFORK);
-    srunner_run_all(sr, CK_NORMAL);
-    failed = srunner_ntests_failed(sr);
-    srunner_free(sr);
-    return failed ? EXIT_FAILURE : EXIT_SUCCESS;
+    return tu_run_suite(s);
 }

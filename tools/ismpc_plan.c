@@ -319,22 +319,11 @@ int main(int argc, char **argv)
         }
         if (rec.zmp_violation > max_viol)
             max_viol = rec.zmp_violation;
-        if (rec.has_interval) {
-            /* the analysis' verdict against the solver's, away from the interval ends */
-            const double tol = 1e-7;
-            int inside = 1, clear = 1;
-            for (axis = 0; axis < 2; axis++) {
-                if (rec.dcm[axis] < rec.xu_lo[axis] || rec.dcm[axis] > rec.xu_hi[axis])
-                    inside = 0;
-                if (fabs(rec.dcm[axis] - rec.xu_lo[axis]) < tol ||
-                    fabs(rec.dcm[axis] - rec.xu_hi[axis]) < tol)
-                    clear = 0;
-            }
-            if (clear) {
-                checked++;
-                if (inside != (rec.mpc.qp.status == ISMPC_QP_SOLVED))
-                    disagreements++;
-            }
+        if (rec.interval_verdict >= 0) {
+            /* the analysis' verdict against the solver's */
+            checked++;
+            if (rec.interval_verdict != (rec.mpc.qp.status == ISMPC_QP_SOLVED))
+                disagreements++;
         }
         if (rec.mpc.qp.status != ISMPC_QP_SOLVED)
             first_bad_t = rec.t;
