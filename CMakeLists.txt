@@ -32,6 +32,7 @@ set(ISMPC_LIB_SOURCES
   lib/ismpc_params.c
   lib/ismpc_lip.c
   lib/ismpc_qp.c
+  lib/ismpc_qp_kkt.c
   lib/ismpc_timeline.c
   lib/ismpc_mpc.c
   lib/ismpc_feasibility.c
