@@ -246,6 +246,11 @@ ismpc_status ismpc_scenario_parse(ismpc_scenario_t *sc, const char *text, const 
                              "initial feet", source);
         return ISMPC_ERR_PARAM;
     }
+    if (sc->n_footsteps > 0 && sc->n_vel > 0) {
+        ismpc_internal_msg(err, errlen, "%s: both 'footstep' and 'vel' lines: give explicit "
+                                        "footsteps or velocity commands, not both", source);
+        return ISMPC_ERR_PARAM;
+    }
     if (sc->n_footsteps == 0 && sc->n_vel == 0) {
         ismpc_internal_msg(err, errlen, "%s: neither 'footstep' nor 'vel' lines: nothing to walk", source);
         return ISMPC_ERR_PARAM;

@@ -17,8 +17,6 @@ static const char *GOOD =
     "footstep = 0 -0.05 0 0\n"
     "footstep = 0  0.05 0 0\n"
     "footstep = 0.04 -0.05 0 1.4\n"
-    "vel = 0 0.1 0 0\n"
-    "vel = 2 0.2 0 0.1\n"
     "com = 0.01 0\n"
     "push = 1.5 10 -5 0.1\n";
 
@@ -35,8 +33,7 @@ START_TEST(test_parses_a_scenario)
     ck_assert_int_eq(sc.n_footsteps, 3);
     ck_assert_double_eq(sc.footsteps[2].x, 0.04);
     ck_assert_double_eq(sc.footsteps[2].t, 1.4);
-    ck_assert_int_eq(sc.n_vel, 2);
-    ck_assert_double_eq(sc.vel[1].omega, 0.1);
+    ck_assert_int_eq(sc.n_vel, 0);
     ck_assert_int_eq(sc.has_com, 1);
     ck_assert_double_eq(sc.com[0], 0.01);
     ck_assert_int_eq(sc.n_push, 1);
@@ -73,7 +70,22 @@ START_TEST(test_errors_name_line_and_key)
     expect_error("# nothing\n\n", ISMPC_ERR_PARSE, "no 'robot' key");
     expect_error("robot = nao\nduration = 2\nTc = 3\n", ISMPC_ERR_PARAM, "bad.scn: Tc = 3 exceeds Tp = 2");
     expect_error("robot = nao\nduration = 2\n", ISMPC_ERR_PARAM, "nothing to walk");
+    expect_error("robot = nao\nduration = 2\nfootstep = 0 -0.05 0 0\nfootstep = 0 0.05 0 0\n"
+                 "vel = 0 0.1 0 0\n", ISMPC_ERR_PARAM, "not both");
     expect_error("robot = nao\nduration = 2\nfootstep = 0 0 0 0\n", ISMPC_ERR_PARAM, "one footstep given");
+}
+END_TEST
+
+START_TEST(test_parses_velocity_segments)
+{
+    ismpc_scenario_t sc;
+    char err[256];
+    ck_assert_int_eq(ismpc_scenario_parse(&sc, "robot = hrp4\nduration = 5\nvel = 0 0.1 0 0\n"
+                                               "vel = 2 0.2 0 0.1\n", "v.scn", err, sizeof err),
+                     ISMPC_OK);
+    ck_assert_int_eq(sc.n_vel, 2);
+    ck_assert_double_eq(sc.vel[1].t, 2.0);
+    ck_assert_double_eq(sc.vel[1].omega, 0.1);
 }
 END_TEST
 
@@ -161,6 +173,7 @@ int main(void)
     TCase *tc = tcase_create("scenario");
     tcase_add_test(tc, test_parses_a_scenario);
     tcase_add_test(tc, test_errors_name_line_and_key);
+    tcase_add_test(tc, test_parses_velocity_segments);
     tcase_add_test(tc, test_long_line_is_an_error);
     tcase_add_test(tc, test_footplan_timing_and_sides);
     tcase_add_test(tc, test_footplan_rejects_bad_timing);
