@@ -219,7 +219,9 @@ ismpc_status ismpc_runner_step(ismpc_runner_t *r, ismpc_runner_record_t *rec)
     }
     rec->interval_verdict = interval_verdict(rec);
     if (rec->mpc.qp.status != ISMPC_QP_SOLVED) {
-        r->run_state = rec->mpc.qp.status == ISMPC_QP_BAD_INPUT ? ISMPC_RUN_ERROR : ISMPC_RUN_INFEASIBLE;
+        r->run_state = rec->mpc.qp.status == ISMPC_QP_INFEASIBLE        ? ISMPC_RUN_INFEASIBLE
+                       : rec->mpc.qp.status == ISMPC_QP_ITERATION_LIMIT ? ISMPC_RUN_ITERATION_LIMIT
+                                                                         : ISMPC_RUN_ERROR;
         return st;
     }
     /* the solve's footsteps become the plan; those touching down keep it */
@@ -266,6 +268,7 @@ const char *ismpc_run_state_str(int state)
     case ISMPC_RUN_INFEASIBLE: return "infeasible";
     case ISMPC_RUN_DIVERGED: return "diverged";
     case ISMPC_RUN_ERROR: return "error";
+    case ISMPC_RUN_ITERATION_LIMIT: return "iteration_limit";
     }
     return "unknown";
 }

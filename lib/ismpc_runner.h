@@ -6,8 +6,9 @@
  * Each tick: the MPC is initialised from the plant's measured CoM state and the ZMP of the model
  * (Sec. VI-B), solves, and the plant integrates (4) over delta with the first ZMP velocity and any
  * push. Footsteps touch down where the last solve before touchdown put them. The run stops at the
- * end of the duration, at the first QP that is not solved (no fallback: the paper's feasibility
- * experiments must show), or when |CoM - ZMP| exceeds ISMPC_RUNNER_DIVERGED on either axis.
+ * end of the duration, at the first QP that is not solved (infeasible or at its iteration cap; no
+ * fallback: the paper's feasibility experiments must show), or when |CoM - ZMP| exceeds
+ * ISMPC_RUNNER_DIVERGED on either axis.
  */
 #ifndef ISMPC_RUNNER_H
 #define ISMPC_RUNNER_H
@@ -34,9 +35,10 @@ extern "C" {
 typedef enum {
     ISMPC_RUN_RUNNING = 0, /**< more ticks to go */
     ISMPC_RUN_DONE,        /**< duration reached */
-    ISMPC_RUN_INFEASIBLE,  /**< a QP was infeasible (or hit its iteration cap) */
+    ISMPC_RUN_INFEASIBLE,  /**< a QP was infeasible */
     ISMPC_RUN_DIVERGED,    /**< |CoM - ZMP| > ISMPC_RUNNER_DIVERGED */
-    ISMPC_RUN_ERROR        /**< a library call failed (see the last record's status) */
+    ISMPC_RUN_ERROR,       /**< a library call failed (see the last record's status) */
+    ISMPC_RUN_ITERATION_LIMIT /**< a QP hit its iteration cap (qp_max_iterations) */
 } ismpc_run_state_t;
 
 /** Runner settings. */
@@ -104,7 +106,8 @@ ISMPC_EXPORT const ismpc_mpc_t *ismpc_runner_mpc(const ismpc_runner_t *r);
 /** @return ticks in the run's duration. */
 ISMPC_EXPORT long ismpc_runner_total_ticks(const ismpc_runner_t *r);
 
-/** @return a static name for a run state: "running", "done", "infeasible", "diverged", "error". */
+/** @return a static name for a run state: "running", "done", "infeasible", "diverged", "error",
+ *  "iteration_limit". */
 ISMPC_EXPORT const char *ismpc_run_state_str(int state);
 
 #ifdef __cplusplus

@@ -254,6 +254,20 @@ START_TEST(footstep_adaptation_respects_kinematics)
 }
 END_TEST
 
+/* A QP that needs more working-set changes than qp_max_iterations stops the run, named as such. */
+START_TEST(iteration_cap_stops_the_run)
+{
+    ismpc_scenario_t *sc = malloc(sizeof *sc);
+    tu_run_t run;
+    tu_load_scenario(sc, "scenarios/sim3_anticipative.scn");
+    sc->params.qp_max_iterations = 3;
+    tu_run(sc, &run, NULL, NULL);
+    ck_assert_msg(run.run_state == ISMPC_RUN_ITERATION_LIMIT, "ended '%s'", ismpc_run_state_str(run.run_state));
+    ck_assert_msg(run.ticks < 1000, "ran all %ld ticks", run.ticks); /* the first cold tick or a later one */
+    free(sc);
+}
+END_TEST
+
 START_TEST(warm_start_gives_the_cold_answer)
 {
     ismpc_scenario_t *sc = malloc(sizeof *sc);
@@ -308,6 +322,7 @@ int main(void)
     tcase_add_test(tc, too_many_footstep_variables);
     tcase_add_test(tc, rotated_regions);
     tcase_add_test(tc, footstep_adaptation_respects_kinematics);
+    tcase_add_test(tc, iteration_cap_stops_the_run);
     tcase_add_test(tc, warm_start_gives_the_cold_answer);
     suite_add_tcase(s, tc);
     return tu_run_suite(s);
