@@ -2,8 +2,9 @@
  * ismpc-plan: the offline runner. Runs a scenario on the LIP in closed loop and writes the
  * trajectory CSV, the footsteps CSV, a summary JSON on stdout, plots and QP dumps.
  *
- * Exit codes: 0 the run reached its duration; 3 it ended early (infeasible QP or divergence, a
- * valid outcome for the paper's experiments); 2 usage or input error; 1 internal failure.
+ * Exit codes: 0 the run reached its duration; 3 it ended early (infeasible QP, QP iteration cap or
+ * divergence: a valid outcome for the paper's experiments); 2 usage or input error; 1 internal
+ * failure.
  */
 #include <errno.h>
 #include <getopt.h>
@@ -44,8 +45,8 @@ static void usage(FILE *out)
             "  --summary         one JSON object on stdout\n"
             "  --plot PNG        top view and x/y against time (needs the project venv)\n"
             "  --dump-qp DIR     write every tick's QP as DIR/qp_<tick>.qp (ismpc-qp 1 format)\n"
-            "Exit: 0 duration reached, 3 run ended early (infeasible or diverged), 2 bad input,\n"
-            "1 internal error.\n");
+            "Exit: 0 duration reached, 3 run ended early (infeasible, iteration cap or diverged),\n"
+            "2 bad input, 1 internal error.\n");
 }
 
 /* Output file written to PATH.tmp and renamed on success: nothing partial is left behind. */
