@@ -39,6 +39,7 @@ set(ISMPC_LIB_SOURCES
   lib/ismpc_scenario.c
   lib/ismpc_runner.c
   lib/ismpc_swing.c
+  lib/ismpc_footsteps.c
 )
 add_library(ismpc STATIC ${ISMPC_LIB_SOURCES})
 target_include_directories(ismpc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lib)
@@ -66,7 +67,7 @@ target_link_libraries(ismpc-bench ismpc_toolsupport)
 if(ISMPC_TESTS)
   enable_testing()
   pkg_check_modules(CHECK REQUIRED IMPORTED_TARGET check)
-  set(ISMPC_UNIT_TESTS qp params lip mpc feasibility scenario paper_sims alloc swing)
+  set(ISMPC_UNIT_TESTS qp params lip mpc feasibility scenario paper_sims alloc swing footsteps)
   foreach(t ${ISMPC_UNIT_TESTS})
     add_executable(test_${t} tests/test_${t}.c tests/ismpc_test_util.c)
     target_link_libraries(test_${t} ismpc_toolsupport PkgConfig::CHECK)

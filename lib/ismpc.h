@@ -3,8 +3,9 @@
  * @brief Umbrella header of the IS-MPC library (Scianca et al., IEEE T-RO 36(4), 2020).
  *
  * Modules, in dependency order: status, params, lip, timeline, qp, mpc, feasibility, scenario,
- * runner, swing. Conventions: calls return ismpc_status (0 = ok); no allocation after init (sizes
- * from *_work_size, memory from the caller); no printing, no exit, no globals; SI units; row-major.
+ * runner, swing, footsteps. Conventions: calls return ismpc_status (0 = ok); no allocation after
+ * init (sizes from *_work_size, memory from the caller); no printing, no exit, no globals; SI
+ * units; row-major.
  */
 #ifndef ISMPC_H
 #define ISMPC_H
@@ -19,5 +20,6 @@
 #include "ismpc_scenario.h"
 #include "ismpc_runner.h"
 #include "ismpc_swing.h"
+#include "ismpc_footsteps.h"
 
 #endif
