@@ -427,7 +427,8 @@ static ismpc_status position_qp(ismpc_footsteps_t *w, int F, double x0, double y
 
 /* ---- generation --------------------------------------------------------------------------- */
 
-static ismpc_status check_request(const ismpc_footsteps_request_t *r, char *err, size_t errlen)
+static ismpc_status check_request(const ismpc_footsteps_request_t *r, double Tp, char *err,
+                                  size_t errlen)
 {
     const ismpc_footsteps_support_t *s = &r->support;
     int i;
@@ -460,8 +461,11 @@ static ismpc_status check_request(const ismpc_footsteps_request_t *r, char *err,
                            ISMPC_FOOT_LEFT, ISMPC_FOOT_RIGHT);
         return ISMPC_ERR_ARG;
     }
-    if (s->t_ss > r->t_now) {
-        ismpc_internal_msg(err, errlen, "support foot: t_ss %g s is after t_now %g s", s->t_ss, r->t_now);
+    /* t_ss may lie ahead of t_now: in the double support after the support foot's touchdown (or
+     * the initial double support) its single support has not started yet */
+    if (s->t_ss > r->t_now + Tp) {
+        ismpc_internal_msg(err, errlen, "support foot: t_ss %g s is after the preview (t_now %g s + Tp %g s)",
+                           s->t_ss, r->t_now, Tp);
         return ISMPC_ERR_ARG;
     }
     return ISMPC_OK;
@@ -519,7 +523,7 @@ ismpc_status ismpc_footsteps_generate(ismpc_footsteps_t *fs, const ismpc_footste
                            !fs ? "handle" : !req ? "request" : "output", cap);
         return ISMPC_ERR_ARG;
     }
-    st = check_request(req, err, errlen);
+    st = check_request(req, fs->p.Tp, err, errlen);
     if (st != ISMPC_OK)
         return st;
     st = timestamps(fs, req, cap, &F, err, errlen);

@@ -95,7 +95,8 @@ typedef struct {
     double x, y;  /**< m, position, world frame */
     double theta; /**< rad, orientation */
     int foot;     /**< ismpc_foot_t: ISMPC_FOOT_LEFT or ISMPC_FOOT_RIGHT */
-    double t_ss;  /**< s, t_s^0: start of single support on this foot, <= t_now */
+    double t_ss;  /**< s, t_s^0: start of single support on this foot, <= t_now + Tp (it lies
+                       ahead of t_now during the double support that follows its touchdown) */
 } ismpc_footsteps_support_t;
 
 /** What one call of ismpc_footsteps_generate() works from. */
@@ -185,7 +186,7 @@ ISMPC_EXPORT int ismpc_footsteps_capacity(const ismpc_footsteps_t *fs);
  * @param[out] info F and the two QP verdicts (may be NULL)
  * @param[out] err  message naming the problem (may be NULL)
  * @return ISMPC_ERR_ARG for NULL pointers, n_seg < 0, cap < 0, a support foot side other than
- *         left/right, or support.t_ss > t_now; ISMPC_ERR_NUMERIC for NaN/inf anywhere in the
+ *         left/right, or support.t_ss beyond t_now + Tp; ISMPC_ERR_NUMERIC for NaN/inf anywhere in the
  *         request, or a QP that did not solve (its verdict is in @p info); ISMPC_ERR_DIMS when
  *         the preview needs more footsteps than the workspace holds (commands faster than
  *         ISMPC_FOOTSTEPS_SIZING_SPEED, or a t_s^0 far before t_now) or than @p cap.

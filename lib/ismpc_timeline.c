@@ -44,6 +44,8 @@ ismpc_status ismpc_footplan_build(ismpc_footplan_t *plan, const ismpc_footstep_i
     plan->count = count;
     plan->d_zx = d_zx;
     plan->d_zy = d_zy;
+    plan->start_standing = 1;
+    plan->end_standing = 1;
     for (j = 0; j < count; j++) {
         ismpc_footstep_t *f = &plan->step[j];
         f->x = in[j].x;
@@ -110,14 +112,15 @@ void ismpc_timeline_region(const ismpc_footplan_t *plan, long tick, ismpc_region
         tick = 0;
     r->half_x = 0.5 * plan->d_zx;
     r->half_y = 0.5 * plan->d_zy;
-    if (tick < plan->step[1].ss_tick || plan->count == 2) {
+    if (plan->start_standing && (tick < plan->step[1].ss_tick || (plan->count == 2 && plan->end_standing))) {
         standing_region(plan, 0, 1, r);
         r->phase = ISMPC_PHASE_INITIAL_DS;
         r->support = -1;
         return;
     }
-    /* j = last footstep (index >= 2) that has touched down at tick, or 1 if none. */
-    lo = 1;
+    /* j = last footstep that has touched down at tick (index >= 1 after an initial double
+     * support, >= 0 otherwise) */
+    lo = plan->start_standing ? 1 : 0;
     hi = last;
     while (lo < hi) {
         int mid = (lo + hi + 1) / 2;
@@ -127,13 +130,14 @@ void ismpc_timeline_region(const ismpc_footplan_t *plan, long tick, ismpc_region
             hi = mid - 1;
     }
     j = lo;
-    if (j >= 2 && j == last) {
+    /* footsteps that touched down after another one: all but the first one or two */
+    if (j >= (plan->start_standing ? 2 : 1) && j == last && plan->end_standing) {
         standing_region(plan, j - 1, j, r);
         r->phase = ISMPC_PHASE_FINAL_DS;
         r->support = j;
         return;
     }
-    if (j >= 2 && tick < plan->step[j].ss_tick) {
+    if (j >= (plan->start_standing ? 2 : 1) && tick < plan->step[j].ss_tick) {
         /* moving constraint (Fig. 6): roto-translation from footstep j-1 to j */
         const ismpc_footstep_t *f0 = &plan->step[j - 1], *f1 = &plan->step[j];
         const double sfrac = (double)(tick - f1->land_tick) / (double)(f1->ss_tick - f1->land_tick);

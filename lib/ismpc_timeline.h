@@ -11,7 +11,8 @@
  *   foot. The initial double support lasts T_init_ds; its region is the rectangle bounding both
  *   feet's regions, in footstep 1's orientation (the paper's larger initial region, Fig. 8).
  * - when the last footstep touches down the robot stands: the region becomes the rectangle bounding
- *   the last two feet's regions, centred between them, from then on.
+ *   the last two feet's regions, centred between them, from then on (unless end_standing is 0:
+ *   a plan cut at a preview horizon, see ismpc_footplan_t).
  * - all times are integers of sampling ticks; seconds are rounded to the nearest tick when a plan
  *   is built (ismpc_footplan_build()).
  * - feet alternate; the side of footstep 1 follows from its position in footstep 0's frame (left if
@@ -58,6 +59,14 @@ typedef struct {
     int count;                                  /**< footsteps, >= 2 */
     ismpc_footstep_t step[ISMPC_MAX_FOOTSTEPS]; /**< in touchdown order */
     double d_zx, d_zy;                          /**< m, ZMP admissible region size */
+    /** 1: footsteps 0 and 1 start together in the initial double support (the plans of
+     *  ismpc_footplan_build()); 0: a plan taken in the middle of a walk, where footstep 1 touched
+     *  down at its land_tick after footstep 0, like any later footstep. */
+    int start_standing;
+    /** 1: the robot stands after the last touchdown (the standing region); 0: the sequence is cut
+     *  at a preview horizon, and single support on the last footstep continues after its double
+     *  support. */
+    int end_standing;
 } ismpc_footplan_t;
 
 /** A footstep given in seconds, as in the scenario format's `footstep = x y theta t`. */

@@ -600,8 +600,8 @@ START_TEST(test_bad_requests)
     seg[0].t = 0.0;
     b = r; b.support.foot = 0;
     expect_error(&g, &b, CAP, ISMPC_ERR_ARG, "side 0");
-    b = r; b.support.t_ss = 0.5;
-    expect_error(&g, &b, CAP, ISMPC_ERR_ARG, "after t_now");
+    b = r; b.support.t_ss = r.t_now + 10.0;
+    expect_error(&g, &b, CAP, ISMPC_ERR_ARG, "after the preview");
     b = r; b.n_seg = -1;
     expect_error(&g, &b, CAP, ISMPC_ERR_ARG, "-1 segments");
     b = r; b.seg = NULL;
