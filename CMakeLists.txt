@@ -40,6 +40,7 @@ set(ISMPC_LIB_SOURCES
   lib/ismpc_runner.c
   lib/ismpc_swing.c
   lib/ismpc_footsteps.c
+  lib/ismpc_gait.c
 )
 add_library(ismpc STATIC ${ISMPC_LIB_SOURCES})
 target_include_directories(ismpc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lib)
@@ -67,7 +68,7 @@ target_link_libraries(ismpc-bench ismpc_toolsupport)
 if(ISMPC_TESTS)
   enable_testing()
   pkg_check_modules(CHECK REQUIRED IMPORTED_TARGET check)
-  set(ISMPC_UNIT_TESTS qp params lip mpc feasibility scenario paper_sims alloc swing footsteps)
+  set(ISMPC_UNIT_TESTS qp params lip mpc feasibility scenario paper_sims alloc swing footsteps gait)
   foreach(t ${ISMPC_UNIT_TESTS})
     add_executable(test_${t} tests/test_${t}.c tests/ismpc_test_util.c)
     target_link_libraries(test_${t} ismpc_toolsupport PkgConfig::CHECK)

@@ -32,7 +32,8 @@ test: build asan
 	@echo "== tests (release build)"
 	@cd $(RELEASE) && ctest --output-on-failure -j $(JOBS)
 	@echo "== tests (AddressSanitizer + UBSan build)"
-	@cd $(ASAN) && ISMPC_SANITIZED=1 ctest --output-on-failure -j $(JOBS)
+	@# scenario cases tagged "long" (HRP-4 walks with footstep variables) run in the release build only
+	@cd $(ASAN) && ISMPC_SANITIZED=1 CK_EXCLUDE_TAGS=long ctest --output-on-failure -j $(JOBS)
 	@echo "== plot tool"
 	@tests/test_plot.sh .venv/bin/python tools/ismpc_plot_plan.py
 

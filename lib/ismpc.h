@@ -3,7 +3,7 @@
  * @brief Umbrella header of the IS-MPC library (Scianca et al., IEEE T-RO 36(4), 2020).
  *
  * Modules, in dependency order: status, params, lip, timeline, qp, mpc, feasibility, scenario,
- * runner, swing, footsteps. Conventions: calls return ismpc_status (0 = ok); no allocation after
+ * runner, swing, footsteps, gait. Conventions: calls return ismpc_status (0 = ok); no allocation after
  * init (sizes from *_work_size, memory from the caller); no printing, no exit, no globals; SI
  * units; row-major.
  */
@@ -21,5 +21,6 @@
 #include "ismpc_runner.h"
 #include "ismpc_swing.h"
 #include "ismpc_footsteps.h"
+#include "ismpc_gait.h"
 
 #endif

@@ -7,6 +7,7 @@
 #include "ismpc_internal.h"
 
 #include "ismpc_feasibility.h"
+#include "ismpc_gait.h"
 #include "ismpc_lip.h"
 
 struct ismpc_runner {
@@ -17,7 +18,9 @@ struct ismpc_runner {
     ismpc_push_t push[ISMPC_SCENARIO_MAX_PUSH];
     int n_push;
     ismpc_mpc_state_t state;
-    ismpc_mpc_t *mpc;
+    ismpc_mpc_t *mpc;          /* explicit footsteps */
+    ismpc_gait_t *gait;        /* velocity commands (then mpc is the gait's) */
+    ismpc_footplan_t executed; /* velocity commands: footsteps down so far + the current plan */
     double eta;
     long tick, total_ticks;
     int run_state;
@@ -33,7 +36,7 @@ size_t ismpc_runner_work_size(const ismpc_scenario_t *sc)
     size_t m;
     if (!sc)
         return 0;
-    m = ismpc_mpc_work_size(&sc->params);
+    m = sc->n_footsteps > 0 ? ismpc_mpc_work_size(&sc->params) : ismpc_gait_work_size(&sc->params);
     return m ? runner_offset() + m + 16u : 0;
 }
 
@@ -57,10 +60,9 @@ ismpc_status ismpc_runner_init(ismpc_runner_t **out, void *mem, size_t mem_size,
         ismpc_internal_msg(err, errlen, "runner workspace needs %zu bytes, got %zu", need, mem_size);
         return ISMPC_ERR_MEMORY;
     }
-    if (sc->n_footsteps < 2) {
-        ismpc_internal_msg(err, errlen, "the scenario has no explicit footsteps: velocity-command scenarios "
-                             "need the footstep generator, which this build does not have yet");
-        return ISMPC_ERR_UNSUPPORTED;
+    if (sc->n_footsteps == 1 || (sc->n_footsteps == 0 && sc->n_vel == 0)) {
+        ismpc_internal_msg(err, errlen, "the scenario needs two initial footsteps or velocity commands");
+        return ISMPC_ERR_PARAM;
     }
     base = (char *)mem;
     pad = (size_t)((16u - ((uintptr_t)base & 15u)) & 15u);
@@ -69,15 +71,38 @@ ismpc_status ismpc_runner_init(ismpc_runner_t **out, void *mem, size_t mem_size,
     r->p = sc->params;
     if (settings)
         r->settings = *settings;
-    st = ismpc_footplan_build(&r->candidates, sc->footsteps, sc->n_footsteps, r->p.delta, r->p.T_ds,
-                              r->p.T_init_ds, r->p.d_zx, r->p.d_zy, err, errlen);
-    if (st != ISMPC_OK)
-        return st;
-    r->plan = r->candidates;
-    st = ismpc_mpc_init(&r->mpc, base + pad + runner_offset(), mem_size - pad - runner_offset(),
-                        &r->p, err, errlen);
-    if (st != ISMPC_OK)
-        return st;
+    if (sc->n_footsteps > 0) {
+        st = ismpc_footplan_build(&r->candidates, sc->footsteps, sc->n_footsteps, r->p.delta,
+                                  r->p.T_ds, r->p.T_init_ds, r->p.d_zx, r->p.d_zy, err, errlen);
+        if (st != ISMPC_OK)
+            return st;
+        r->plan = r->candidates;
+        st = ismpc_mpc_init(&r->mpc, base + pad + runner_offset(), mem_size - pad - runner_offset(),
+                            &r->p, err, errlen);
+        if (st != ISMPC_OK)
+            return st;
+    } else {
+        /* velocity commands: standing with the feet ell apart about the origin, heading x */
+        ismpc_gait_start_t start;
+        memset(&start, 0, sizeof start);
+        start.left[1] = 0.5 * r->p.ell;
+        start.right[1] = -0.5 * r->p.ell;
+        start.com[0] = sc->has_com ? sc->com[0] : 0.0;
+        start.com[1] = sc->has_com ? sc->com[1] : 0.0;
+        st = ismpc_gait_init(&r->gait, base + pad + runner_offset(), mem_size - pad - runner_offset(),
+                             &r->p, &start, err, errlen);
+        if (st != ISMPC_OK)
+            return st;
+        st = ismpc_gait_set_velocity(r->gait, sc->vel, sc->n_vel);
+        if (st != ISMPC_OK)
+            return st;
+        r->mpc = (ismpc_mpc_t *)ismpc_gait_mpc(r->gait);
+        r->plan.count = 2;
+        r->plan.step[0].x = 0.0;
+        r->plan.step[0].y = -0.5 * r->p.ell;
+        r->plan.step[1].x = 0.0;
+        r->plan.step[1].y = 0.5 * r->p.ell;
+    }
     ismpc_mpc_set_clock(r->mpc, r->settings.clock, r->settings.clock_ctx);
     r->n_push = sc->n_push;
     for (i = 0; i < sc->n_push; i++)
@@ -129,7 +154,7 @@ static double now(const ismpc_runner_t *r)
 }
 
 /* Worst violation of the predicted ZMP samples against the (adapted) regions. */
-static double predicted_violation(const ismpc_runner_t *r)
+static double predicted_violation(const ismpc_runner_t *r, const ismpc_footplan_t *plan)
 {
     const double *px = ismpc_mpc_prediction(r->mpc, 0), *py = ismpc_mpc_prediction(r->mpc, 1);
     const int C = ismpc_mpc_control_ticks(r->mpc);
@@ -138,7 +163,7 @@ static double predicted_violation(const ismpc_runner_t *r)
     if (!px || !py)
         return 0.0;
     for (i = 1; i <= C; i++) {
-        const double v = ismpc_timeline_violation(&r->plan, r->tick + i, px[3 * i + 2], py[3 * i + 2]);
+        const double v = ismpc_timeline_violation(plan, r->tick + i, px[3 * i + 2], py[3 * i + 2]);
         if (v > worst)
             worst = v;
     }
@@ -166,6 +191,7 @@ ismpc_status ismpc_runner_step(ismpc_runner_t *r, ismpc_runner_record_t *rec)
     ismpc_mpc_state_t next;
     double acc[2], com_acc[2], t0;
     ismpc_region_t region;
+    const ismpc_footplan_t *plan;
     ismpc_status st;
     int j, axis;
     if (!r || !rec)
@@ -173,13 +199,6 @@ ismpc_status ismpc_runner_step(ismpc_runner_t *r, ismpc_runner_record_t *rec)
     memset(rec, 0, sizeof *rec);
     if (r->run_state != ISMPC_RUN_RUNNING)
         return ISMPC_ERR_ARG;
-    /* footsteps not down yet are offered at their candidate positions */
-    for (j = 2; j < r->plan.count; j++) {
-        if (r->plan.step[j].land_tick > r->tick) {
-            r->plan.step[j].x = r->candidates.step[j].x;
-            r->plan.step[j].y = r->candidates.step[j].y;
-        }
-    }
     push_accel(r, acc);
     rec->tick = r->tick;
     rec->t = (double)r->tick * r->p.delta;
@@ -190,15 +209,43 @@ ismpc_status ismpc_runner_step(ismpc_runner_t *r, ismpc_runner_record_t *rec)
     rec->com_acc[1] = r->eta * r->eta * (r->state.y[0] - r->state.y[2]) + acc[1];
     rec->com_minus_zmp[0] = r->state.x[0] - r->state.x[2];
     rec->com_minus_zmp[1] = r->state.y[0] - r->state.y[2];
-    ismpc_timeline_region(&r->plan, r->tick, &region);
-    rec->support = ismpc_timeline_support_code(&r->plan, &region);
-    ismpc_timeline_bbox(&r->plan, &region, &rec->zmp_lo[0], &rec->zmp_hi[0], &rec->zmp_lo[1],
-                        &rec->zmp_hi[1]);
 
-    t0 = now(r);
-    st = ismpc_mpc_iterate(r->mpc, r->tick, &r->state, &r->plan, acc, &next, com_acc, &rec->mpc);
-    rec->tick_us = now(r) - t0;
+    if (r->gait) {
+        ismpc_gait_output_t g;
+        t0 = now(r);
+        st = ismpc_gait_tick(r->gait, r->tick, &r->state, acc, &next, com_acc, &g);
+        rec->tick_us = now(r) - t0;
+        rec->mpc = g.mpc;
+        rec->gait_mode = g.mode;
+        rec->touchdown = g.touchdown;
+        rec->stopping = g.stopping;
+        rec->swing = g.swing;
+        plan = ismpc_gait_plan(r->gait);
+    } else {
+        /* footsteps not down yet are offered at their candidate positions */
+        for (j = 2; j < r->plan.count; j++) {
+            if (r->plan.step[j].land_tick > r->tick) {
+                r->plan.step[j].x = r->candidates.step[j].x;
+                r->plan.step[j].y = r->candidates.step[j].y;
+            }
+        }
+        t0 = now(r);
+        st = ismpc_mpc_iterate(r->mpc, r->tick, &r->state, &r->plan, acc, &next, com_acc, &rec->mpc);
+        rec->tick_us = now(r) - t0;
+        plan = &r->plan;
+        if (st == ISMPC_OK && rec->mpc.qp.status == ISMPC_QP_SOLVED) {
+            /* the solve's footsteps become the plan; those touching down keep it */
+            for (j = 0; j < rec->mpc.n_free; j++) {
+                r->plan.step[rec->mpc.first_free + j].x = rec->mpc.step_x[j];
+                r->plan.step[rec->mpc.first_free + j].y = rec->mpc.step_y[j];
+            }
+        }
+    }
     rec->call_status = st;
+    ismpc_timeline_region(plan, r->tick, &region);
+    rec->support = ismpc_timeline_support_code(plan, &region);
+    ismpc_timeline_bbox(plan, &region, &rec->zmp_lo[0], &rec->zmp_hi[0], &rec->zmp_lo[1],
+                        &rec->zmp_hi[1]);
     if (st != ISMPC_OK && st != ISMPC_ERR_NUMERIC) {
         r->run_state = ISMPC_RUN_ERROR;
         return st;
@@ -212,7 +259,7 @@ ismpc_status ismpc_runner_step(ismpc_runner_t *r, ismpc_runner_record_t *rec)
                                                    &rec->xu_hi[axis]) != ISMPC_OK)
                 rec->has_interval = 0;
             if (!isinf(r->p.beta) ||
-                ismpc_feasibility_bounds(&r->p, &r->plan, r->tick, axis, &rec->bounds26_lo[axis],
+                ismpc_feasibility_bounds(&r->p, plan, r->tick, axis, &rec->bounds26_lo[axis],
                                          &rec->bounds26_hi[axis]) != ISMPC_OK)
                 rec->has_bounds26 = 0;
         }
@@ -224,12 +271,7 @@ ismpc_status ismpc_runner_step(ismpc_runner_t *r, ismpc_runner_record_t *rec)
                                                                          : ISMPC_RUN_ERROR;
         return st;
     }
-    /* the solve's footsteps become the plan; those touching down keep it */
-    for (j = 0; j < rec->mpc.n_free; j++) {
-        r->plan.step[rec->mpc.first_free + j].x = rec->mpc.step_x[j];
-        r->plan.step[rec->mpc.first_free + j].y = rec->mpc.step_y[j];
-    }
-    rec->zmp_violation = predicted_violation(r);
+    rec->zmp_violation = predicted_violation(r, plan);
     r->state = next;
     r->tick++;
     if (fabs(r->state.x[0] - r->state.x[2]) > ISMPC_RUNNER_DIVERGED ||
@@ -247,7 +289,25 @@ int ismpc_runner_state(const ismpc_runner_t *r)
 
 const ismpc_footplan_t *ismpc_runner_plan(const ismpc_runner_t *r)
 {
-    return r ? &r->plan : NULL;
+    ismpc_runner_t *m = (ismpc_runner_t *)r; /* the executed plan is assembled on demand */
+    const ismpc_footstep_t *log;
+    const ismpc_footplan_t *cur;
+    int n, j;
+    if (!r)
+        return NULL;
+    if (!r->gait)
+        return &r->plan;
+    /* footsteps down so far, then the current plan's footsteps not down yet */
+    n = ismpc_gait_landed(r->gait, &log);
+    cur = ismpc_gait_plan(r->gait);
+    m->executed = *cur;
+    m->executed.count = 0;
+    for (j = 0; j < n && j < ISMPC_MAX_FOOTSTEPS; j++)
+        m->executed.step[m->executed.count++] = log[j];
+    for (j = 2; j < cur->count && m->executed.count < ISMPC_MAX_FOOTSTEPS; j++)
+        if (cur->step[j].land_tick > (r->tick > 0 ? r->tick - 1 : 0))
+            m->executed.step[m->executed.count++] = cur->step[j];
+    return &m->executed;
 }
 
 const ismpc_mpc_t *ismpc_runner_mpc(const ismpc_runner_t *r)

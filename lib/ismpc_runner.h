@@ -19,6 +19,7 @@
 #include "ismpc_mpc.h"
 #include "ismpc_scenario.h"
 #include "ismpc_status.h"
+#include "ismpc_swing.h"
 #include "ismpc_timeline.h"
 
 #ifdef __cplusplus
@@ -69,6 +70,10 @@ typedef struct {
     double bounds26_lo[2], bounds26_hi[2]; /**< m */
     double zmp_violation;      /**< m, worst region violation of the predicted ZMP (solved QPs) */
     double com_minus_zmp[2];   /**< m */
+    int gait_mode;             /**< velocity-command runs: ismpc_gait_mode_t after the tick */
+    int touchdown;             /**< velocity-command runs: 1 if a footstep touched down */
+    int stopping;              /**< velocity-command runs: 1 if the plan ends standing */
+    ismpc_swing_plan_ref_t swing; /**< velocity-command runs: swing foot at t_k */
 } ismpc_runner_record_t;
 
 /** Opaque runner. */
@@ -81,7 +86,8 @@ ISMPC_EXPORT size_t ismpc_runner_work_size(const ismpc_scenario_t *sc);
  * Set up a run in caller memory.
  * @param settings NULL for defaults (no clock, no feasibility analysis)
  * @param[out] err message naming the problem (footstep lines, parameters)
- * @return ISMPC_ERR_UNSUPPORTED for a velocity-command scenario without explicit footsteps.
+ * Scenarios with explicit footsteps run the MPC on them; scenarios with velocity commands run the
+ * gait generator (ismpc_gait.h), starting from standing with the feet ell apart about the origin.
  */
 ISMPC_EXPORT ismpc_status ismpc_runner_init(ismpc_runner_t **r, void *mem, size_t mem_size,
                                             const ismpc_scenario_t *sc,

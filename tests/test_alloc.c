@@ -83,6 +83,7 @@ static void run_without_allocating(const char *file, const char *extra_beta)
     char err[256];
     int k;
     tu_load_scenario(sc, file);
+    sc->n_push = 0;
     if (extra_beta) {
         sc->params.beta = atof(extra_beta);
         sc->push[0].t = 2.0;
@@ -113,6 +114,7 @@ START_TEST(ticks_allocate_nothing)
     run_without_allocating("scenarios/sim3_anticipative.scn", NULL);
     run_without_allocating("scenarios/sim1_standard.scn", NULL);
     run_without_allocating("scenarios/sim3_anticipative.scn", "1e4"); /* footstep variables */
+    run_without_allocating("scenarios/nao_forward.scn", NULL);        /* the gait generator */
 }
 END_TEST
 

@@ -49,9 +49,13 @@ printf 'robot = hrp4\nduration = 1\nspeed = 2\n' > "$TMP/bad.scn"
 printf 'robot = hrp4\nduration = 1\nTc = 1.555\nfootstep = 0 -0.09 0 0\nfootstep = 0 0.09 0 0\n' > "$TMP/bad2.scn"
 "$PLAN" "$TMP/bad2.scn" 2> "$TMP/err"; rc=$?
 [ $rc -eq 2 ] && grep -q "Tc = 1.555 is not a multiple of delta" "$TMP/err" || fail "bad Tc: exit $rc: $(cat "$TMP/err")"
-printf 'robot = hrp4\nduration = 1\nvel = 0 0.1 0 0\n' > "$TMP/vel.scn"
-"$PLAN" "$TMP/vel.scn" 2> "$TMP/err"; rc=$?
-[ $rc -eq 2 ] && grep -q "footstep generator" "$TMP/err" || fail "velocity scenario: exit $rc: $(cat "$TMP/err")"
+printf 'robot = nao\nduration = 2\nvel = 0 0.1 0 0\n' > "$TMP/vel.scn"
+"$PLAN" "$TMP/vel.scn" --footsteps "$TMP/vf.csv" 2> "$TMP/err"; rc=$?
+[ $rc -eq 0 ] || fail "velocity scenario: exit $rc: $(cat "$TMP/err")"
+[ "$(wc -l < "$TMP/vf.csv")" -ge 4 ] || fail "velocity scenario: footsteps CSV too short"
+printf 'robot = nao\nduration = 2\nvel = 0 0.1 0 0\nfootstep = 0 -0.05 0 0\nfootstep = 0 0.05 0 0\n' > "$TMP/both.scn"
+"$PLAN" "$TMP/both.scn" 2> "$TMP/err"; rc=$?
+[ $rc -eq 2 ] && grep -q "not both" "$TMP/err" || fail "footsteps and velocities: exit $rc: $(cat "$TMP/err")"
 "$PLAN" "$TMP/short.scn" --csv "$TMP/nodir/t.csv" 2> "$TMP/err"; rc=$?
 [ $rc -eq 2 ] && grep -q "nodir/t.csv" "$TMP/err" || fail "unwritable CSV: exit $rc: $(cat "$TMP/err")"
 [ ! -e "$TMP/nodir" ] || fail "unwritable CSV left files behind"

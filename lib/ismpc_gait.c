@@ -1,0 +1,318 @@
+#include "ismpc_gait.h"
+
+#include <math.h>
+#include <stdint.h>
+#include <string.h>
+
+#include "ismpc_internal.h"
+
+struct ismpc_gait {
+    ismpc_params_t p;
+    ismpc_footsteps_t *fs;
+    ismpc_mpc_t *mpc;
+    ismpc_footsteps_candidate_t *cand; /* [F_max] */
+    int cand_cap;
+    ismpc_velocity_segment_t vel[ISMPC_SCENARIO_MAX_VEL];
+    int n_vel;
+    int mode;
+    ismpc_footstep_t hist[2];  /* the footstep before the support foot, and the support foot */
+    ismpc_footplan_t plan;     /* last tick's plan (adapted positions) */
+    double template_pose[3];   /* template robot pose at t_k */
+    long last_tick;            /* -1 before the first tick */
+    ismpc_footstep_t log[ISMPC_GAIT_LOG];
+    int n_log;
+};
+
+static size_t align16(size_t v)
+{
+    return (v + 15u) & ~(size_t)15u;
+}
+
+static size_t cand_bytes(const ismpc_params_t *p)
+{
+    return align16((size_t)ismpc_footsteps_max_count(p) * sizeof(ismpc_footsteps_candidate_t));
+}
+
+size_t ismpc_gait_work_size(const ismpc_params_t *p)
+{
+    size_t f, m;
+    if (!p || ismpc_params_validate(p, NULL, 0) != ISMPC_OK)
+        return 0;
+    f = ismpc_footsteps_work_size(p);
+    m = ismpc_mpc_work_size(p);
+    if (!f || !m)
+        return 0;
+    return 16u + align16(sizeof(struct ismpc_gait)) + cand_bytes(p) + align16(f) + align16(m);
+}
+
+static void set_foot(ismpc_footstep_t *f, const double pose[3], int side)
+{
+    f->x = pose[0];
+    f->y = pose[1];
+    f->theta = pose[2];
+    f->land_tick = 0;
+    f->ss_tick = 0;
+    f->foot = side;
+}
+
+static void log_step(ismpc_gait_t *g, const ismpc_footstep_t *f)
+{
+    if (g->n_log < ISMPC_GAIT_LOG)
+        g->log[g->n_log] = *f;
+    if (g->n_log < ISMPC_GAIT_LOG)
+        g->n_log++;
+}
+
+ismpc_status ismpc_gait_init(ismpc_gait_t **out, void *mem, size_t mem_size, const ismpc_params_t *p,
+                             const ismpc_gait_start_t *start, char *err, size_t errlen)
+{
+    ismpc_gait_t *g;
+    char *base;
+    size_t need, off, fbytes, mbytes;
+    ismpc_status st;
+    int i;
+    if (!out || !mem || !p || !start)
+        return ISMPC_ERR_ARG;
+    st = ismpc_params_validate(p, err, errlen);
+    if (st != ISMPC_OK)
+        return st;
+    for (i = 0; i < 3; i++) {
+        if (!isfinite(start->left[i]) || !isfinite(start->right[i]) || (i < 2 && !isfinite(start->com[i]))) {
+            ismpc_internal_msg(err, errlen, "start pose: values must be finite");
+            return ISMPC_ERR_NUMERIC;
+        }
+    }
+    need = ismpc_gait_work_size(p);
+    if (mem_size < need) {
+        ismpc_internal_msg(err, errlen, "gait workspace needs %zu bytes, got %zu", need, mem_size);
+        return ISMPC_ERR_MEMORY;
+    }
+    base = (char *)mem + ((16u - ((uintptr_t)mem & 15u)) & 15u);
+    g = (ismpc_gait_t *)(void *)base;
+    memset(g, 0, sizeof *g);
+    g->p = *p;
+    off = align16(sizeof *g);
+    g->cand = (ismpc_footsteps_candidate_t *)(void *)(base + off);
+    g->cand_cap = ismpc_footsteps_max_count(p);
+    off += cand_bytes(p);
+    fbytes = ismpc_footsteps_work_size(p);
+    st = ismpc_footsteps_init(&g->fs, base + off, fbytes, p, err, errlen);
+    if (st != ISMPC_OK)
+        return st;
+    off += align16(fbytes);
+    mbytes = ismpc_mpc_work_size(p);
+    st = ismpc_mpc_init(&g->mpc, base + off, mbytes, p, err, errlen);
+    if (st != ISMPC_OK)
+        return st;
+    set_foot(&g->hist[0], start->right, ISMPC_FOOT_RIGHT);
+    set_foot(&g->hist[1], start->left, ISMPC_FOOT_LEFT);
+    log_step(g, &g->hist[0]);
+    log_step(g, &g->hist[1]);
+    g->template_pose[0] = 0.5 * (start->left[0] + start->right[0]);
+    g->template_pose[1] = 0.5 * (start->left[1] + start->right[1]);
+    g->template_pose[2] = start->left[2] + 0.5 * ismpc_angle_diff(start->right[2], start->left[2]);
+    g->mode = ISMPC_GAIT_STANDING;
+    g->last_tick = -1;
+    g->n_vel = 0;
+    *out = g;
+    return ISMPC_OK;
+}
+
+ismpc_status ismpc_gait_set_velocity(ismpc_gait_t *g, const ismpc_velocity_segment_t *seg, int count)
+{
+    int i;
+    if (!g || count < 0 || count > ISMPC_SCENARIO_MAX_VEL || (count > 0 && !seg))
+        return ISMPC_ERR_ARG;
+    for (i = 0; i < count; i++)
+        if (!isfinite(seg[i].t) || !isfinite(seg[i].vx) || !isfinite(seg[i].vy) || !isfinite(seg[i].omega))
+            return ISMPC_ERR_NUMERIC;
+    for (i = 0; i < count; i++)
+        g->vel[i] = seg[i];
+    g->n_vel = count;
+    return ISMPC_OK;
+}
+
+static int is_zero(const double v[3])
+{
+    return v[0] == 0.0 && v[1] == 0.0 && v[2] == 0.0;
+}
+
+/* Is the command non-zero anywhere in [t0, t1]? */
+static int moves_within(const ismpc_gait_t *g, double t0, double t1)
+{
+    double v[3];
+    int i;
+    ismpc_footsteps_velocity(g->vel, g->n_vel, t0, v);
+    if (!is_zero(v))
+        return 1;
+    for (i = 0; i < g->n_vel; i++) {
+        const ismpc_velocity_segment_t *s = &g->vel[i];
+        if (s->t > t0 && s->t <= t1 && (s->vx != 0.0 || s->vy != 0.0 || s->omega != 0.0))
+            return 1;
+    }
+    return 0;
+}
+
+/* Start walking from standing: T_init_ds with both feet down, then the first swing. */
+static void start_walking(ismpc_gait_t *g, long tick, double t)
+{
+    const double delta = g->p.delta;
+    double v[3];
+    int i, left_first;
+    ismpc_footstep_t left, right;
+    ismpc_footsteps_velocity(g->vel, g->n_vel, t + g->p.T_init_ds, v);
+    left_first = v[1] > 0.0 || v[2] > 0.0;
+    for (i = 0; i < 2; i++) {
+        if (g->hist[i].foot == ISMPC_FOOT_LEFT)
+            left = g->hist[i];
+        else
+            right = g->hist[i];
+    }
+    /* hist[0] swings first, hist[1] supports */
+    g->hist[0] = left_first ? left : right;
+    g->hist[1] = left_first ? right : left;
+    g->hist[0].land_tick = g->hist[1].land_tick = tick;
+    g->hist[0].ss_tick = tick;
+    g->hist[1].ss_tick = tick + lround(g->p.T_init_ds / delta);
+    g->mode = ISMPC_GAIT_STARTING;
+    /* keep the log in stepping order: the support foot last, so that feet alternate in it */
+    if (g->n_log >= 2 && g->n_log <= ISMPC_GAIT_LOG && g->log[g->n_log - 1].foot == g->hist[0].foot) {
+        const ismpc_footstep_t tmp = g->log[g->n_log - 1];
+        g->log[g->n_log - 1] = g->log[g->n_log - 2];
+        g->log[g->n_log - 2] = tmp;
+    }
+}
+
+static long to_tick(double t, double delta)
+{
+    return lround(t / delta);
+}
+
+ismpc_status ismpc_gait_tick(ismpc_gait_t *g, long tick, const ismpc_mpc_state_t *s,
+                             const double accel[2], ismpc_mpc_state_t *next, double com_acc[2],
+                             ismpc_gait_output_t *out)
+{
+    const double delta = g ? g->p.delta : 0.0;
+    const double t = (double)tick * delta;
+    ismpc_footsteps_request_t req;
+    ismpc_footplan_t *plan;
+    ismpc_status st;
+    int j, n_cand = 0, stopping = 0;
+    if (!g || !s || !next || !out)
+        return ISMPC_ERR_ARG;
+    if (g->last_tick >= 0 && tick != g->last_tick + 1)
+        return ISMPC_ERR_ARG;
+    memset(out, 0, sizeof *out);
+    plan = &g->plan;
+
+    /* the template robot moves with the command (2) */
+    if (g->last_tick >= 0)
+        ismpc_footsteps_integrate(g->vel, g->n_vel, g->template_pose, t - delta, t, g->template_pose);
+
+    /* touchdown of the first candidate of the last plan, where the last solve put it */
+    if (g->mode == ISMPC_GAIT_WALKING && plan->count > 2 && plan->step[2].land_tick <= tick) {
+        g->hist[0] = g->hist[1];
+        g->hist[1] = plan->step[2];
+        log_step(g, &g->hist[1]);
+        out->touchdown = 1;
+        if (plan->end_standing && plan->count == 3) {
+            /* that was the last footstep of a stop: stand on both feet */
+            g->mode = ISMPC_GAIT_STANDING;
+        }
+    }
+    if (g->mode == ISMPC_GAIT_STANDING && moves_within(g, t, t + g->p.T_init_ds))
+        start_walking(g, tick, t);
+    if (g->mode == ISMPC_GAIT_STARTING && tick >= g->hist[1].ss_tick)
+        g->mode = ISMPC_GAIT_WALKING;
+
+    /* candidate footsteps from the support foot */
+    if (g->mode != ISMPC_GAIT_STANDING) {
+        const ismpc_footstep_t *sup = &g->hist[1];
+        char err[8];
+        req.t_now = t;
+        req.template_pose[0] = g->template_pose[0];
+        req.template_pose[1] = g->template_pose[1];
+        req.template_pose[2] = g->template_pose[2];
+        req.support.x = sup->x;
+        req.support.y = sup->y;
+        req.support.theta = sup->theta;
+        req.support.foot = sup->foot;
+        req.support.t_ss = (double)sup->ss_tick * delta;
+        req.seg = g->vel;
+        req.n_seg = g->n_vel;
+        st = ismpc_footsteps_generate(g->fs, &req, g->cand, g->cand_cap, &out->footsteps, err, sizeof err);
+        if (st != ISMPC_OK)
+            return st;
+        n_cand = out->footsteps.count;
+        /* a stop: the first step that starts with zero command is the last one */
+        for (j = 0; j < n_cand; j++) {
+            double v[3];
+            ismpc_footsteps_velocity(g->vel, g->n_vel, g->cand[j].t_ss - g->cand[j].T_s, v);
+            if (is_zero(v)) {
+                n_cand = j + 1;
+                stopping = 1;
+                break;
+            }
+        }
+    }
+
+    /* the plan: footstep before the support, the support foot, the candidates */
+    plan->d_zx = g->p.d_zx;
+    plan->d_zy = g->p.d_zy;
+    plan->step[0] = g->hist[0];
+    plan->step[1] = g->hist[1];
+    plan->count = 2;
+    plan->start_standing = g->mode != ISMPC_GAIT_WALKING;
+    plan->end_standing = g->mode == ISMPC_GAIT_STANDING || stopping;
+    for (j = 0; j < n_cand && plan->count < ISMPC_MAX_FOOTSTEPS; j++) {
+        ismpc_footstep_t *f = &plan->step[plan->count];
+        const long prev_ss = plan->step[plan->count - 1].ss_tick;
+        f->x = g->cand[j].x;
+        f->y = g->cand[j].y;
+        f->theta = g->cand[j].theta;
+        f->foot = g->cand[j].foot;
+        f->land_tick = to_tick(g->cand[j].t_land, delta);
+        f->ss_tick = to_tick(g->cand[j].t_ss, delta);
+        /* rounding must leave every footstep a single support and a future touchdown */
+        if (f->land_tick <= prev_ss)
+            f->land_tick = prev_ss + 1;
+        if (f->land_tick <= tick)
+            f->land_tick = tick + 1;
+        if (f->ss_tick < f->land_tick)
+            f->ss_tick = f->land_tick;
+        plan->count++;
+    }
+    out->stopping = plan->end_standing && g->mode != ISMPC_GAIT_STANDING;
+
+    st = ismpc_mpc_iterate(g->mpc, tick, s, plan, accel, next, com_acc, &out->mpc);
+    g->last_tick = tick;
+    if (st != ISMPC_OK)
+        return st;
+    if (out->mpc.qp.status == ISMPC_QP_SOLVED) {
+        for (j = 0; j < out->mpc.n_free; j++) {
+            plan->step[out->mpc.first_free + j].x = out->mpc.step_x[j];
+            plan->step[out->mpc.first_free + j].y = out->mpc.step_y[j];
+        }
+    }
+    st = ismpc_swing_from_plan(plan, tick, delta, NULL, &out->swing);
+    out->mode = g->mode;
+    return st;
+}
+
+const ismpc_footplan_t *ismpc_gait_plan(const ismpc_gait_t *g)
+{
+    return g ? &g->plan : NULL;
+}
+
+const ismpc_mpc_t *ismpc_gait_mpc(const ismpc_gait_t *g)
+{
+    return g ? g->mpc : NULL;
+}
+
+int ismpc_gait_landed(const ismpc_gait_t *g, const ismpc_footstep_t **steps)
+{
+    if (!g || !steps)
+        return 0;
+    *steps = g->log;
+    return g->n_log;
+}

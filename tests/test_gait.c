@@ -1,0 +1,185 @@
+/*
+ * The gait generator from velocity commands (footsteps + IS-MPC with footstep variables + swing),
+ * closed loop on the LIP, on the shipped scenarios. Each run asserts: every QP solved (no
+ * fallback exists yet, so an unsolved QP ends the run); the predicted ZMP inside its region; KKT
+ * residuals; every executed footstep inside the kinematic region (7) of its predecessor; step
+ * durations equal to rule (1) at the step's start; the CoM bounded with respect to the ZMP; the
+ * stop at the end brings the CoM to rest between the feet.
+ */
+#include <check.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ismpc.h"
+#include "ismpc_test_util.h"
+
+typedef struct {
+    ismpc_footplan_t executed;
+    ismpc_mpc_state_t last;
+    int touchdowns;
+    int swing_ticks;
+    double max_swing_z;
+} gait_ctx_t;
+
+static void keep(const ismpc_runner_t *r, const ismpc_runner_record_t *rec, void *vctx)
+{
+    gait_ctx_t *ctx = vctx;
+    ctx->last = rec->state;
+    ctx->touchdowns += rec->touchdown;
+    if (rec->swing.swing_foot) {
+        ctx->swing_ticks++;
+        if (rec->swing.swing.pos[2] > ctx->max_swing_z)
+            ctx->max_swing_z = rec->swing.swing.pos[2];
+    }
+    if (ismpc_runner_state(r) != ISMPC_RUN_RUNNING)
+        ctx->executed = *ismpc_runner_plan(r);
+}
+
+/* Run a scenario file and check the invariants shared by every velocity-command run. */
+static void run_walk(const char *file, ismpc_scenario_t *sc, gait_ctx_t *ctx)
+{
+    const ismpc_params_t *p = &sc->params;
+    tu_run_t run;
+    int j;
+    char path[256];
+    snprintf(path, sizeof path, "scenarios/%s.scn", file);
+    tu_load_scenario(sc, path);
+    memset(ctx, 0, sizeof *ctx);
+    tu_run(sc, &run, keep, ctx);
+    ck_assert_msg(run.run_state == ISMPC_RUN_DONE, "%s ended '%s' at t = %g", file,
+                  ismpc_run_state_str(run.run_state), run.end_t);
+    ck_assert_msg(run.max_zmp_violation < 1e-8, "%s: ZMP leaves its region by %g m", file,
+                  run.max_zmp_violation);
+    ck_assert_msg(run.max_kkt < 1e-6, "%s: KKT residual %g", file, run.max_kkt);
+    ck_assert_msg(run.max_com_minus_zmp[0] < 0.2 && run.max_com_minus_zmp[1] < 0.2,
+                  "%s: |CoM - ZMP| reached (%g, %g)", file, run.max_com_minus_zmp[0],
+                  run.max_com_minus_zmp[1]);
+    ck_assert_msg(ctx->executed.count >= 6, "%s: only %d footsteps", file, ctx->executed.count);
+    ck_assert_int_eq(ctx->touchdowns, ctx->executed.count - 2);
+    ck_assert_msg(ctx->swing_ticks > 0 && fabs(ctx->max_swing_z - ISMPC_SWING_DEFAULT_APEX_HEIGHT) < 1e-3,
+                  "%s: swing apex %g m", file, ctx->max_swing_z);
+    for (j = 2; j < ctx->executed.count; j++) {
+        const ismpc_footstep_t *a = &ctx->executed.step[j - 1], *b = &ctx->executed.step[j];
+        const double c = cos(a->theta), s = sin(a->theta);
+        const double lx = c * (b->x - a->x) + s * (b->y - a->y);
+        const double ly = -s * (b->x - a->x) + c * (b->y - a->y);
+        const double side = b->foot == ISMPC_FOOT_LEFT ? 1.0 : -1.0;
+        ck_assert_msg(b->foot != a->foot, "%s: footsteps %d and %d on the same foot", file, j - 1, j);
+        /* kinematic region (7) of the predecessor */
+        ck_assert_msg(fabs(lx) <= 0.5 * p->d_ax + 1e-8, "%s: footstep %d sagittal %g", file, j, lx);
+        ck_assert_msg(fabs(ly - side * p->ell) <= 0.5 * p->d_ay + 1e-8, "%s: footstep %d coronal %g",
+                      file, j, ly);
+        if (j >= 3) {
+            /* rule (1) at the step's start, to the sampling tick the timing is rounded to */
+            const double t0 = a->ss_tick * p->delta, t1 = b->ss_tick * p->delta;
+            double v[3];
+            ismpc_footsteps_velocity(sc->vel, sc->n_vel, t0, v);
+            ck_assert_msg(fabs((t1 - t0) - ismpc_footsteps_step_duration(p, hypot(v[0], v[1]))) <= 1.01 * p->delta,
+                          "%s: step %d lasts %g s, rule (1) says %g s", file, j, t1 - t0,
+                          ismpc_footsteps_step_duration(p, hypot(v[0], v[1])));
+        }
+    }
+    /* the stop: at rest, the CoM between the last two feet */
+    {
+        const ismpc_footstep_t *a = &ctx->executed.step[ctx->executed.count - 2];
+        const ismpc_footstep_t *b = &ctx->executed.step[ctx->executed.count - 1];
+        const double mx = 0.5 * (a->x + b->x), my = 0.5 * (a->y + b->y);
+        ck_assert_msg(hypot(ctx->last.x[1], ctx->last.y[1]) < 2e-3, "%s: CoM still moving at %g m/s",
+                      file, hypot(ctx->last.x[1], ctx->last.y[1]));
+        ck_assert_msg(hypot(ctx->last.x[0] - mx, ctx->last.y[0] - my) < 0.5 * p->ell,
+                      "%s: CoM at (%g, %g), feet centre (%g, %g)", file, ctx->last.x[0],
+                      ctx->last.y[0], mx, my);
+    }
+}
+
+/* NAO at 0.15 m/s: (7) caps its steps at d_ax / 2 = 0.05 m, so it walks at 0.10 m/s. */
+START_TEST(nao_forward_is_capped_by_the_kinematic_region)
+{
+    ismpc_scenario_t *sc = malloc(sizeof *sc);
+    gait_ctx_t *ctx = malloc(sizeof *ctx);
+    int j, capped = 0;
+    run_walk("nao_forward", sc, ctx);
+    for (j = 3; j < ctx->executed.count - 1; j++) {
+        const double dx = ctx->executed.step[j].x - ctx->executed.step[j - 1].x;
+        if (fabs(dx - 0.05) < 1e-3)
+            capped++;
+    }
+    ck_assert_msg(capped >= 5, "only %d steps at the 0.05 m cap", capped);
+    /* template path end 0.75 m; the capped walk (and the 1 s start-up) covers about half */
+    ck_assert_msg(ctx->last.x[0] > 0.3 && ctx->last.x[0] < 0.45, "CoM ends at x = %g", ctx->last.x[0]);
+    free(ctx);
+    free(sc);
+}
+END_TEST
+
+/* NAO on a circle: footsteps turn by omega * T_s (tangent to the path), within theta_max. */
+START_TEST(nao_circle_footsteps_are_tangent)
+{
+    ismpc_scenario_t *sc = malloc(sizeof *sc);
+    gait_ctx_t *ctx = malloc(sizeof *ctx);
+    int j, turning = 0;
+    run_walk("nao_circle", sc, ctx);
+    for (j = 3; j < ctx->executed.count; j++) {
+        const ismpc_footstep_t *a = &ctx->executed.step[j - 1], *b = &ctx->executed.step[j];
+        const double t0 = a->ss_tick * sc->params.delta, t1 = b->ss_tick * sc->params.delta;
+        double v[3];
+        ismpc_footsteps_velocity(sc->vel, sc->n_vel, t0, v);
+        if (v[2] == 0.0)
+            continue;
+        {
+            /* the template path's heading change over the step (the integral of omega), to the
+             * rounding of the step's times to the sampling tick */
+            const double zero[3] = {0.0, 0.0, 0.0};
+            double turn[3];
+            ismpc_footsteps_integrate(sc->vel, sc->n_vel, zero, t0, t1, turn);
+            ck_assert_msg(fabs(ismpc_angle_diff(b->theta, a->theta) - turn[2]) <= 1e-9 + fabs(v[2]) * sc->params.delta,
+                          "footstep %d turns %g rad, path %g rad", j,
+                          ismpc_angle_diff(b->theta, a->theta), turn[2]);
+        }
+        ck_assert(fabs(ismpc_angle_diff(b->theta, a->theta)) <= sc->params.theta_max + 1e-12);
+        turning++;
+    }
+    ck_assert_msg(turning >= 6, "only %d turning steps", turning);
+    free(ctx);
+    free(sc);
+}
+END_TEST
+
+/* HRP-4 at 0.1 then 0.3 m/s (Figs. 15-16): longer and quicker steps, then a stop. */
+START_TEST(hrp4_speedup_lengthens_and_quickens_steps)
+{
+    ismpc_scenario_t *sc = malloc(sizeof *sc);
+    gait_ctx_t *ctx = malloc(sizeof *ctx);
+    int j, slow = 0, fast = 0;
+    run_walk("hrp4_speedup", sc, ctx);
+    for (j = 3; j < ctx->executed.count - 1; j++) {
+        const ismpc_footstep_t *a = &ctx->executed.step[j - 1], *b = &ctx->executed.step[j];
+        const double T = (b->ss_tick - a->ss_tick) * sc->params.delta;
+        if (fabs(T - 1.0) < 0.011)
+            slow++; /* rule (1) at 0.1 m/s: 1.0 s steps */
+        if (fabs(T - 0.5) < 0.011)
+            fast++; /* at 0.3 m/s: 0.5 s steps, 0.15 m long (the d_ax / 2 cap) */
+    }
+    ck_assert_msg(slow >= 3 && fast >= 8, "%d slow and %d fast steps", slow, fast);
+    /* the template path ends at x = 2.0 m; the start-up second and the stop cost about 0.1 m */
+    ck_assert_msg(fabs(ctx->last.x[0] - 2.0) < 0.2, "CoM ends at x = %g", ctx->last.x[0]);
+    free(ctx);
+    free(sc);
+}
+END_TEST
+
+int main(void)
+{
+    Suite *s = suite_create("gait");
+    TCase *tc = tcase_create("nao");
+    TCase *tl = tcase_create("hrp4");
+    tcase_add_test(tc, nao_forward_is_capped_by_the_kinematic_region);
+    tcase_add_test(tc, nao_circle_footsteps_are_tangent);
+    tcase_add_test(tl, hrp4_speedup_lengthens_and_quickens_steps);
+    tcase_set_tags(tl, "long");
+    suite_add_tcase(s, tc);
+    suite_add_tcase(s, tl);
+    return tu_run_suite(s);
+}
