@@ -478,6 +478,25 @@ static ismpc_status build_qp(ismpc_mpc_t *w, long tick, const ismpc_mpc_state_t 
     return ISMPC_OK;
 }
 
+/* Fallback: the stability rows as the penalty W |Aeq x - beq|^2 (H += 2W a a', f -= 2W b a). */
+static void soften_stability(ismpc_mpc_t *w)
+{
+    const int n = w->prob.dims.n;
+    const double W = w->p.fallback_weight;
+    int r, i, j;
+    for (r = 0; r < w->prob.dims.meq; r++) {
+        const double *a = w->Aeq + (size_t)r * n;
+        for (i = 0; i < n; i++) {
+            if (a[i] == 0.0)
+                continue;
+            w->f[i] -= 2.0 * W * w->beq[r] * a[i];
+            for (j = 0; j < n; j++)
+                w->H[(size_t)i * n + j] += 2.0 * W * a[i] * a[j];
+        }
+    }
+    w->prob.dims.meq = 0;
+}
+
 /* Map the working set saved at the previous tick onto this tick's rows (time shift). */
 static void restore_working_set(ismpc_mpc_t *w)
 {
@@ -563,6 +582,18 @@ ismpc_status ismpc_mpc_solve(ismpc_mpc_t *w, long tick, const ismpc_mpc_state_t 
     res->n_inequalities = w->prob.dims.min;
     if (st != ISMPC_OK && st != ISMPC_ERR_NUMERIC)
         return st;
+    res->hard_status = res->qp.status;
+    if (res->qp.status == ISMPC_QP_INFEASIBLE && w->p.fallback == ISMPC_FALLBACK_SOFT &&
+        w->prob.dims.meq > 0) {
+        const double t0 = w->clock ? w->clock(w->clock_ctx) : 0.0;
+        soften_stability(w);
+        ismpc_qp_reset(w->qp);
+        st = ismpc_qp_solve(w->qp, &w->prob, w->x, w->y_eq, w->y_in, &res->qp);
+        res->qp_us += w->clock ? w->clock(w->clock_ctx) - t0 : 0.0;
+        res->fallback = 1;
+        if (st != ISMPC_OK && st != ISMPC_ERR_NUMERIC)
+            return st;
+    }
     if (res->qp.status != ISMPC_QP_SOLVED) {
         /* keep the working set of the last good solve for the next attempt */
         return st;

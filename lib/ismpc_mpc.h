@@ -15,6 +15,11 @@
  * are the kinematic constraint (7) of free footstep f in the frame of its predecessor. Equality
  * rows 0 and 1 are the stability constraint for x and y (IS-MPC only).
  *
+ * Fallback (params fallback = soft): when the QP is infeasible it is solved again with the two
+ * stability rows moved into the cost as fallback_weight * |Aeq x - beq|^2 (no equality rows).
+ * The ZMP and kinematic constraints stay hard, so this QP is always feasible; the result is
+ * flagged (res->fallback) and the hard verdict kept in res->hard_status.
+ *
  * Stability constraint, written for each axis as
  *
  *     sum_i a_i zdot_i + sum_{t=C..P} w_t c(t_{k+t}) = kappa (x_u^k - x_z^k) + rho x_z^k
@@ -62,6 +67,8 @@ typedef struct {
     int n_variables;             /**< n of the QP */
     int n_inequalities;          /**< inequality rows */
     double qp_us;                /**< us, time in the QP solver (0 without a clock) */
+    int fallback;                /**< 1: the QP was infeasible and the soft fallback solved it */
+    ismpc_qp_result_t hard_status; /**< verdict on the QP with the hard stability constraint */
 } ismpc_mpc_result_t;
 
 /** Monotonic clock in microseconds, supplied by the caller (the library has no clock of its own). */

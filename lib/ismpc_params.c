@@ -22,6 +22,7 @@ static const char *const controller_words[] = {"ismpc", "standard", NULL};
 static const char *const tail_words[] = {"truncated", "periodic", "anticipative", NULL};
 static const char *const form_words[] = {"position", "velocity", NULL};
 static const char *const residual_words[] = {"truncated", "periodic", NULL};
+static const char *const fallback_words[] = {"none", "soft", NULL};
 
 #define DBL(name) {#name, FIELD_DOUBLE, offsetof(ismpc_params_t, name), NULL}
 static const field_t fields[] = {
@@ -34,6 +35,8 @@ static const field_t fields[] = {
     DBL(Ts_bar), DBL(Ls_bar), DBL(v_bar), DBL(alpha), DBL(ss_fraction), DBL(T_ds), DBL(T_init_ds),
     {"max_footsteps", FIELD_INT, offsetof(ismpc_params_t, max_footsteps), NULL},
     {"qp_max_iterations", FIELD_INT, offsetof(ismpc_params_t, qp_max_iterations), NULL},
+    {"fallback", FIELD_ENUM, offsetof(ismpc_params_t, fallback), fallback_words},
+    DBL(fallback_weight),
 };
 #undef DBL
 
@@ -55,6 +58,8 @@ static void common_defaults(ismpc_params_t *p)
     p->T_init_ds = 1.0;
     p->max_footsteps = 16;
     p->qp_max_iterations = 2000;
+    p->fallback = ISMPC_FALLBACK_NONE;
+    p->fallback_weight = 1e6;
 }
 
 ismpc_status ismpc_params_preset(ismpc_params_t *p, const char *name)
@@ -212,8 +217,10 @@ ismpc_status ismpc_params_validate(const ismpc_params_t *p, char *err, size_t er
     } while (0)
     if ((unsigned)p->controller > ISMPC_CONTROLLER_STANDARD || (unsigned)p->tail > ISMPC_TAIL_ANTICIPATIVE ||
         (unsigned)p->tail_form > ISMPC_TAIL_FORM_VELOCITY ||
-        (unsigned)p->tail_residual > ISMPC_RESIDUAL_PERIODIC) {
-        ismpc_internal_msg(err, errlen, "controller, tail, tail_form or tail_residual holds an unknown value");
+        (unsigned)p->tail_residual > ISMPC_RESIDUAL_PERIODIC ||
+        (unsigned)p->fallback > ISMPC_FALLBACK_SOFT) {
+        ismpc_internal_msg(err, errlen, "controller, tail, tail_form, tail_residual or fallback holds an "
+                                        "unknown value");
         return ISMPC_ERR_PARAM;
     }
     RANGE(delta, 0.0, 1, 1.0, 0);
@@ -258,6 +265,7 @@ ismpc_status ismpc_params_validate(const ismpc_params_t *p, char *err, size_t er
     RANGE(ss_fraction, 0.0, 1, 1.0, 1);
     RANGE(T_ds, 0.0, 0, 100.0, 0);
     RANGE(T_init_ds, 0.0, 1, 100.0, 0);
+    RANGE(fallback_weight, 0.0, 1, 1e12, 0);
     if (p->max_footsteps < 1 || p->max_footsteps > 64) {
         ismpc_internal_msg(err, errlen, "max_footsteps = %d is out of range: must be in [1, 64]",
                 p->max_footsteps);

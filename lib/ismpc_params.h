@@ -47,6 +47,13 @@ typedef enum {
     ISMPC_RESIDUAL_PERIODIC       /**< centre velocities of [Tc, Tp) replicated with period Tp - Tc */
 } ismpc_residual_t;
 
+/** What the MPC does when its QP is infeasible. */
+typedef enum {
+    ISMPC_FALLBACK_NONE = 0, /**< report it (the offline runner then stops: the paper's experiments) */
+    ISMPC_FALLBACK_SOFT      /**< solve again with the stability constraint as a penalty of weight
+                                  fallback_weight: always feasible, flagged and counted */
+} ismpc_fallback_t;
+
 /** Maximum length of a preset name, including the terminator. */
 #define ISMPC_PARAMS_NAME_LEN 16
 
@@ -79,6 +86,8 @@ typedef struct {
     double T_init_ds;   /**< s, initial double support on both starting feet, > 0 */
     int max_footsteps;  /**< footstep variables the MPC workspace is sized for, in [1, 64] */
     int qp_max_iterations; /**< QP iteration cap per tick, > 0 */
+    ismpc_fallback_t fallback; /**< infeasible QP: none (default) or soft stability constraint */
+    double fallback_weight;    /**< weight of the softened stability constraint, > 0 */
 } ismpc_params_t;
 
 /** Fill @p p with the preset @p name ("nao" or "hrp4"). @return ISMPC_ERR_PARAM if unknown. */
@@ -87,7 +96,8 @@ ISMPC_EXPORT ismpc_status ismpc_params_preset(ismpc_params_t *p, const char *nam
 /**
  * Set the field named @p key from the text @p value (numbers, `inf`, or the enum words of the
  * scenario format: controller ismpc|standard, tail truncated|periodic|anticipative,
- * tail_form position|velocity, tail_residual truncated|periodic). The key `robot` is refused
+ * tail_form position|velocity, tail_residual truncated|periodic, fallback none|soft). The key
+ * `robot` is refused
  * here: a preset is chosen with ismpc_params_preset().
  * @param[out] err  message naming the key and the problem (may be NULL)
  * @return ISMPC_ERR_PARSE for an unknown key or a malformed value (no field is changed).

@@ -50,6 +50,7 @@ void tu_run(const ismpc_scenario_t *sc, tu_run_t *out, tu_tick_hook hook, void *
         ismpc_status st = ismpc_runner_step(r, &rec);
         ck_assert_msg(st == ISMPC_OK, "tick %ld: %s", rec.tick, ismpc_status_str(st));
         out->ticks++;
+        out->fallbacks += rec.mpc.fallback;
         out->end_t = rec.t;
         for (axis = 0; axis < 2; axis++)
             if (fabs(rec.com_minus_zmp[axis]) > out->max_com_minus_zmp[axis])
@@ -68,7 +69,7 @@ void tu_run(const ismpc_scenario_t *sc, tu_run_t *out, tu_tick_hook hook, void *
         }
         if (rec.interval_verdict >= 0) {
             out->feas_checked++;
-            if (rec.interval_verdict != (rec.mpc.qp.status == ISMPC_QP_SOLVED))
+            if (rec.interval_verdict != (rec.mpc.hard_status == ISMPC_QP_SOLVED))
                 out->feas_disagreements++;
         }
         if (hook)

@@ -25,6 +25,7 @@ typedef struct {
     double max_kkt;            /* largest KKT residual of the solved QPs */
     long feas_checked;         /* ticks where the exact interval and the solver were compared */
     long feas_disagreements;
+    long fallbacks;            /* ticks solved by the soft fallback */
 } tu_run_t;
 
 /** Run @p sc to its end with the feasibility analysis on; calls @p hook (may be NULL). */

@@ -254,6 +254,45 @@ START_TEST(footstep_adaptation_respects_kinematics)
 }
 END_TEST
 
+/* With fallback = soft an infeasible QP is solved with the stability constraint as a penalty:
+ * the run goes on, every such tick is flagged with the hard verdict, the ZMP constraints still
+ * hold. (Sim 3's truncated tail cannot walk, so the run still diverges later: a fallback keeps a
+ * plan coming, it does not make a wrong tail right.) */
+typedef struct {
+    long flagged, first_tick, mismatched;
+} fallback_ctx_t;
+
+static void count_fallbacks(const ismpc_runner_t *r, const ismpc_runner_record_t *rec, void *vctx)
+{
+    fallback_ctx_t *ctx = vctx;
+    (void)r;
+    if (rec->mpc.fallback) {
+        if (ctx->flagged++ == 0)
+            ctx->first_tick = rec->tick;
+        if (rec->mpc.hard_status != ISMPC_QP_INFEASIBLE || rec->mpc.qp.status != ISMPC_QP_SOLVED)
+            ctx->mismatched++;
+    }
+}
+
+START_TEST(soft_fallback_keeps_planning_and_says_so)
+{
+    ismpc_scenario_t *sc = malloc(sizeof *sc);
+    fallback_ctx_t ctx = {0, -1, 0};
+    tu_run_t run;
+    tu_load_scenario(sc, "scenarios/sim3_truncated.scn");
+    sc->params.fallback = ISMPC_FALLBACK_SOFT;
+    tu_run(sc, &run, count_fallbacks, &ctx);
+    ck_assert_int_eq(ctx.first_tick, 462); /* where the run without fallback stops */
+    ck_assert_int_gt(run.ticks, 463);
+    ck_assert_int_eq(run.fallbacks, ctx.flagged);
+    ck_assert_int_gt(ctx.flagged, 10);
+    ck_assert_int_eq(ctx.mismatched, 0);
+    ck_assert_msg(run.max_zmp_violation < 1e-8, "ZMP violation %g under the fallback", run.max_zmp_violation);
+    ck_assert_int_eq(run.feas_disagreements, 0); /* the analysis still predicts the hard verdict */
+    free(sc);
+}
+END_TEST
+
 /* A QP that needs more working-set changes than qp_max_iterations stops the run, named as such. */
 START_TEST(iteration_cap_stops_the_run)
 {
@@ -323,6 +362,7 @@ int main(void)
     tcase_add_test(tc, rotated_regions);
     tcase_add_test(tc, footstep_adaptation_respects_kinematics);
     tcase_add_test(tc, iteration_cap_stops_the_run);
+    tcase_add_test(tc, soft_fallback_keeps_planning_and_says_so);
     tcase_add_test(tc, warm_start_gives_the_cold_answer);
     suite_add_tcase(s, tc);
     return tu_run_suite(s);

@@ -57,6 +57,8 @@ START_TEST(test_set_parses_values_and_names_bad_ones)
     ck_assert_int_eq(p.tail, ISMPC_TAIL_PERIODIC);
     ck_assert_int_eq(ismpc_params_set(&p, "tail_form", "velocity", err, sizeof err), ISMPC_OK);
     ck_assert_int_eq(p.tail_form, ISMPC_TAIL_FORM_VELOCITY);
+    ck_assert_int_eq(ismpc_params_set(&p, "fallback", "soft", err, sizeof err), ISMPC_OK);
+    ck_assert_int_eq(p.fallback, ISMPC_FALLBACK_SOFT);
     ck_assert_int_eq(ismpc_params_set(&p, "controller", "standard", err, sizeof err), ISMPC_OK);
     ck_assert_int_eq(p.controller, ISMPC_CONTROLLER_STANDARD);
 
@@ -103,6 +105,7 @@ START_TEST(test_validation_names_the_field)
     expect_invalid("max_footsteps", "0", "max_footsteps");
     expect_invalid("qp_max_iterations", "0", "qp_max_iterations");
     expect_invalid("Tp", "inf", "Tp");
+    expect_invalid("fallback_weight", "0", "fallback_weight");
 }
 END_TEST
 

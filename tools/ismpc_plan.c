@@ -102,7 +102,8 @@ static void write_csv_row(FILE *f, const ismpc_runner_record_t *r)
     fprintf(f, "%.4f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%d,%s,%d,%.2f,%.9g,%.9g,"
                "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.2f\n",
             r->t, r->state.x[0], r->state.y[0], r->state.x[1], r->state.y[1], r->state.x[2],
-            r->state.y[2], r->dcm[0], r->dcm[1], r->support, ismpc_qp_result_str(r->mpc.qp.status),
+            r->state.y[2], r->dcm[0], r->dcm[1], r->support,
+            r->mpc.fallback ? "fallback" : ismpc_qp_result_str(r->mpc.qp.status),
             r->mpc.qp.iterations, r->mpc.qp_us, r->com_acc[0], r->com_acc[1], r->zmp_lo[0],
             r->zmp_hi[0], r->zmp_lo[1], r->zmp_hi[1], r->has_interval ? r->xu_lo[0] : nan_v,
             r->has_interval ? r->xu_hi[0] : nan_v, r->has_interval ? r->xu_lo[1] : nan_v,
@@ -190,18 +191,18 @@ static int parse_args(int argc, char **argv, options_t *o)
     return 0;
 }
 
-static void print_summary(long ticks, int run_state, double first_bad_t, double max_cz[2],
+static void print_summary(long ticks, long fallbacks, int run_state, double first_bad_t, double max_cz[2],
                           double max_dz[2], double max_viol, ismpc_samples_t *qp_us,
                           ismpc_samples_t *tick_us, ismpc_samples_t *iters, long checked,
                           long disagreements)
 {
     printf("{\"ticks\": %ld, \"all_feasible\": %s, \"first_infeasible_t\": ", ticks,
-           run_state == ISMPC_RUN_INFEASIBLE ? "false" : "true");
-    if (run_state == ISMPC_RUN_INFEASIBLE)
+           first_bad_t >= 0.0 ? "false" : "true");
+    if (first_bad_t >= 0.0)
         printf("%.4f", first_bad_t);
     else
         printf("null");
-    printf(", \"fallbacks\": 0, \"end\": \"%s\",\n", ismpc_run_state_str(run_state));
+    printf(", \"fallbacks\": %ld, \"end\": \"%s\",\n", fallbacks, ismpc_run_state_str(run_state));
     printf(" \"max_abs_com_minus_zmp\": {\"x\": %.6g, \"y\": %.6g}, "
            "\"max_abs_dcm_minus_zmp\": {\"x\": %.6g, \"y\": %.6g},\n",
            max_cz[0], max_cz[1], max_dz[0], max_dz[1]);
@@ -230,8 +231,8 @@ int main(int argc, char **argv)
     char csv_tmp[4096] = "", foot_tmp[4096] = "";
     const char *csv_path, *foot_path;
     ismpc_samples_t qp_us = {0}, tick_us = {0}, iters = {0};
-    double max_cz[2] = {0, 0}, max_dz[2] = {0, 0}, max_viol = 0.0, first_bad_t = 0.0;
-    long ticks = 0, checked = 0, disagreements = 0;
+    double max_cz[2] = {0, 0}, max_dz[2] = {0, 0}, max_viol = 0.0, first_bad_t = -1.0;
+    long ticks = 0, checked = 0, disagreements = 0, fallbacks = 0;
     int run_state, rc = 0;
 
     if (parse_args(argc, argv, &opt) != 0)
@@ -307,6 +308,7 @@ int main(int argc, char **argv)
             rc = 1;
             break;
         }
+        fallbacks += rec.mpc.fallback;
         ismpc_samples_push(&qp_us, rec.mpc.qp_us);
         ismpc_samples_push(&tick_us, rec.tick_us);
         ismpc_samples_push(&iters, rec.mpc.qp.iterations);
@@ -323,10 +325,10 @@ int main(int argc, char **argv)
         if (rec.interval_verdict >= 0) {
             /* the analysis' verdict against the solver's */
             checked++;
-            if (rec.interval_verdict != (rec.mpc.qp.status == ISMPC_QP_SOLVED))
+            if (rec.interval_verdict != (rec.mpc.hard_status == ISMPC_QP_SOLVED))
                 disagreements++;
         }
-        if (rec.mpc.qp.status != ISMPC_QP_SOLVED)
+        if (rec.mpc.hard_status == ISMPC_QP_INFEASIBLE && first_bad_t < 0.0)
             first_bad_t = rec.t;
     }
     run_state = ismpc_runner_state(runner);
@@ -336,7 +338,7 @@ int main(int argc, char **argv)
         write_footsteps(foot_path, ismpc_runner_plan(runner), sc.params.delta) != 0)
         rc = 2;
     if (rc == 0 && opt.summary)
-        print_summary(ticks, run_state, first_bad_t, max_cz, max_dz, max_viol, &qp_us, &tick_us,
+        print_summary(ticks, fallbacks, run_state, first_bad_t, max_cz, max_dz, max_viol, &qp_us, &tick_us,
                       &iters, checked, disagreements);
     if (rc == 0 && opt.plot_path && run_plot(csv_path, foot_path, opt.plot_path, &sc.params,
                                              opt.scenario_path) != 0)
