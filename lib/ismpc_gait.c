@@ -14,6 +14,10 @@ struct ismpc_gait {
     int cand_cap;
     ismpc_velocity_segment_t vel[ISMPC_SCENARIO_MAX_VEL];
     int n_vel;
+    int paused;
+    int pause_started;                  /* the pause profile below is set up */
+    ismpc_velocity_segment_t pause_vel[2]; /* while paused: the current command until the step in
+                                              progress ends, zero after */
     int mode;
     ismpc_footstep_t hist[2];  /* the footstep before the support foot, and the support foot */
     ismpc_footplan_t plan;     /* last tick's plan (adapted positions) */
@@ -132,6 +136,46 @@ ismpc_status ismpc_gait_set_velocity(ismpc_gait_t *g, const ismpc_velocity_segme
     return ISMPC_OK;
 }
 
+ismpc_status ismpc_gait_set_paused(ismpc_gait_t *g, int paused)
+{
+    if (!g || (paused != 0 && paused != 1))
+        return ISMPC_ERR_ARG;
+    g->paused = paused;
+    return ISMPC_OK;
+}
+
+/* The command in force: the pause profile while paused. */
+static const ismpc_velocity_segment_t *segments(const ismpc_gait_t *g)
+{
+    return g->paused ? g->pause_vel : g->vel;
+}
+
+static int n_segments(const ismpc_gait_t *g)
+{
+    return g->paused ? 2 : g->n_vel;
+}
+
+/* Entering a pause: keep the current command until the step in progress ends (its footstep
+ * lands as planned), zero from then on, so that the next step is the in-place last one. */
+static void begin_pause(ismpc_gait_t *g, double t)
+{
+    double v[3], t_stop = t;
+    ismpc_footsteps_velocity(g->vel, g->n_vel, t, v);
+    if (g->mode == ISMPC_GAIT_WALKING && g->plan.count > 2)
+        t_stop = (double)g->plan.step[2].ss_tick * g->p.delta;
+    else if (g->mode == ISMPC_GAIT_STARTING)
+        t_stop = (double)g->hist[1].ss_tick * g->p.delta;
+    g->pause_vel[0].t = -1e300;
+    g->pause_vel[0].vx = v[0];
+    g->pause_vel[0].vy = v[1];
+    g->pause_vel[0].omega = v[2];
+    /* half a tick early, so that the step starting exactly at t_stop sees the zero command */
+    t_stop -= 0.5 * g->p.delta;
+    g->pause_vel[1].t = t_stop > t ? t_stop : t;
+    g->pause_vel[1].vx = g->pause_vel[1].vy = g->pause_vel[1].omega = 0.0;
+    g->pause_started = 1;
+}
+
 static int is_zero(const double v[3])
 {
     return v[0] == 0.0 && v[1] == 0.0 && v[2] == 0.0;
@@ -142,11 +186,11 @@ static int moves_within(const ismpc_gait_t *g, double t0, double t1)
 {
     double v[3];
     int i;
-    ismpc_footsteps_velocity(g->vel, g->n_vel, t0, v);
+    ismpc_footsteps_velocity(segments(g), n_segments(g), t0, v);
     if (!is_zero(v))
         return 1;
-    for (i = 0; i < g->n_vel; i++) {
-        const ismpc_velocity_segment_t *s = &g->vel[i];
+    for (i = 0; i < n_segments(g); i++) {
+        const ismpc_velocity_segment_t *s = &segments(g)[i];
         if (s->t > t0 && s->t <= t1 && (s->vx != 0.0 || s->vy != 0.0 || s->omega != 0.0))
             return 1;
     }
@@ -160,8 +204,11 @@ static void start_walking(ismpc_gait_t *g, long tick, double t)
     double v[3];
     int i, left_first;
     ismpc_footstep_t left, right;
-    ismpc_footsteps_velocity(g->vel, g->n_vel, t + g->p.T_init_ds, v);
-    left_first = v[1] > 0.0 || v[2] > 0.0;
+    ismpc_footsteps_velocity(segments(g), n_segments(g), t + g->p.T_init_ds, v);
+    if (g->n_log > 2)
+        left_first = g->log[g->n_log - 1].foot == ISMPC_FOOT_RIGHT; /* feet keep alternating */
+    else
+        left_first = v[1] > 0.0 || v[2] > 0.0; /* the first start: step towards the motion */
     for (i = 0; i < 2; i++) {
         if (g->hist[i].foot == ISMPC_FOOT_LEFT)
             left = g->hist[i];
@@ -175,8 +222,9 @@ static void start_walking(ismpc_gait_t *g, long tick, double t)
     g->hist[0].ss_tick = tick;
     g->hist[1].ss_tick = tick + lround(g->p.T_init_ds / delta);
     g->mode = ISMPC_GAIT_STARTING;
-    /* keep the log in stepping order: the support foot last, so that feet alternate in it */
-    if (g->n_log >= 2 && g->n_log <= ISMPC_GAIT_LOG && g->log[g->n_log - 1].foot == g->hist[0].foot) {
+    /* the two initial feet (both down at the start) are logged support foot last, so that feet
+     * alternate in the log */
+    if (g->n_log == 2 && g->log[1].foot == g->hist[0].foot) {
         const ismpc_footstep_t tmp = g->log[g->n_log - 1];
         g->log[g->n_log - 1] = g->log[g->n_log - 2];
         g->log[g->n_log - 2] = tmp;
@@ -204,10 +252,15 @@ ismpc_status ismpc_gait_tick(ismpc_gait_t *g, long tick, const ismpc_mpc_state_t
         return ISMPC_ERR_ARG;
     memset(out, 0, sizeof *out);
     plan = &g->plan;
+    if (g->paused && !g->pause_started)
+        begin_pause(g, t);
+    if (!g->paused)
+        g->pause_started = 0;
 
     /* the template robot moves with the command (2) */
     if (g->last_tick >= 0)
-        ismpc_footsteps_integrate(g->vel, g->n_vel, g->template_pose, t - delta, t, g->template_pose);
+        ismpc_footsteps_integrate(segments(g), n_segments(g), g->template_pose, t - delta, t,
+                                  g->template_pose);
 
     /* touchdown of the first candidate of the last plan, where the last solve put it */
     if (g->mode == ISMPC_GAIT_WALKING && plan->count > 2 && plan->step[2].land_tick <= tick) {
@@ -238,8 +291,8 @@ ismpc_status ismpc_gait_tick(ismpc_gait_t *g, long tick, const ismpc_mpc_state_t
         req.support.theta = sup->theta;
         req.support.foot = sup->foot;
         req.support.t_ss = (double)sup->ss_tick * delta;
-        req.seg = g->vel;
-        req.n_seg = g->n_vel;
+        req.seg = segments(g);
+        req.n_seg = n_segments(g);
         st = ismpc_footsteps_generate(g->fs, &req, g->cand, g->cand_cap, &out->footsteps, err, sizeof err);
         if (st != ISMPC_OK)
             return st;
@@ -247,7 +300,7 @@ ismpc_status ismpc_gait_tick(ismpc_gait_t *g, long tick, const ismpc_mpc_state_t
         /* a stop: the first step that starts with zero command is the last one */
         for (j = 0; j < n_cand; j++) {
             double v[3];
-            ismpc_footsteps_velocity(g->vel, g->n_vel, g->cand[j].t_ss - g->cand[j].T_s, v);
+            ismpc_footsteps_velocity(segments(g), n_segments(g), g->cand[j].t_ss - g->cand[j].T_s, v);
             if (is_zero(v)) {
                 n_cand = j + 1;
                 stopping = 1;

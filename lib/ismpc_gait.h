@@ -14,8 +14,10 @@
  * - standing: both feet down, the region bounds both feet. Walking starts when the commanded
  *   velocity is non-zero somewhere within the next T_init_ds: the robot keeps both feet down for
  *   T_init_ds (the initial double support, with the large region) and then lifts the first swing
- *   foot, the left one when the command turns or moves left, else the right one.
+ *   foot: at the very start the left one when the command turns or moves left, else the right
+ *   one; after a stop the feet keep alternating.
  * - walking: as above.
+ * - pause: the command counts as zero until resumed (ismpc_gait_set_paused()).
  * - stop: the first candidate whose step starts with zero commanded velocity (vx = vy = omega = 0)
  *   is the last footstep: it lands beside the support foot (ell apart, the in-place step of the
  *   generator, whose rule-(1) duration at v = 0 is the longest), the plan ends standing, and once
@@ -89,6 +91,13 @@ ISMPC_EXPORT ismpc_status ismpc_gait_init(ismpc_gait_t **g, void *mem, size_t me
  */
 ISMPC_EXPORT ismpc_status ismpc_gait_set_velocity(ismpc_gait_t *g, const ismpc_velocity_segment_t *seg,
                                                   int count);
+
+/**
+ * Pause (1) or resume (0). While paused the command is taken as zero: the robot stops as for a
+ * zero command (last step beside the support foot, then standing) and the template robot waits;
+ * on resume the velocity profile applies again from the current time, through a new start.
+ */
+ISMPC_EXPORT ismpc_status ismpc_gait_set_paused(ismpc_gait_t *g, int paused);
 
 /**
  * One tick at t_k = tick * delta from the (measured) state @p s; ticks must advance by one.

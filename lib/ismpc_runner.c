@@ -17,6 +17,8 @@ struct ismpc_runner {
     ismpc_footplan_t candidates; /* the scenario's footsteps */
     ismpc_push_t push[ISMPC_SCENARIO_MAX_PUSH];
     int n_push;
+    ismpc_pause_t pause[ISMPC_SCENARIO_MAX_PAUSE];
+    int n_pause;
     ismpc_mpc_state_t state;
     ismpc_mpc_t *mpc;          /* explicit footsteps */
     ismpc_gait_t *gait;        /* velocity commands (then mpc is the gait's) */
@@ -107,6 +109,9 @@ ismpc_status ismpc_runner_init(ismpc_runner_t **out, void *mem, size_t mem_size,
     r->n_push = sc->n_push;
     for (i = 0; i < sc->n_push; i++)
         r->push[i] = sc->push[i];
+    r->n_pause = sc->n_pause;
+    for (i = 0; i < sc->n_pause; i++)
+        r->pause[i] = sc->pause[i];
     /* at rest, ZMP under the CoM, by default midway between the initial feet */
     {
         double cx = 0.5 * (r->plan.step[0].x + r->plan.step[1].x);
@@ -212,6 +217,11 @@ ismpc_status ismpc_runner_step(ismpc_runner_t *r, ismpc_runner_record_t *rec)
 
     if (r->gait) {
         ismpc_gait_output_t g;
+        int paused = 0;
+        for (j = 0; j < r->n_pause; j++)
+            if (rec->t >= r->pause[j].t_start && rec->t < r->pause[j].t_end)
+                paused = 1;
+        ismpc_gait_set_paused(r->gait, paused);
         t0 = now(r);
         st = ismpc_gait_tick(r->gait, r->tick, &r->state, acc, &next, com_acc, &g);
         rec->tick_us = now(r) - t0;

@@ -125,7 +125,8 @@ ismpc_status ismpc_scenario_parse(ismpc_scenario_t *sc, const char *text, const 
             have_robot = 1;
             continue;
         }
-        is_repeat = !strcmp(key, "vel") || !strcmp(key, "footstep") || !strcmp(key, "push");
+        is_repeat = !strcmp(key, "vel") || !strcmp(key, "footstep") || !strcmp(key, "push") ||
+                    !strcmp(key, "pause");
         if (!is_repeat) {
             for (k = 0; k < n_seen; k++) {
                 if (strcmp(seen[k].key, key) == 0) {
@@ -204,6 +205,26 @@ ismpc_status ismpc_scenario_parse(ismpc_scenario_t *sc, const char *text, const 
             sc->push[sc->n_push].fy = v[2];
             sc->push[sc->n_push].duration = v[3];
             sc->n_push++;
+        } else if (!strcmp(key, "pause")) {
+            double v[2];
+            if (sc->n_pause >= ISMPC_SCENARIO_MAX_PAUSE) {
+                ismpc_internal_msg(err, errlen, "%s:%d: key 'pause': more than %d pauses", source,
+                                   line_no, ISMPC_SCENARIO_MAX_PAUSE);
+                return ISMPC_ERR_PARSE;
+            }
+            if (!parse_numbers(value, v, 2, why, sizeof why)) {
+                ismpc_internal_msg(err, errlen, "%s:%d: key 'pause' (t_start t_end): %s", source,
+                                   line_no, why);
+                return ISMPC_ERR_PARSE;
+            }
+            if (v[0] < 0.0 || v[1] <= v[0]) {
+                ismpc_internal_msg(err, errlen, "%s:%d: key 'pause': needs 0 <= t_start < t_end", source,
+                                   line_no);
+                return ISMPC_ERR_PARSE;
+            }
+            sc->pause[sc->n_pause].t_start = v[0];
+            sc->pause[sc->n_pause].t_end = v[1];
+            sc->n_pause++;
         } else if (!strcmp(key, "com")) {
             if (!parse_numbers(value, sc->com, 2, why, sizeof why)) {
                 ismpc_internal_msg(err, errlen, "%s:%d: key 'com' (x y): %s", source, line_no, why);
@@ -249,6 +270,10 @@ ismpc_status ismpc_scenario_parse(ismpc_scenario_t *sc, const char *text, const 
     if (sc->n_footsteps > 0 && sc->n_vel > 0) {
         ismpc_internal_msg(err, errlen, "%s: both 'footstep' and 'vel' lines: give explicit "
                                         "footsteps or velocity commands, not both", source);
+        return ISMPC_ERR_PARAM;
+    }
+    if (sc->n_pause > 0 && sc->n_vel == 0) {
+        ismpc_internal_msg(err, errlen, "%s: key 'pause' needs velocity commands ('vel' lines)", source);
         return ISMPC_ERR_PARAM;
     }
     if (sc->n_footsteps == 0 && sc->n_vel == 0) {

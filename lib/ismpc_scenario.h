@@ -4,7 +4,7 @@
  *
  * The library does no file I/O: callers read the file and pass its text and name. Rules:
  * `robot` must be the first key (it selects the preset every later key overrides); scalar keys
- * may appear once; `vel`, `footstep` and `push` repeat; unknown keys, malformed values and
+ * may appear once; `vel`, `footstep`, `push` and `pause` repeat; unknown keys, malformed values and
  * missing fields are errors that name the source, the line and the key.
  */
 #ifndef ISMPC_SCENARIO_H
@@ -36,6 +36,14 @@ typedef struct {
     double t, fx, fy, duration; /**< s, N, N, s */
 } ismpc_push_t;
 
+/** Most pause intervals a scenario holds. */
+#define ISMPC_SCENARIO_MAX_PAUSE 16
+
+/** The generator is paused from t_start to t_end (`pause = t_start t_end`). */
+typedef struct {
+    double t_start, t_end; /**< s */
+} ismpc_pause_t;
+
 /** A parsed scenario. */
 typedef struct {
     ismpc_params_t params;  /**< preset + overrides, validated */
@@ -48,6 +56,8 @@ typedef struct {
     double com[2];          /**< m, initial CoM (at rest) */
     int n_push;
     ismpc_push_t push[ISMPC_SCENARIO_MAX_PUSH];
+    int n_pause;            /**< pause intervals (velocity commands only) */
+    ismpc_pause_t pause[ISMPC_SCENARIO_MAX_PAUSE];
 } ismpc_scenario_t;
 
 /**

@@ -21,6 +21,7 @@ typedef struct {
     int touchdowns;
     int swing_ticks;
     double max_swing_z;
+    int restarts;
 } gait_ctx_t;
 
 static void keep(const ismpc_runner_t *r, const ismpc_runner_record_t *rec, void *vctx)
@@ -42,7 +43,7 @@ static void run_walk(const char *file, ismpc_scenario_t *sc, gait_ctx_t *ctx)
 {
     const ismpc_params_t *p = &sc->params;
     tu_run_t run;
-    int j;
+    int j, k;
     char path[256];
     snprintf(path, sizeof path, "scenarios/%s.scn", file);
     tu_load_scenario(sc, path);
@@ -72,15 +73,24 @@ static void run_walk(const char *file, ismpc_scenario_t *sc, gait_ctx_t *ctx)
         ck_assert_msg(fabs(ly - side * p->ell) <= 0.5 * p->d_ay + 1e-8, "%s: footstep %d coronal %g",
                       file, j, ly);
         if (j >= 3) {
-            /* rule (1) at the step's start, to the sampling tick the timing is rounded to */
+            /* rule (1) at the step's start, to the sampling tick the timing is rounded to; a
+             * step longer than the longest one (v = 0) follows a pause: a restart, counted */
             const double t0 = a->ss_tick * p->delta, t1 = b->ss_tick * p->delta;
             double v[3];
+            if (t1 - t0 > ismpc_footsteps_step_duration(p, 0.0) + 1.01 * p->delta) {
+                ctx->restarts++;
+                continue;
+            }
             ismpc_footsteps_velocity(sc->vel, sc->n_vel, t0, v);
+            for (k = 0; k < sc->n_pause; k++)
+                if (t0 >= sc->pause[k].t_start && t0 < sc->pause[k].t_end)
+                    v[0] = v[1] = v[2] = 0.0; /* paused: the command counts as zero */
             ck_assert_msg(fabs((t1 - t0) - ismpc_footsteps_step_duration(p, hypot(v[0], v[1]))) <= 1.01 * p->delta,
                           "%s: step %d lasts %g s, rule (1) says %g s", file, j, t1 - t0,
                           ismpc_footsteps_step_duration(p, hypot(v[0], v[1])));
         }
     }
+    ck_assert_msg(ctx->restarts <= sc->n_pause, "%s: %d steps break rule (1)", file, ctx->restarts);
     /* the stop: at rest, the CoM between the last two feet */
     {
         const ismpc_footstep_t *a = &ctx->executed.step[ctx->executed.count - 2];
@@ -147,6 +157,29 @@ START_TEST(nao_circle_footsteps_are_tangent)
 }
 END_TEST
 
+/* NAO paused from 3 s to 6 s: it finishes the step in progress, steps in place, stands, and
+ * walks on after the pause through a new start. */
+START_TEST(nao_pause_stops_and_resumes)
+{
+    ismpc_scenario_t *sc = malloc(sizeof *sc);
+    gait_ctx_t *ctx = malloc(sizeof *ctx);
+    int j, during = 0, after = 0;
+    run_walk("nao_pause", sc, ctx);
+    for (j = 2; j < ctx->executed.count; j++) {
+        const double t = ctx->executed.step[j].land_tick * sc->params.delta;
+        if (t > 4.5 && t < 7.0)
+            during++;
+        if (t >= 7.0)
+            after++;
+    }
+    ck_assert_msg(during == 0, "%d footsteps land while paused", during);
+    ck_assert_msg(after >= 3, "%d footsteps after the pause", after);
+    ck_assert_int_eq(ctx->restarts, 1);
+    free(ctx);
+    free(sc);
+}
+END_TEST
+
 /* HRP-4 at 0.1 then 0.3 m/s (Figs. 15-16): longer and quicker steps, then a stop. */
 START_TEST(hrp4_speedup_lengthens_and_quickens_steps)
 {
@@ -177,6 +210,7 @@ int main(void)
     TCase *tl = tcase_create("hrp4");
     tcase_add_test(tc, nao_forward_is_capped_by_the_kinematic_region);
     tcase_add_test(tc, nao_circle_footsteps_are_tangent);
+    tcase_add_test(tc, nao_pause_stops_and_resumes);
     tcase_add_test(tl, hrp4_speedup_lengthens_and_quickens_steps);
     tcase_set_tags(tl, "long");
     suite_add_tcase(s, tc);

@@ -70,6 +70,9 @@ START_TEST(test_errors_name_line_and_key)
     expect_error("# nothing\n\n", ISMPC_ERR_PARSE, "no 'robot' key");
     expect_error("robot = nao\nduration = 2\nTc = 3\n", ISMPC_ERR_PARAM, "bad.scn: Tc = 3 exceeds Tp = 2");
     expect_error("robot = nao\nduration = 2\n", ISMPC_ERR_PARAM, "nothing to walk");
+    expect_error("robot = nao\nduration = 2\npause = 1 2\nfootstep = 0 -0.05 0 0\nfootstep = 0 0.05 0 0\n",
+                 ISMPC_ERR_PARAM, "'pause' needs velocity commands");
+    expect_error("robot = nao\nduration = 2\npause = 2 1\n", ISMPC_ERR_PARSE, "bad.scn:3: key 'pause'");
     expect_error("robot = nao\nduration = 2\nfootstep = 0 -0.05 0 0\nfootstep = 0 0.05 0 0\n"
                  "vel = 0 0.1 0 0\n", ISMPC_ERR_PARAM, "not both");
     expect_error("robot = nao\nduration = 2\nfootstep = 0 0 0 0\n", ISMPC_ERR_PARAM, "one footstep given");
