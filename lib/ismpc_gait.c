@@ -357,6 +357,15 @@ const ismpc_footplan_t *ismpc_gait_plan(const ismpc_gait_t *g)
     return g ? &g->plan : NULL;
 }
 
+void ismpc_gait_template(const ismpc_gait_t *g, double pose[3])
+{
+    if (!g || !pose)
+        return;
+    pose[0] = g->template_pose[0];
+    pose[1] = g->template_pose[1];
+    pose[2] = g->template_pose[2];
+}
+
 const ismpc_mpc_t *ismpc_gait_mpc(const ismpc_gait_t *g)
 {
     return g ? g->mpc : NULL;

@@ -114,6 +114,9 @@ ISMPC_EXPORT ismpc_status ismpc_gait_tick(ismpc_gait_t *g, long tick, const ismp
 /** @return the plan of the last tick, with the adapted footstep positions. */
 ISMPC_EXPORT const ismpc_footplan_t *ismpc_gait_plan(const ismpc_gait_t *g);
 
+/** Template robot pose (2) at the last tick: x m, y m, theta rad (unwrapped). */
+ISMPC_EXPORT void ismpc_gait_template(const ismpc_gait_t *g, double pose[3]);
+
 /** @return the MPC workspace (QP dumps, feasibility analysis). */
 ISMPC_EXPORT const ismpc_mpc_t *ismpc_gait_mpc(const ismpc_gait_t *g);
 

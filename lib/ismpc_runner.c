@@ -230,6 +230,8 @@ ismpc_status ismpc_runner_step(ismpc_runner_t *r, ismpc_runner_record_t *rec)
         rec->touchdown = g.touchdown;
         rec->stopping = g.stopping;
         rec->swing = g.swing;
+        rec->has_template = 1;
+        ismpc_gait_template(r->gait, rec->template_pose);
         plan = ismpc_gait_plan(r->gait);
     } else {
         /* footsteps not down yet are offered at their candidate positions */

@@ -74,6 +74,8 @@ typedef struct {
     int touchdown;             /**< velocity-command runs: 1 if a footstep touched down */
     int stopping;              /**< velocity-command runs: 1 if the plan ends standing */
     ismpc_swing_plan_ref_t swing; /**< velocity-command runs: swing foot at t_k */
+    int has_template;          /**< 1 for velocity-command runs */
+    double template_pose[3];   /**< template robot (2) at t_k: x m, y m, theta rad */
 } ismpc_runner_record_t;
 
 /** Opaque runner. */

@@ -203,6 +203,83 @@ START_TEST(hrp4_speedup_lengthens_and_quickens_steps)
 }
 END_TEST
 
+/* The CoM's end against the template path's end (2), integrated over the whole command. The
+ * robot walks the path's shape from its own feet, so it lags by about the start-up (T_init_ds
+ * plus the first single support) and, where (7) caps the steps (NAO's d_ax, the lateral d_ay),
+ * by the shortfall; the bounds below are the measured distances plus a margin, per scenario. */
+static void check_end(const char *file, const ismpc_scenario_t *sc, const gait_ctx_t *ctx, double tol)
+{
+    const double zero[3] = {0.0, 0.0, 0.0};
+    double end[3];
+    ismpc_footsteps_integrate(sc->vel, sc->n_vel, zero, 0.0, sc->duration, end);
+    ck_assert_msg(hypot(ctx->last.x[0] - end[0], ctx->last.y[0] - end[1]) < tol,
+                  "%s: CoM ends at (%g, %g), template path at (%g, %g)", file, ctx->last.x[0],
+                  ctx->last.y[0], end[0], end[1]);
+}
+
+typedef struct {
+    const char *file;
+    double end_tol; /* m */
+} walk_case_t;
+
+static const walk_case_t NAO_CASES[] = {
+    {"nao_forward_backward", 0.15}, /* back at the start: the lag cancels */
+    {"nao_l", 0.45},                /* d_ax caps the forward steps, d_ay the lateral ones */
+    {"nao_diagonal", 0.15},
+    {"nao_rotate", 0.05},
+};
+
+static const walk_case_t HRP4_CASES[] = {
+    {"hrp4_forward_backward", 0.25},
+    {"hrp4_l", 0.8},        /* lateral steps capped at d_ay / 2 = 0.035 m beyond ell */
+    {"hrp4_circle", 0.2},
+    {"hrp4_diagonal", 0.55}, /* the lateral half of the motion is capped likewise */
+    {"hrp4_rotate", 0.05},
+    {"hrp4_cusp", 0.35},
+};
+
+static void walk_case(const walk_case_t *c)
+{
+    ismpc_scenario_t *sc = malloc(sizeof *sc);
+    gait_ctx_t *ctx = malloc(sizeof *ctx);
+    int j;
+    run_walk(c->file, sc, ctx);
+    check_end(c->file, sc, ctx, c->end_tol);
+    if (strstr(c->file, "diagonal") || strstr(c->file, "forward_backward") || strstr(c->file, "_l")) {
+        /* no omega: every footstep keeps the initial heading */
+        for (j = 0; j < ctx->executed.count; j++)
+            ck_assert_msg(fabs(ctx->executed.step[j].theta) < 1e-12, "%s: footstep %d turned to %g",
+                          c->file, j, ctx->executed.step[j].theta);
+    }
+    if (strstr(c->file, "rotate")) {
+        /* in place: the feet stay near the start and turn, with the longest steps (v = 0) */
+        const ismpc_footstep_t *last = &ctx->executed.step[ctx->executed.count - 1];
+        for (j = 0; j < ctx->executed.count; j++)
+            ck_assert(hypot(ctx->executed.step[j].x, ctx->executed.step[j].y) < 0.1 + sc->params.ell);
+        ck_assert_msg(fabs(last->theta) > 1.0, "%s: turned only %g rad", c->file, last->theta);
+    }
+    if (strstr(c->file, "cusp")) {
+        /* two quarter turns, then straight: the last footsteps face backwards (theta = pi) */
+        const ismpc_footstep_t *last = &ctx->executed.step[ctx->executed.count - 1];
+        ck_assert_msg(fabs(last->theta - 3.14159265358979) < sc->params.theta_max,
+                      "%s: ends facing %g rad", c->file, last->theta);
+    }
+    free(ctx);
+    free(sc);
+}
+
+START_TEST(nao_walks)
+{
+    walk_case(&NAO_CASES[_i]);
+}
+END_TEST
+
+START_TEST(hrp4_walks)
+{
+    walk_case(&HRP4_CASES[_i]);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("gait");
@@ -211,7 +288,9 @@ int main(void)
     tcase_add_test(tc, nao_forward_is_capped_by_the_kinematic_region);
     tcase_add_test(tc, nao_circle_footsteps_are_tangent);
     tcase_add_test(tc, nao_pause_stops_and_resumes);
+    tcase_add_loop_test(tc, nao_walks, 0, (int)(sizeof NAO_CASES / sizeof NAO_CASES[0]));
     tcase_add_test(tl, hrp4_speedup_lengthens_and_quickens_steps);
+    tcase_add_loop_test(tl, hrp4_walks, 0, (int)(sizeof HRP4_CASES / sizeof HRP4_CASES[0]));
     tcase_set_tags(tl, "long");
     suite_add_tcase(s, tc);
     suite_add_tcase(s, tl);

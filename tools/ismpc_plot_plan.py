@@ -36,6 +36,8 @@ TRAJ_NUMERIC_COLUMNS = (
     "xu_lo_x", "xu_hi_x", "xu_lo_y", "xu_hi_y",
 )
 TRAJ_TEXT_COLUMNS = ("qp_status",)
+# velocity-command runs: the template robot (2) and the CoM velocity (Figs. 16 and 18)
+TRAJ_OPTIONAL_COLUMNS = ("template_x", "template_y", "template_theta", "com_vx", "com_vy")
 FOOT_NUMERIC_COLUMNS = ("index", "x", "y", "theta", "t_land")
 FOOT_TEXT_COLUMNS = ("foot",)
 FOOT_NAMES = ("L", "R")
@@ -59,12 +61,13 @@ class InputError(Exception):
     """A problem with the command-line inputs; the message is shown to the user as is."""
 
 
-def read_table(path, numeric_columns, text_columns, choices=None):
+def read_table(path, numeric_columns, text_columns, choices=None, optional_numeric=()):
     """Read the named columns of a CSV file with a header line.
 
     Returns a dict: column name -> numpy array (numeric columns, float; 'nan' and 'inf'
     accepted) or list of str (text columns), plus "_line" -> the file line of each row.
-    choices maps a text column to the tuple of values it may take.
+    choices maps a text column to the tuple of values it may take. optional_numeric columns
+    are read when the header has them (older files and explicit-footstep runs may not).
     """
     choices = choices or {}
     wanted = tuple(numeric_columns) + tuple(text_columns)
@@ -80,6 +83,10 @@ def read_table(path, numeric_columns, text_columns, choices=None):
             missing = [name for name in wanted if name not in header]
             if missing:
                 raise InputError(f"{path}: missing column(s): {', '.join(missing)}")
+            present = tuple(name for name in optional_numeric if name in header)
+            numeric_columns = tuple(numeric_columns) + present
+            wanted = wanted + present
+            values.update({name: [] for name in present})
             position = {name: header.index(name) for name in wanted}
             for row in reader:
                 if not any(cell.strip() for cell in row):
@@ -125,7 +132,8 @@ def require_finite(path, table, columns):
 
 
 def read_inputs(traj_path, foot_path):
-    traj = read_table(traj_path, TRAJ_NUMERIC_COLUMNS, TRAJ_TEXT_COLUMNS)
+    traj = read_table(traj_path, TRAJ_NUMERIC_COLUMNS, TRAJ_TEXT_COLUMNS,
+                      optional_numeric=TRAJ_OPTIONAL_COLUMNS)
     if len(traj["t"]) == 0:
         raise InputError(f"{traj_path}: empty trajectory (a header but no rows)")
     require_finite(traj_path, traj, ("t",))
@@ -165,6 +173,9 @@ def draw_top_view(ax, traj, steps, dzx, dzy):
         ax.annotate(f"{steps['index'][i]:g}", (steps["x"][i], steps["y"][i]),
                     fontsize=7, ha="center", va="center", color="0.3")
 
+    if has_template(traj):
+        ax.plot(finite_or_nan(traj["template_x"]), finite_or_nan(traj["template_y"]),
+                color="black", linewidth=0.8, label="template path (2)")
     ax.plot(finite_or_nan(traj["dcm_x"]), finite_or_nan(traj["dcm_y"]), color=DCM_COLOR,
             linestyle="--", linewidth=0.8, label="DCM")
     ax.plot(finite_or_nan(traj["zmp_x"]), finite_or_nan(traj["zmp_y"]), color=ZMP_COLOR,
@@ -231,10 +242,30 @@ def draw_dcm(ax, traj):
     ax.legend(loc="best", fontsize=8)
 
 
+def has_template(traj):
+    return "template_x" in traj and np.isfinite(traj["template_x"]).any()
+
+
+def draw_sagittal_velocity(ax, traj):
+    """CoM velocity along the template robot's heading (the sagittal velocity of Figs. 16, 18)."""
+    t = traj["t"]
+    theta = traj["template_theta"]
+    v = np.cos(theta) * traj["com_vx"] + np.sin(theta) * traj["com_vy"]
+    ax.plot(t, finite_or_nan(v), color=COM_COLOR, linewidth=1.2, label="CoM sagittal velocity")
+    mark_end(ax, traj)
+    ax.set_ylabel("v [m/s]")
+    ax.set_xlabel("t [s]")
+    ax.grid(True, linewidth=0.3)
+    ax.legend(loc="best", fontsize=8)
+
+
 def render(traj, steps, dzx, dzy, title):
     # constrained layout makes room for the suptitle and the legend below the top view
-    fig = Figure(figsize=FIGURE_SIZE_IN, dpi=FIGURE_DPI, layout="constrained")
-    grid = fig.add_gridspec(4, 1, height_ratios=(1.6, 1, 1, 1))
+    sagittal = has_template(traj) and "com_vx" in traj and "com_vy" in traj
+    fig = Figure(figsize=(FIGURE_SIZE_IN[0], FIGURE_SIZE_IN[1] + (2 if sagittal else 0)),
+                 dpi=FIGURE_DPI, layout="constrained")
+    grid = fig.add_gridspec(5 if sagittal else 4, 1,
+                            height_ratios=(1.6, 1, 1, 1, 1) if sagittal else (1.6, 1, 1, 1))
     top = fig.add_subplot(grid[0])
     ax_x = fig.add_subplot(grid[1])
     ax_y = fig.add_subplot(grid[2], sharex=ax_x)
@@ -243,6 +274,9 @@ def render(traj, steps, dzx, dzy, title):
     draw_axis_against_time(ax_x, traj, "x")
     draw_axis_against_time(ax_y, traj, "y")
     draw_dcm(ax_dcm, traj)
+    if sagittal:
+        ax_dcm.set_xlabel("")
+        draw_sagittal_velocity(fig.add_subplot(grid[4], sharex=ax_x), traj)
     fig.suptitle(title)
     return fig
 
