@@ -63,6 +63,7 @@ target_compile_definitions(ismpc-plan PRIVATE ISMPC_SOURCE_DIR="${CMAKE_CURRENT_
 
 add_executable(ismpc-bench tools/ismpc_bench.c)
 target_link_libraries(ismpc-bench ismpc_toolsupport)
+target_compile_definitions(ismpc-bench PRIVATE ISMPC_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 # Tests ---------------------------------------------------------------------------------------
 if(ISMPC_TESTS)

@@ -1,6 +1,6 @@
 # Thin user-facing wrapper around CMake. Every verb installs what is missing and builds first.
 #   make test    unit + scenario tests, release build and an ASan/UBSan build
-#   make demo    the main job: run a preset scenario on the LIP and write its plots
+#   make demo    the main job: HRP-4's cusp walk and the paper's Sims 2 and 4 on the LIP, with plots
 #   make bench   solve and tick times (median / p99 / max)
 # Options: WERROR=ON (CI), JOBS=N.
 
@@ -42,7 +42,7 @@ bench: build
 
 demo: build
 	@mkdir -p $(DEMO)
-	@for s in sim2_ismpc_periodic sim2_standard sim4_anticipative sim4_periodic; do \
+	@for s in hrp4_cusp sim2_ismpc_periodic sim2_standard sim4_anticipative sim4_periodic; do \
 	  echo "== $$s"; \
 	  $(RELEASE)/ismpc-plan tests/scenarios/$$s.scn --summary --csv $(DEMO)/$$s.csv \
 	    --footsteps $(DEMO)/$$s.footsteps.csv --plot $(DEMO)/$$s.png; rc=$$?; \

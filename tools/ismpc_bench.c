@@ -8,6 +8,9 @@
  * measured in the same run, every 10th QP is solved again from a cold start by a second solver
  * workspace; the ratio cold / warm of the medians is printed.
  *
+ * Then the gait generator along the shipped velocity scenarios (NAO forward-backward, HRP-4 at
+ * 0.1 then 0.3 m/s at 100 Hz and at 200 Hz, the latter cut to 6 s): the whole tick and the QP.
+ *
  * Absolute times on shared machines are noisy; compare ratios and iteration counts across runs.
  */
 #include <math.h>
@@ -127,6 +130,62 @@ static int bench(const config_t *c)
     return 0;
 }
 
+/* The gait generator along a shipped velocity scenario: the whole tick (footsteps + QP build +
+ * solve + swing) and the QP alone. */
+static int bench_scenario(const char *name, const char *file, double delta, double max_duration)
+{
+    static ismpc_scenario_t sc;
+    char path[4096], err[512];
+    char *text;
+    ismpc_runner_settings_t rs;
+    ismpc_runner_t *r;
+    ismpc_samples_t qp = {0}, tick = {0}, iters = {0};
+    void *mem;
+    size_t need;
+    snprintf(path, sizeof path, "%s/tests/scenarios/%s", ISMPC_SOURCE_DIR, file);
+    text = ismpc_read_text_file(path, err, sizeof err);
+    if (!text || ismpc_scenario_parse(&sc, text, path, err, sizeof err) != ISMPC_OK) {
+        fprintf(stderr, "ismpc-bench: %s\n", err);
+        free(text);
+        return -1;
+    }
+    free(text);
+    sc.params.delta = delta;
+    if (sc.duration > max_duration)
+        sc.duration = max_duration;
+    need = ismpc_runner_work_size(&sc);
+    mem = malloc(need);
+    rs.clock = ismpc_tool_now_us;
+    rs.clock_ctx = NULL;
+    rs.analyse_feasibility = 0;
+    if (!mem || ismpc_runner_init(&r, mem, need, &sc, &rs, err, sizeof err) != ISMPC_OK) {
+        fprintf(stderr, "ismpc-bench: %s: %s\n", name, err);
+        free(mem);
+        return -1;
+    }
+    while (ismpc_runner_state(r) == ISMPC_RUN_RUNNING) {
+        ismpc_runner_record_t rec;
+        ismpc_runner_step(r, &rec);
+        if (rec.mpc.qp.status != ISMPC_QP_SOLVED)
+            break;
+        ismpc_samples_push(&qp, rec.mpc.qp_us);
+        ismpc_samples_push(&tick, rec.tick_us);
+        ismpc_samples_push(&iters, rec.mpc.qp.iterations);
+    }
+    printf("%-28s %4d %6zu %8.0f %8.0f %8.0f %9.0f %8.0f %8.0f %5.0f %5.0f %8s   %s\n", name,
+           ismpc_params_control_ticks(&sc.params), qp.n, ismpc_samples_percentile(&qp, 50),
+           ismpc_samples_percentile(&qp, 99), ismpc_samples_max(&qp),
+           ismpc_samples_percentile(&tick, 50), ismpc_samples_percentile(&tick, 99),
+           ismpc_samples_max(&tick), ismpc_samples_percentile(&iters, 50), ismpc_samples_max(&iters),
+           "-", ismpc_run_state_str(ismpc_runner_state(r)));
+    fflush(stdout);
+    ismpc_samples_free(&qp);
+    ismpc_samples_free(&tick);
+    ismpc_samples_free(&iters);
+    free(mem);
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     static const config_t configs[] = {
@@ -152,5 +211,11 @@ int main(int argc, char **argv)
         if (bench(&c) != 0)
             return 1;
     }
+    printf("\nThe gait generator from velocity commands (footsteps + QP build + solve + swing per "
+           "tick), beta 1e4:\n");
+    if (bench_scenario("gait nao forward-backward", "nao_forward_backward.scn", 0.01, quick ? 3.0 : 13.0) != 0 ||
+        bench_scenario("gait hrp4 vx 0.1 -> 0.3", "hrp4_speedup.scn", 0.01, quick ? 3.0 : 14.0) != 0 ||
+        bench_scenario("gait hrp4 200Hz vx 0.1 -> 0.3", "hrp4_speedup.scn", 0.005, quick ? 1.5 : 6.0) != 0)
+        return 1;
     return 0;
 }
