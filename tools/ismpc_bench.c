@@ -54,47 +54,52 @@ static void make_walk(ismpc_scenario_t *sc, const config_t *c)
     sc->params.T_ds = floor(Tds / p->delta + 0.5) * p->delta;
 }
 
-static int bench(const config_t *c)
+/* Run @p sc in closed loop and print one table row: the QP alone and the whole tick. With
+ * @p cold_baseline, every 10th QP is solved again from a cold start by a second solver
+ * workspace, and the ratio of the medians is printed. */
+static int measure(const char *name, ismpc_scenario_t *sc, int cold_baseline)
 {
-    static ismpc_scenario_t sc;
     ismpc_runner_settings_t rs;
     ismpc_runner_t *r;
     ismpc_samples_t qp = {0}, tick = {0}, iters = {0}, warm = {0}, cold = {0};
-    ismpc_qp_t *cold_qp;
+    ismpc_qp_t *cold_qp = NULL;
     ismpc_qp_dims_t dims;
     ismpc_qp_settings_t qs = ismpc_qp_settings_default();
-    void *mem, *cold_mem;
-    double *x;
+    void *mem, *cold_mem = NULL;
+    double *x = NULL;
+    char ratio[32] = "-";
     size_t need;
     char err[256];
     long k = 0;
-    int C;
+    const int C = ismpc_params_control_ticks(&sc->params);
 
-    memset(&sc, 0, sizeof sc);
-    ismpc_params_preset(&sc.params, c->robot);
-    sc.params.delta = c->delta;
-    sc.params.beta = c->beta;
-    sc.duration = c->duration;
-    make_walk(&sc, c);
-    need = ismpc_runner_work_size(&sc);
+    need = ismpc_runner_work_size(sc);
     mem = malloc(need);
     rs.clock = ismpc_tool_now_us;
     rs.clock_ctx = NULL;
     rs.analyse_feasibility = 0;
-    if (!mem || ismpc_runner_init(&r, mem, need, &sc, &rs, err, sizeof err) != ISMPC_OK) {
-        fprintf(stderr, "ismpc-bench: %s: %s\n", c->name, err);
+    if (!mem || ismpc_runner_init(&r, mem, need, sc, &rs, err, sizeof err) != ISMPC_OK) {
+        fprintf(stderr, "ismpc-bench: %s: %s\n", name, err);
         free(mem);
         return -1;
     }
-    C = ismpc_params_control_ticks(&sc.params);
-    dims.n = 2 * C + 2 * sc.params.max_footsteps;
-    dims.meq = 2;
-    dims.min = dims.n;
-    qs.warm_start = 0;
-    qs.max_iterations = sc.params.qp_max_iterations;
-    cold_mem = malloc(ismpc_qp_work_size(&dims));
-    x = malloc((size_t)dims.n * sizeof *x);
-    ismpc_qp_init(&cold_qp, cold_mem, ismpc_qp_work_size(&dims), &dims, &qs);
+    if (cold_baseline) {
+        dims.n = 2 * C + 2 * sc->params.max_footsteps;
+        dims.meq = 2;
+        dims.min = dims.n;
+        qs.warm_start = 0;
+        qs.max_iterations = sc->params.qp_max_iterations;
+        cold_mem = malloc(ismpc_qp_work_size(&dims));
+        x = malloc((size_t)dims.n * sizeof *x);
+        if (!cold_mem || !x ||
+            ismpc_qp_init(&cold_qp, cold_mem, ismpc_qp_work_size(&dims), &dims, &qs) != ISMPC_OK) {
+            fprintf(stderr, "ismpc-bench: %s: no memory for the cold baseline\n", name);
+            free(x);
+            free(cold_mem);
+            free(mem);
+            return -1;
+        }
+    }
     while (ismpc_runner_state(r) == ISMPC_RUN_RUNNING) {
         ismpc_runner_record_t rec;
         ismpc_runner_step(r, &rec);
@@ -103,7 +108,7 @@ static int bench(const config_t *c)
         ismpc_samples_push(&qp, rec.mpc.qp_us);
         ismpc_samples_push(&tick, rec.tick_us);
         ismpc_samples_push(&iters, rec.mpc.qp.iterations);
-        if (k++ % 10 == 0) {
+        if (cold_qp && k++ % 10 == 0) {
             ismpc_qp_info_t info;
             const double t0 = ismpc_tool_now_us(NULL);
             ismpc_qp_solve(cold_qp, ismpc_mpc_last_qp(ismpc_runner_mpc(r)), x, NULL, NULL, &info);
@@ -111,12 +116,14 @@ static int bench(const config_t *c)
             ismpc_samples_push(&warm, rec.mpc.qp_us);
         }
     }
-    printf("%-28s %4d %6zu %8.0f %8.0f %8.0f %9.0f %8.0f %8.0f %5.0f %5.0f %8.2f   %s\n", c->name, C,
+    if (cold_qp)
+        snprintf(ratio, sizeof ratio, "%.2f",
+                 ismpc_samples_percentile(&cold, 50) / ismpc_samples_percentile(&warm, 50));
+    printf("%-30s %4d %6zu %8.0f %8.0f %8.0f %9.0f %8.0f %8.0f %5.0f %5.0f %8s   %s\n", name, C,
            qp.n, ismpc_samples_percentile(&qp, 50), ismpc_samples_percentile(&qp, 99),
            ismpc_samples_max(&qp), ismpc_samples_percentile(&tick, 50),
            ismpc_samples_percentile(&tick, 99), ismpc_samples_max(&tick),
-           ismpc_samples_percentile(&iters, 50), ismpc_samples_max(&iters),
-           ismpc_samples_percentile(&cold, 50) / ismpc_samples_percentile(&warm, 50),
+           ismpc_samples_percentile(&iters, 50), ismpc_samples_max(&iters), ratio,
            ismpc_run_state_str(ismpc_runner_state(r)));
     fflush(stdout);
     ismpc_samples_free(&qp);
@@ -130,6 +137,19 @@ static int bench(const config_t *c)
     return 0;
 }
 
+/* Regular walking with explicit footsteps, with the cold-start baseline. */
+static int bench(const config_t *c)
+{
+    static ismpc_scenario_t sc;
+    memset(&sc, 0, sizeof sc);
+    ismpc_params_preset(&sc.params, c->robot);
+    sc.params.delta = c->delta;
+    sc.params.beta = c->beta;
+    sc.duration = c->duration;
+    make_walk(&sc, c);
+    return measure(c->name, &sc, 1);
+}
+
 /* The gait generator along a shipped velocity scenario: the whole tick (footsteps + QP build +
  * solve + swing) and the QP alone. */
 static int bench_scenario(const char *name, const char *file, double delta, double max_duration)
@@ -137,11 +157,6 @@ static int bench_scenario(const char *name, const char *file, double delta, doub
     static ismpc_scenario_t sc;
     char path[4096], err[512];
     char *text;
-    ismpc_runner_settings_t rs;
-    ismpc_runner_t *r;
-    ismpc_samples_t qp = {0}, tick = {0}, iters = {0};
-    void *mem;
-    size_t need;
     snprintf(path, sizeof path, "%s/tests/scenarios/%s", ISMPC_SOURCE_DIR, file);
     text = ismpc_read_text_file(path, err, sizeof err);
     if (!text || ismpc_scenario_parse(&sc, text, path, err, sizeof err) != ISMPC_OK) {
@@ -153,37 +168,7 @@ static int bench_scenario(const char *name, const char *file, double delta, doub
     sc.params.delta = delta;
     if (sc.duration > max_duration)
         sc.duration = max_duration;
-    need = ismpc_runner_work_size(&sc);
-    mem = malloc(need);
-    rs.clock = ismpc_tool_now_us;
-    rs.clock_ctx = NULL;
-    rs.analyse_feasibility = 0;
-    if (!mem || ismpc_runner_init(&r, mem, need, &sc, &rs, err, sizeof err) != ISMPC_OK) {
-        fprintf(stderr, "ismpc-bench: %s: %s\n", name, err);
-        free(mem);
-        return -1;
-    }
-    while (ismpc_runner_state(r) == ISMPC_RUN_RUNNING) {
-        ismpc_runner_record_t rec;
-        ismpc_runner_step(r, &rec);
-        if (rec.mpc.qp.status != ISMPC_QP_SOLVED)
-            break;
-        ismpc_samples_push(&qp, rec.mpc.qp_us);
-        ismpc_samples_push(&tick, rec.tick_us);
-        ismpc_samples_push(&iters, rec.mpc.qp.iterations);
-    }
-    printf("%-28s %4d %6zu %8.0f %8.0f %8.0f %9.0f %8.0f %8.0f %5.0f %5.0f %8s   %s\n", name,
-           ismpc_params_control_ticks(&sc.params), qp.n, ismpc_samples_percentile(&qp, 50),
-           ismpc_samples_percentile(&qp, 99), ismpc_samples_max(&qp),
-           ismpc_samples_percentile(&tick, 50), ismpc_samples_percentile(&tick, 99),
-           ismpc_samples_max(&tick), ismpc_samples_percentile(&iters, 50), ismpc_samples_max(&iters),
-           "-", ismpc_run_state_str(ismpc_runner_state(r)));
-    fflush(stdout);
-    ismpc_samples_free(&qp);
-    ismpc_samples_free(&tick);
-    ismpc_samples_free(&iters);
-    free(mem);
-    return 0;
+    return measure(name, &sc, 0);
 }
 
 int main(int argc, char **argv)
@@ -201,7 +186,7 @@ int main(int argc, char **argv)
     printf("IS-MPC on the LIP, closed loop, regular walking, anticipative tail (position form).\n"
            "Times in us (monotonic clock); 'cold/warm' = median of cold-started re-solves of the "
            "same QPs / median warm-started solve.\n\n");
-    printf("%-28s %4s %6s %8s %8s %8s %9s %8s %8s %5s %5s %8s   %s\n", "run", "C", "ticks", "qp p50",
+    printf("%-30s %4s %6s %8s %8s %8s %9s %8s %8s %5s %5s %8s   %s\n", "run", "C", "ticks", "qp p50",
            "qp p99", "qp max", "tick p50", "tick p99", "tick max", "it50", "itmax", "cold/warm",
            "end");
     for (i = 0; i < sizeof configs / sizeof configs[0]; i++) {
