@@ -124,34 +124,35 @@ START_TEST(nao_forward_is_capped_by_the_kinematic_region)
 }
 END_TEST
 
-/* NAO on a circle: footsteps turn by omega * T_s (tangent to the path), within theta_max. */
+/* Footsteps turn with the template path (the integral of omega over each step, to the rounding
+ * of the step's times to the tick), within theta_max: tangent to the path on a circle. */
+static void check_tangent(const char *file, const ismpc_scenario_t *sc, const gait_ctx_t *ctx)
+{
+    int j, turning = 0;
+    for (j = 3; j < ctx->executed.count; j++) {
+        const ismpc_footstep_t *a = &ctx->executed.step[j - 1], *b = &ctx->executed.step[j];
+        const double t0 = a->ss_tick * sc->params.delta, t1 = b->ss_tick * sc->params.delta;
+        const double zero[3] = {0.0, 0.0, 0.0};
+        double v[3], turn[3];
+        ismpc_footsteps_velocity(sc->vel, sc->n_vel, t0, v);
+        if (v[2] == 0.0)
+            continue;
+        ismpc_footsteps_integrate(sc->vel, sc->n_vel, zero, t0, t1, turn);
+        ck_assert_msg(fabs(ismpc_angle_diff(b->theta, a->theta) - turn[2]) <= 1e-9 + fabs(v[2]) * sc->params.delta,
+                      "%s: footstep %d turns %g rad, path %g rad", file, j,
+                      ismpc_angle_diff(b->theta, a->theta), turn[2]);
+        ck_assert(fabs(ismpc_angle_diff(b->theta, a->theta)) <= sc->params.theta_max + 1e-12);
+        turning++;
+    }
+    ck_assert_msg(turning >= 6, "%s: only %d turning steps", file, turning);
+}
+
 START_TEST(nao_circle_footsteps_are_tangent)
 {
     ismpc_scenario_t *sc = malloc(sizeof *sc);
     gait_ctx_t *ctx = malloc(sizeof *ctx);
-    int j, turning = 0;
     run_walk("nao_circle", sc, ctx);
-    for (j = 3; j < ctx->executed.count; j++) {
-        const ismpc_footstep_t *a = &ctx->executed.step[j - 1], *b = &ctx->executed.step[j];
-        const double t0 = a->ss_tick * sc->params.delta, t1 = b->ss_tick * sc->params.delta;
-        double v[3];
-        ismpc_footsteps_velocity(sc->vel, sc->n_vel, t0, v);
-        if (v[2] == 0.0)
-            continue;
-        {
-            /* the template path's heading change over the step (the integral of omega), to the
-             * rounding of the step's times to the sampling tick */
-            const double zero[3] = {0.0, 0.0, 0.0};
-            double turn[3];
-            ismpc_footsteps_integrate(sc->vel, sc->n_vel, zero, t0, t1, turn);
-            ck_assert_msg(fabs(ismpc_angle_diff(b->theta, a->theta) - turn[2]) <= 1e-9 + fabs(v[2]) * sc->params.delta,
-                          "footstep %d turns %g rad, path %g rad", j,
-                          ismpc_angle_diff(b->theta, a->theta), turn[2]);
-        }
-        ck_assert(fabs(ismpc_angle_diff(b->theta, a->theta)) <= sc->params.theta_max + 1e-12);
-        turning++;
-    }
-    ck_assert_msg(turning >= 6, "only %d turning steps", turning);
+    check_tangent("nao_circle", sc, ctx);
     free(ctx);
     free(sc);
 }
@@ -251,6 +252,8 @@ static void walk_case(const walk_case_t *c)
             ck_assert_msg(fabs(ctx->executed.step[j].theta) < 1e-12, "%s: footstep %d turned to %g",
                           c->file, j, ctx->executed.step[j].theta);
     }
+    if (strstr(c->file, "circle"))
+        check_tangent(c->file, sc, ctx);
     if (strstr(c->file, "rotate")) {
         /* in place: the feet stay near the start and turn, with the longest steps (v = 0) */
         const ismpc_footstep_t *last = &ctx->executed.step[ctx->executed.count - 1];
