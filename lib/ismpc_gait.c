@@ -62,9 +62,7 @@ static void set_foot(ismpc_footstep_t *f, const double pose[3], int side)
 static void log_step(ismpc_gait_t *g, const ismpc_footstep_t *f)
 {
     if (g->n_log < ISMPC_GAIT_LOG)
-        g->log[g->n_log] = *f;
-    if (g->n_log < ISMPC_GAIT_LOG)
-        g->n_log++;
+        g->log[g->n_log++] = *f;
 }
 
 ismpc_status ismpc_gait_init(ismpc_gait_t **out, void *mem, size_t mem_size, const ismpc_params_t *p,
@@ -281,7 +279,6 @@ ismpc_status ismpc_gait_tick(ismpc_gait_t *g, long tick, const ismpc_mpc_state_t
     /* candidate footsteps from the support foot */
     if (g->mode != ISMPC_GAIT_STANDING) {
         const ismpc_footstep_t *sup = &g->hist[1];
-        char err[8];
         req.t_now = t;
         req.template_pose[0] = g->template_pose[0];
         req.template_pose[1] = g->template_pose[1];
@@ -293,7 +290,7 @@ ismpc_status ismpc_gait_tick(ismpc_gait_t *g, long tick, const ismpc_mpc_state_t
         req.support.t_ss = (double)sup->ss_tick * delta;
         req.seg = segments(g);
         req.n_seg = n_segments(g);
-        st = ismpc_footsteps_generate(g->fs, &req, g->cand, g->cand_cap, &out->footsteps, err, sizeof err);
+        st = ismpc_footsteps_generate(g->fs, &req, g->cand, g->cand_cap, &out->footsteps, NULL, 0);
         if (st != ISMPC_OK)
             return st;
         n_cand = out->footsteps.count;

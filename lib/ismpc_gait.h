@@ -57,7 +57,7 @@ typedef struct {
     double com[2];   /**< m, CoM at rest (the ZMP under it) */
 } ismpc_gait_start_t;
 
-/** Most footsteps the landed log holds (later touchdowns are counted but not kept). */
+/** Most footsteps the landed log holds (later touchdowns are not logged). */
 #define ISMPC_GAIT_LOG 256
 
 /** Outcome of one tick. */
