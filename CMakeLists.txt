@@ -24,6 +24,7 @@ if(ISMPC_SANITIZE)
 endif()
 
 find_package(PkgConfig REQUIRED)
+pkg_check_modules(LCM REQUIRED IMPORTED_TARGET lcm)
 
 # Library: plain C99, libm only ---------------------------------------------------------------
 set(ISMPC_LIB_SOURCES
@@ -64,6 +65,14 @@ target_compile_definitions(ismpc-plan PRIVATE ISMPC_SOURCE_DIR="${CMAKE_CURRENT_
 add_executable(ismpc-bench tools/ismpc_bench.c)
 target_link_libraries(ismpc-bench ismpc_toolsupport)
 target_compile_definitions(ismpc-bench PRIVATE ISMPC_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+
+# LCM types, daemons and the LCM tools ---------------------------------------------------------
+include(lcmtypes/lcmtypes.cmake)
+foreach(part daemons/ismpcd.cmake daemons/simd.cmake tools/lcmtools.cmake)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part})
+    include(${part})
+  endif()
+endforeach()
 
 # Tests ---------------------------------------------------------------------------------------
 if(ISMPC_TESTS)

@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 
 PKGS=(build-essential cmake pkg-config check liblcm-dev liblcm-bin liblcm-java libglib2.0-dev
       libode-dev liburdfdom-dev liburdfdom-tools libosmesa6-dev libglu1-mesa-dev libpng-dev
-      libeigen3-dev python3-venv)
+      libeigen3-dev python3-venv default-jdk-headless iproute2 util-linux)
 
 missing=()
 for p in "${PKGS[@]}"; do
