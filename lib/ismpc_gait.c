@@ -15,6 +15,7 @@ struct ismpc_gait {
     ismpc_velocity_segment_t vel[ISMPC_SCENARIO_MAX_VEL];
     int n_vel;
     int paused;
+    int step_in_place;                  /* keep stepping with a zero command */
     int pause_started;                  /* the pause profile below is set up */
     ismpc_velocity_segment_t pause_vel[2]; /* while paused: the current command until the step in
                                               progress ends, zero after */
@@ -142,6 +143,14 @@ ismpc_status ismpc_gait_set_paused(ismpc_gait_t *g, int paused)
     return ISMPC_OK;
 }
 
+ismpc_status ismpc_gait_set_step_in_place(ismpc_gait_t *g, int on)
+{
+    if (!g || (on != 0 && on != 1))
+        return ISMPC_ERR_ARG;
+    g->step_in_place = on;
+    return ISMPC_OK;
+}
+
 /* The command in force: the pause profile while paused. */
 static const ismpc_velocity_segment_t *segments(const ismpc_gait_t *g)
 {
@@ -184,6 +193,8 @@ static int moves_within(const ismpc_gait_t *g, double t0, double t1)
 {
     double v[3];
     int i;
+    if (g->step_in_place && !g->paused)
+        return 1;
     ismpc_footsteps_velocity(segments(g), n_segments(g), t0, v);
     if (!is_zero(v))
         return 1;
@@ -295,7 +306,7 @@ ismpc_status ismpc_gait_tick(ismpc_gait_t *g, long tick, const ismpc_mpc_state_t
             return st;
         n_cand = out->footsteps.count;
         /* a stop: the first step that starts with zero command is the last one */
-        for (j = 0; j < n_cand; j++) {
+        for (j = 0; j < n_cand && !(g->step_in_place && !g->paused); j++) {
             double v[3];
             ismpc_footsteps_velocity(segments(g), n_segments(g), g->cand[j].t_ss - g->cand[j].T_s, v);
             if (is_zero(v)) {

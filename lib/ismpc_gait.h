@@ -100,6 +100,13 @@ ISMPC_EXPORT ismpc_status ismpc_gait_set_velocity(ismpc_gait_t *g, const ismpc_v
 ISMPC_EXPORT ismpc_status ismpc_gait_set_paused(ismpc_gait_t *g, int paused);
 
 /**
+ * Step in place (1) or not (0, the default). While set, a zero command does not stop the robot:
+ * it keeps stepping where it stands (the generator's in-place steps), and a standing robot starts.
+ * A pause still stops it.
+ */
+ISMPC_EXPORT ismpc_status ismpc_gait_set_step_in_place(ismpc_gait_t *g, int on);
+
+/**
  * One tick at t_k = tick * delta from the (measured) state @p s; ticks must advance by one.
  * @param accel  m/s^2, extra CoM acceleration over the interval for the integration (NULL: none)
  * @param[out] next  state at t_{k+1} after applying the first input (the CoM reference)

@@ -53,6 +53,53 @@ static int parse_numbers(const char *s, double *out, int count, char *why, size_
     return 1;
 }
 
+/* The next `key = value` line of *p (comments and blank lines skipped), split in place in
+ * `line`. Returns 1 with key/value set, 0 at the end of the text, -1 with a message in err. */
+static int next_key_value(const char **p, int *line_no, char line[LINE_MAX_LEN + 2], char **key,
+                          char **value, const char *source, char *err, size_t errlen)
+{
+    while (**p) {
+        size_t len = strcspn(*p, "\n");
+        char *hash, *eq, *k;
+        (*line_no)++;
+        if (len > LINE_MAX_LEN) {
+            ismpc_internal_msg(err, errlen, "%s:%d: line longer than %d characters", source, *line_no,
+                    LINE_MAX_LEN);
+            return -1;
+        }
+        memcpy(line, *p, len);
+        line[len] = '\0';
+        *p += len;
+        if (**p == '\n')
+            (*p)++;
+        hash = strchr(line, '#');
+        if (hash)
+            *hash = '\0';
+        k = trim(line);
+        if (*k == '\0')
+            continue;
+        eq = strchr(k, '=');
+        if (!eq) {
+            ismpc_internal_msg(err, errlen, "%s:%d: expected 'key = value', got '%.60s'", source,
+                               *line_no, k);
+            return -1;
+        }
+        *eq = '\0';
+        *value = trim(eq + 1);
+        *key = trim(k);
+        if (**key == '\0') {
+            ismpc_internal_msg(err, errlen, "%s:%d: missing key before '='", source, *line_no);
+            return -1;
+        }
+        if (**value == '\0') {
+            ismpc_internal_msg(err, errlen, "%s:%d: key '%s': missing value", source, *line_no, *key);
+            return -1;
+        }
+        return 1;
+    }
+    return 0;
+}
+
 typedef struct {
     char key[32];
     int line;
@@ -71,44 +118,15 @@ ismpc_status ismpc_scenario_parse(ismpc_scenario_t *sc, const char *text, const 
     if (!source)
         source = "scenario";
     memset(sc, 0, sizeof *sc);
-    while (*p) {
+    for (;;) {
         char line[LINE_MAX_LEN + 2];
-        size_t len = strcspn(p, "\n");
-        char *hash, *eq, *key, *value;
+        char *key, *value;
         int k, is_repeat;
-        line_no++;
-        if (len > LINE_MAX_LEN) {
-            ismpc_internal_msg(err, errlen, "%s:%d: line longer than %d characters", source, line_no,
-                    LINE_MAX_LEN);
+        const int got = next_key_value(&p, &line_no, line, &key, &value, source, err, errlen);
+        if (got < 0)
             return ISMPC_ERR_PARSE;
-        }
-        memcpy(line, p, len);
-        line[len] = '\0';
-        p += len;
-        if (*p == '\n')
-            p++;
-        hash = strchr(line, '#');
-        if (hash)
-            *hash = '\0';
-        key = trim(line);
-        if (*key == '\0')
-            continue;
-        eq = strchr(key, '=');
-        if (!eq) {
-            ismpc_internal_msg(err, errlen, "%s:%d: expected 'key = value', got '%.60s'", source, line_no, key);
-            return ISMPC_ERR_PARSE;
-        }
-        *eq = '\0';
-        value = trim(eq + 1);
-        key = trim(key);
-        if (*key == '\0') {
-            ismpc_internal_msg(err, errlen, "%s:%d: missing key before '='", source, line_no);
-            return ISMPC_ERR_PARSE;
-        }
-        if (*value == '\0') {
-            ismpc_internal_msg(err, errlen, "%s:%d: key '%s': missing value", source, line_no, key);
-            return ISMPC_ERR_PARSE;
-        }
+        if (got == 0)
+            break;
         if (!have_robot) {
             if (strcmp(key, "robot") != 0) {
                 ismpc_internal_msg(err, errlen,
@@ -280,5 +298,48 @@ ismpc_status ismpc_scenario_parse(ismpc_scenario_t *sc, const char *text, const 
         ismpc_internal_msg(err, errlen, "%s: neither 'footstep' nor 'vel' lines: nothing to walk", source);
         return ISMPC_ERR_PARAM;
     }
+    return ISMPC_OK;
+}
+
+ismpc_status ismpc_scenario_parse_params(ismpc_params_t *p, const char *text, const char *source,
+                                         char *err, size_t errlen)
+{
+    static const char *const scenario_keys[] = {"robot", "vel", "footstep", "push", "pause", "com",
+                                                "duration"};
+    ismpc_params_t q;
+    const char *cur = text;
+    int line_no = 0;
+    char why[160];
+    size_t k;
+    if (!p || !text)
+        return ISMPC_ERR_ARG;
+    if (!source)
+        source = "config";
+    q = *p;
+    for (;;) {
+        char line[LINE_MAX_LEN + 2];
+        char *key, *value;
+        const int got = next_key_value(&cur, &line_no, line, &key, &value, source, err, errlen);
+        if (got < 0)
+            return ISMPC_ERR_PARSE;
+        if (got == 0)
+            break;
+        for (k = 0; k < sizeof scenario_keys / sizeof scenario_keys[0]; k++) {
+            if (!strcmp(key, scenario_keys[k])) {
+                ismpc_internal_msg(err, errlen, "%s:%d: key '%s' belongs in a scenario file, not in "
+                                   "parameter overrides", source, line_no, key);
+                return ISMPC_ERR_PARSE;
+            }
+        }
+        if (ismpc_params_set(&q, key, value, why, sizeof why) != ISMPC_OK) {
+            ismpc_internal_msg(err, errlen, "%s:%d: %s", source, line_no, why);
+            return ISMPC_ERR_PARSE;
+        }
+    }
+    if (ismpc_params_validate(&q, why, sizeof why) != ISMPC_OK) {
+        ismpc_internal_msg(err, errlen, "%s: %s", source, why);
+        return ISMPC_ERR_PARAM;
+    }
+    *p = q;
     return ISMPC_OK;
 }

@@ -69,6 +69,18 @@ typedef struct {
 ISMPC_EXPORT ismpc_status ismpc_scenario_parse(ismpc_scenario_t *sc, const char *text,
                                                const char *source, char *err, size_t errlen);
 
+/**
+ * Apply parameter overrides to @p p: `key = value` lines in the scenario syntax (`#` comments,
+ * blank lines), every key a parameter of ismpc_params_set(). The result is validated. Used by the
+ * daemons' `--config FILE`.
+ * @param source  name used in messages (e.g. the file path)
+ * @param[out] err "source:line: key 'k': what is wrong", or "source: ..." for the validation
+ * @return ISMPC_ERR_PARSE for a malformed line, an unknown or scenario-only key (robot, vel, ...);
+ *         ISMPC_ERR_PARAM when the resulting set is invalid. @p p is unchanged on error.
+ */
+ISMPC_EXPORT ismpc_status ismpc_scenario_parse_params(ismpc_params_t *p, const char *text,
+                                                      const char *source, char *err, size_t errlen);
+
 #ifdef __cplusplus
 }
 #endif

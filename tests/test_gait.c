@@ -181,6 +181,52 @@ START_TEST(nao_pause_stops_and_resumes)
 }
 END_TEST
 
+/* Step in place: with a zero command the robot starts, keeps stepping where it stands, and
+ * stops through the gait when the flag is cleared. */
+START_TEST(nao_steps_in_place_on_request)
+{
+    ismpc_params_t p;
+    ismpc_gait_start_t start;
+    ismpc_gait_output_t out;
+    ismpc_mpc_state_t s, next;
+    ismpc_velocity_segment_t zero = {0.0, 0.0, 0.0, 0.0};
+    const ismpc_footstep_t *log;
+    void *mem;
+    ismpc_gait_t *g;
+    long k;
+    int j, n, touchdowns = 0, mode_after = -1;
+    ck_assert_int_eq(ismpc_params_preset(&p, "nao"), ISMPC_OK);
+    p.beta = 1e4;
+    memset(&start, 0, sizeof start);
+    start.left[1] = 0.5 * p.ell;
+    start.right[1] = -0.5 * p.ell;
+    mem = malloc(ismpc_gait_work_size(&p));
+    ck_assert_int_eq(ismpc_gait_init(&g, mem, ismpc_gait_work_size(&p), &p, &start, NULL, 0), ISMPC_OK);
+    ck_assert_int_eq(ismpc_gait_set_velocity(g, &zero, 1), ISMPC_OK);
+    ck_assert_int_eq(ismpc_gait_set_step_in_place(g, 1), ISMPC_OK);
+    ck_assert_int_eq(ismpc_gait_set_step_in_place(g, 2), ISMPC_ERR_ARG);
+    memset(&s, 0, sizeof s);
+    for (k = 0; k < 1200; k++) {
+        if (k == 600)
+            ck_assert_int_eq(ismpc_gait_set_step_in_place(g, 0), ISMPC_OK);
+        ck_assert_int_eq(ismpc_gait_tick(g, k, &s, NULL, &next, NULL, &out), ISMPC_OK);
+        ck_assert_msg(out.mpc.qp.status == ISMPC_QP_SOLVED, "tick %ld: QP %s", k,
+                      ismpc_qp_result_str(out.mpc.qp.status));
+        if (k < 600)
+            touchdowns += out.touchdown;
+        s = next;
+        mode_after = out.mode;
+    }
+    ck_assert_msg(touchdowns >= 4, "%d in-place steps in 6 s", touchdowns);
+    ck_assert_int_eq(mode_after, ISMPC_GAIT_STANDING);
+    n = ismpc_gait_landed(g, &log);
+    for (j = 0; j < n; j++)
+        ck_assert_msg(fabs(log[j].x) < 0.01 && fabs(fabs(log[j].y) - 0.5 * p.ell) < 0.01,
+                      "footstep %d at (%g, %g)", j, log[j].x, log[j].y);
+    free(mem);
+}
+END_TEST
+
 /* HRP-4 at 0.1 then 0.3 m/s (Figs. 15-16): longer and quicker steps, then a stop. */
 START_TEST(hrp4_speedup_lengthens_and_quickens_steps)
 {
@@ -291,6 +337,7 @@ int main(void)
     tcase_add_test(tc, nao_forward_is_capped_by_the_kinematic_region);
     tcase_add_test(tc, nao_circle_footsteps_are_tangent);
     tcase_add_test(tc, nao_pause_stops_and_resumes);
+    tcase_add_test(tc, nao_steps_in_place_on_request);
     tcase_add_loop_test(tc, nao_walks, 0, (int)(sizeof NAO_CASES / sizeof NAO_CASES[0]));
     tcase_add_test(tl, hrp4_speedup_lengthens_and_quickens_steps);
     tcase_add_loop_test(tl, hrp4_walks, 0, (int)(sizeof HRP4_CASES / sizeof HRP4_CASES[0]));

@@ -148,6 +148,30 @@ START_TEST(test_footplan_timing_and_sides)
 }
 END_TEST
 
+START_TEST(test_parameter_overrides)
+{
+    ismpc_params_t p, before;
+    char err[256];
+    ck_assert_int_eq(ismpc_params_preset(&p, "hrp4"), ISMPC_OK);
+    ck_assert_int_eq(ismpc_scenario_parse_params(&p, "# HRP-4 at 200 Hz\ndelta = 0.005\n\nbeta = 1e4 # adapt\n",
+                                                 "hrp4.cfg", err, sizeof err), ISMPC_OK);
+    ck_assert(p.delta == 0.005 && p.beta == 1e4);
+    before = p;
+    ck_assert_int_eq(ismpc_scenario_parse_params(&p, "delta = 0.01\nwobble = 3\n", "x.cfg", err, sizeof err),
+                     ISMPC_ERR_PARSE);
+    ck_assert_msg(strstr(err, "x.cfg:2") && strstr(err, "wobble"), "%s", err);
+    ck_assert(memcmp(&p, &before, sizeof p) == 0); /* unchanged on error */
+    ck_assert_int_eq(ismpc_scenario_parse_params(&p, "vel = 0 0.1 0 0\n", "x.cfg", err, sizeof err),
+                     ISMPC_ERR_PARSE);
+    ck_assert_msg(strstr(err, "x.cfg:1") && strstr(err, "'vel'"), "%s", err);
+    ck_assert_int_eq(ismpc_scenario_parse_params(&p, "delta 0.01\n", "x.cfg", err, sizeof err), ISMPC_ERR_PARSE);
+    ck_assert_msg(strstr(err, "x.cfg:1"), "%s", err);
+    /* Tc no longer a multiple of delta: the whole set is validated */
+    ck_assert_int_eq(ismpc_scenario_parse_params(&p, "delta = 0.007\n", "x.cfg", err, sizeof err), ISMPC_ERR_PARAM);
+    ck_assert_msg(strstr(err, "x.cfg") && strstr(err, "multiple"), "%s", err);
+}
+END_TEST
+
 START_TEST(test_footplan_rejects_bad_timing)
 {
     ismpc_footstep_input_t in[3] = {{0.0, -0.09, 0.0, 0.0}, {0.0, 0.09, 0.0, 0.0}, {0.1, -0.09, 0.0, 1.05}};
@@ -180,6 +204,7 @@ int main(void)
     tcase_add_test(tc, test_long_line_is_an_error);
     tcase_add_test(tc, test_footplan_timing_and_sides);
     tcase_add_test(tc, test_footplan_rejects_bad_timing);
+    tcase_add_test(tc, test_parameter_overrides);
     suite_add_tcase(s, tc);
     return tu_run_suite(s);
 }
