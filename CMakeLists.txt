@@ -34,6 +34,7 @@ set(ISMPC_LIB_SOURCES
   lib/ismpc_lip.c
   lib/ismpc_qp.c
   lib/ismpc_qp_kkt.c
+  lib/ismpc_qps.c
   lib/ismpc_timeline.c
   lib/ismpc_mpc.c
   lib/ismpc_feasibility.c
@@ -69,7 +70,7 @@ target_compile_definitions(ismpc-bench PRIVATE ISMPC_SOURCE_DIR="${CMAKE_CURRENT
 # LCM types, daemons and the LCM tools ---------------------------------------------------------
 include(lcmtypes/lcmtypes.cmake)
 foreach(part daemons/ismpcd.cmake daemons/simd.cmake tools/lcmtools.cmake)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part})
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part} AND NOT part IN_LIST ISMPC_SKIP_PARTS)
     include(${part})
   endif()
 endforeach()
@@ -78,7 +79,7 @@ endforeach()
 if(ISMPC_TESTS)
   enable_testing()
   pkg_check_modules(CHECK REQUIRED IMPORTED_TARGET check)
-  set(ISMPC_UNIT_TESTS qp params lip mpc feasibility scenario paper_sims alloc swing footsteps gait)
+  set(ISMPC_UNIT_TESTS qp qps params lip mpc feasibility scenario paper_sims alloc swing footsteps gait)
   foreach(t ${ISMPC_UNIT_TESTS})
     add_executable(test_${t} tests/test_${t}.c tests/ismpc_test_util.c)
     target_link_libraries(test_${t} ismpc_toolsupport PkgConfig::CHECK)
@@ -86,6 +87,11 @@ if(ISMPC_TESTS)
     add_test(NAME ${t} COMMAND test_${t})
     set_tests_properties(${t} PROPERTIES ENVIRONMENT "CK_DEFAULT_TIMEOUT=600" TIMEOUT 900)
   endforeach()
+  # ismpcd's input checks (no LCM traffic: the message structs only).
+  add_executable(test_ismpcd_input tests/test_ismpcd_input.c tests/ismpc_test_util.c)
+  target_link_libraries(test_ismpcd_input ismpcd_core ismpc_toolsupport PkgConfig::CHECK)
+  target_compile_definitions(test_ismpcd_input PRIVATE ISMPC_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests")
+  add_test(NAME ismpcd_input COMMAND test_ismpcd_input)
   # The command-line tools on shipped fixtures and on bad input.
   add_test(NAME tools_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_tools.sh
            $<TARGET_FILE:ismpc-plan> $<TARGET_FILE:ismpc-qpsolve> ${CMAKE_CURRENT_SOURCE_DIR}/tests)

@@ -15,6 +15,7 @@
 #include "ismpc_lip.h"
 #include "ismpc_timeline.h"
 #include "ismpc_qp.h"
+#include "ismpc_qps.h"
 #include "ismpc_mpc.h"
 #include "ismpc_feasibility.h"
 #include "ismpc_scenario.h"

@@ -135,6 +135,33 @@ ismpc_status ismpc_gait_set_velocity(ismpc_gait_t *g, const ismpc_velocity_segme
     return ISMPC_OK;
 }
 
+ismpc_status ismpc_gait_update_velocity(ismpc_gait_t *g, const ismpc_velocity_segment_t *seg, int count)
+{
+    ismpc_velocity_segment_t merged[ISMPC_SCENARIO_MAX_VEL];
+    int i, first, kept = 0;
+    if (!g || count < 1 || count > ISMPC_SCENARIO_MAX_VEL || !seg)
+        return ISMPC_ERR_ARG;
+    for (i = 0; i < count; i++)
+        if (!isfinite(seg[i].t) || !isfinite(seg[i].vx) || !isfinite(seg[i].vy) || !isfinite(seg[i].omega))
+            return ISMPC_ERR_NUMERIC;
+    for (i = 1; i < count; i++)
+        if (!(seg[i].t > seg[i - 1].t))
+            return ISMPC_ERR_ARG;
+    /* the history: the segments that start before the update, as many as fit */
+    for (first = g->n_vel; first > 0 && g->vel[first - 1].t >= seg[0].t; first--) {
+    }
+    i = first - (ISMPC_SCENARIO_MAX_VEL - count);
+    for (i = i > 0 ? i : 0; i < first; i++)
+        merged[kept++] = g->vel[i];
+    if (kept > 0 && kept < first)
+        merged[0].t = -1e300; /* the oldest kept segment stands for everything before it */
+    for (i = 0; i < count; i++)
+        merged[kept + i] = seg[i];
+    memcpy(g->vel, merged, (size_t)(kept + count) * sizeof merged[0]);
+    g->n_vel = kept + count;
+    return ISMPC_OK;
+}
+
 ismpc_status ismpc_gait_set_paused(ismpc_gait_t *g, int paused)
 {
     if (!g || (paused != 0 && paused != 1))

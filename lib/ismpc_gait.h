@@ -93,6 +93,18 @@ ISMPC_EXPORT ismpc_status ismpc_gait_set_velocity(ismpc_gait_t *g, const ismpc_v
                                                   int count);
 
 /**
+ * Change the velocity reference from seg[0].t on (a command received at that time, with its
+ * preview): the segments that start before seg[0].t are kept, so that steps already under way
+ * keep the command they started with, and those after it are replaced. Use this for commands
+ * arriving while walking; ismpc_gait_set_velocity() replaces the whole profile, past included.
+ * @param seg [count] segments, 1 <= count <= ISMPC_SCENARIO_MAX_VEL, start times increasing; copied
+ * @return ISMPC_ERR_ARG for NULL, count out of range or start times not increasing;
+ *         ISMPC_ERR_NUMERIC for NaN/inf
+ */
+ISMPC_EXPORT ismpc_status ismpc_gait_update_velocity(ismpc_gait_t *g, const ismpc_velocity_segment_t *seg,
+                                                     int count);
+
+/**
  * Pause (1) or resume (0). While paused the command is taken as zero: the robot stops as for a
  * zero command (last step beside the support foot, then standing) and the template robot waits;
  * on resume the velocity profile applies again from the current time, through a new start.

@@ -7,6 +7,7 @@
 #include "ismpc_internal.h"
 
 #include "ismpc_lip.h"
+#include "ismpc_qps.h"
 
 /* A remembered working-set entry, keyed so that it survives the time shift to the next tick. */
 typedef struct {
@@ -22,10 +23,26 @@ struct ismpc_mpc {
     int C, P, max_free, max_n, max_m;
     int beta_finite;
 
-    /* QP storage, sized for max_n variables and max_m inequality rows */
-    double *H, *f, *Aeq, *beq, *A, *lb, *ub, *x, *y_eq, *y_in;
+    int structured;      /* the QP goes to ismpc_qps (else the dense ismpc_qp) */
+
+    /* QP in structured form (built every tick): diagonal cost, rows as ramp + sparse parts */
+    ismpc_qps_row_t *rows_in, *rows_eq; /* [max_m], [2] */
+    int *sp_idx;                 /* [max_sp] sparse pool */
+    double *sp_val;
+    int n_sp, max_sp;
+    double *profile;             /* [2*C]: 0 all ones (ZMP rows), 1 the stability coefficients */
+    double *h_free;              /* [2*max_free + 2] */
+    ismpc_qps_problem_t sprob;
+    ismpc_qps_t *qps;
+
+    /* QP vectors, sized for max_n variables and max_m inequality rows */
+    double *f, *beq, *lb, *ub, *x, *y_eq, *y_in;
+    /* dense form: the dense path's problem, and for the structured path a copy expanded on demand
+     * by ismpc_mpc_last_qp() (the pointers are const-correct: the struct is not written) */
+    double *H, *Aeq, *A;
+    int *dense_stale;            /* 1: H, Aeq, A do not hold the last structured build yet */
     ismpc_qp_problem_t prob;
-    ismpc_qp_t *qp;
+    ismpc_qp_t *qp;              /* dense solver, NULL on the structured path */
 
     /* stability constraint (IS-MPC) */
     double *stab_a;      /* [C] */
@@ -74,7 +91,7 @@ static void *arena_take(arena_t *a, size_t bytes)
 }
 
 typedef struct {
-    int C, P, max_free, max_n, max_m;
+    int C, P, max_free, max_n, max_m, max_sp, structured;
 } sizes_t;
 
 static sizes_t sizes_of(const ismpc_params_t *p)
@@ -83,8 +100,13 @@ static sizes_t sizes_of(const ismpc_params_t *p)
     s.C = ismpc_params_control_ticks(p);
     s.P = ismpc_params_preview_ticks(p);
     s.max_free = isinf(p->beta) ? 0 : p->max_footsteps;
-    s.max_n = 2 * s.C + 2 * s.max_free;
+    s.structured = p->qp_solver == ISMPC_QP_SOLVER_STRUCTURED && p->controller == ISMPC_CONTROLLER_ISMPC;
+    /* + 2 slack variables of the soft fallback on the structured path */
+    s.max_n = 2 * s.C + 2 * s.max_free + 2;
     s.max_m = 2 * s.C + 2 * s.max_free;
+    /* sparse entries: <= 4 per ZMP and kinematic row, <= max_free + 1 per stability row, and a
+     * copy of both stability rows with their slack entry for the fallback */
+    s.max_sp = 4 * s.max_m + 4 * (s.max_free + 2);
     return s;
 }
 
@@ -122,6 +144,9 @@ static size_t layout(const ismpc_params_t *p, void *mem, size_t cap, ismpc_mpc_t
     TAKE(Aeq, 2 * n);
     TAKE(beq, 2);
     TAKE(A, m * n);
+    TAKE(sp_val, (size_t)s.max_sp);
+    TAKE(profile, 2 * C);
+    TAKE(h_free, 2 * (size_t)s.max_free + 2);
     TAKE(lb, m);
     TAKE(ub, m);
     TAKE(x, n);
@@ -140,30 +165,63 @@ static size_t layout(const ismpc_params_t *p, void *mem, size_t cap, ismpc_mpc_t
         void *t1 = arena_take(&a, m * sizeof(active_entry_t));
         void *t2 = arena_take(&a, m * sizeof(int));
         void *t3 = arena_take(&a, m * sizeof(int));
-        if (!t1 || !t2 || !t3)
+        void *t4 = arena_take(&a, m * sizeof(ismpc_qps_row_t));
+        void *t5 = arena_take(&a, 2 * sizeof(ismpc_qps_row_t));
+        void *t6 = arena_take(&a, (size_t)s.max_sp * sizeof(int));
+        void *t7 = arena_take(&a, sizeof(int));
+        if (!t1 || !t2 || !t3 || !t4 || !t5 || !t6 || !t7)
             return 0;
         if (base) {
             w->saved = (active_entry_t *)t1;
             w->rows = (int *)t2;
             w->sides = (int *)t3;
+            w->rows_in = (ismpc_qps_row_t *)t4;
+            w->rows_eq = (ismpc_qps_row_t *)t5;
+            w->sp_idx = (int *)t6;
+            w->dense_stale = (int *)t7;
         }
     }
-    qd.n = s.max_n;
-    qd.meq = 2;
-    qd.min = s.max_m;
-    qp_bytes = ismpc_qp_work_size(&qd);
-    if (qp_bytes == 0)
-        return 0;
-    qp_mem = arena_take(&a, qp_bytes);
-    if (!qp_mem)
-        return 0;
-    if (base) {
-        ismpc_qp_settings_t qs = ismpc_qp_settings_default();
-        qs.max_iterations = p->qp_max_iterations;
-        if (ismpc_qp_init(&w->qp, qp_mem, qp_bytes, &qd, &qs) != ISMPC_OK)
+    if (s.structured) {
+        ismpc_qps_dims_t sd;
+        sd.C = s.C;
+        sd.nf = 2 * s.max_free + 2;
+        sd.n_profiles = 2;
+        sd.meq = 2;
+        sd.min = s.max_m;
+        sd.nnz = s.max_sp;
+        qp_bytes = ismpc_qps_work_size(&sd);
+        if (qp_bytes == 0)
             return 0;
-        *out = w;
+        qp_mem = arena_take(&a, qp_bytes);
+        if (!qp_mem)
+            return 0;
+        if (base) {
+            ismpc_qps_settings_t qs = ismpc_qps_settings_default();
+            qs.max_iterations = p->qp_max_iterations;
+            if (ismpc_qps_init(&w->qps, qp_mem, qp_bytes, &sd, &qs) != ISMPC_OK)
+                return 0;
+            w->qp = NULL;
+        }
+    } else {
+        qd.n = s.max_n;
+        qd.meq = 2;
+        qd.min = s.max_m;
+        qp_bytes = ismpc_qp_work_size(&qd);
+        if (qp_bytes == 0)
+            return 0;
+        qp_mem = arena_take(&a, qp_bytes);
+        if (!qp_mem)
+            return 0;
+        if (base) {
+            ismpc_qp_settings_t qs = ismpc_qp_settings_default();
+            qs.max_iterations = p->qp_max_iterations;
+            if (ismpc_qp_init(&w->qp, qp_mem, qp_bytes, &qd, &qs) != ISMPC_OK)
+                return 0;
+            w->qps = NULL;
+        }
     }
+    if (base)
+        *out = w;
     return a.used + align_pad;
 }
 
@@ -263,6 +321,9 @@ ismpc_status ismpc_mpc_init(ismpc_mpc_t **mpc, void *mem, size_t mem_size, const
     w->max_free = s.max_free;
     w->max_n = s.max_n;
     w->max_m = s.max_m;
+    w->max_sp = s.max_sp;
+    w->structured = s.structured;
+    *w->dense_stale = 0;
     w->beta_finite = !isinf(p->beta);
     st = ismpc_lip_init(&w->lip, ismpc_params_eta(p), p->delta);
     if (st != ISMPC_OK)
@@ -281,24 +342,121 @@ ismpc_status ismpc_mpc_init(ismpc_mpc_t **mpc, void *mem, size_t mem_size, const
 
 /* ---- QP build ----------------------------------------------------------------------------- */
 
-/* Add weight wt of footstep j's coordinate `axis` to a row: into the row's variable if j is free,
- * otherwise into *fixed as a constant. */
-static void add_step_term(const ismpc_mpc_t *w, const ismpc_footplan_t *plan, double *row, int j,
-                          int axis, double wt, double *fixed)
-{
-    const int f = j - w->first_free;
-    if (wt == 0.0)
-        return;
-    if (w->n_free > 0 && f >= 0 && f < w->n_free) {
-        row[2 * w->C + axis * w->n_free + f] += wt;
-    } else {
-        *fixed += wt * (axis == 0 ? plan->step[j].x : plan->step[j].y);
-    }
-}
+/* The QP is built in the structured form of ismpc_qps.h: ramp blocks = the ZMP velocities of x
+ * and y, free variables = [x_f (F), y_f (F)] (plus two slacks in the structured fallback).
+ * Profile 0 (all ones) makes a row's ramp part the ZMP displacement delta * sum_{l<i} zdot_l;
+ * profile 1 holds the stability coefficients a_i. The dense path expands the same rows. */
 
 static int is_free(const ismpc_mpc_t *w, int j)
 {
     return w->n_free > 0 && j >= w->first_free && j < w->first_free + w->n_free;
+}
+
+/* Add val to free variable idx in the row whose entries start at `begin` (merging repeats). */
+static void sp_add(ismpc_mpc_t *w, int begin, int idx, double val)
+{
+    int e;
+    if (val == 0.0)
+        return;
+    for (e = begin; e < w->n_sp; e++) {
+        if (w->sp_idx[e] == idx) {
+            w->sp_val[e] += val;
+            return;
+        }
+    }
+    w->sp_idx[w->n_sp] = idx;
+    w->sp_val[w->n_sp] = val;
+    w->n_sp++;
+}
+
+static void row_begin(ismpc_mpc_t *w, ismpc_qps_row_t *r, int len, int profile, double c0, double c1)
+{
+    r->len = len;
+    r->profile = profile;
+    r->c[0] = c0;
+    r->c[1] = c1;
+    r->sp_begin = w->n_sp;
+    r->sp_count = 0;
+}
+
+static void row_end(const ismpc_mpc_t *w, ismpc_qps_row_t *r)
+{
+    r->sp_count = w->n_sp - r->sp_begin;
+}
+
+/* Weight wt of footstep j's coordinate `axis` into the row (its variable if free), else into
+ * *fixed as a constant. */
+static void add_step_term(ismpc_mpc_t *w, const ismpc_footplan_t *plan, int begin, int j, int axis,
+                          double wt, double *fixed)
+{
+    if (wt == 0.0)
+        return;
+    if (is_free(w, j))
+        sp_add(w, begin, axis * w->n_free + (j - w->first_free), wt);
+    else
+        *fixed += wt * (axis == 0 ? plan->step[j].x : plan->step[j].y);
+}
+
+static void set_problem_views(ismpc_mpc_t *w, int meq)
+{
+    const int n = 2 * w->C + w->sprob.dims.nf;
+    w->sprob.dims.C = w->C;
+    w->sprob.dims.n_profiles = 2;
+    w->sprob.dims.meq = meq;
+    w->sprob.dims.min = 2 * w->C + 2 * w->n_free;
+    w->sprob.dims.nnz = w->n_sp;
+    w->sprob.profile = w->profile;
+    w->sprob.h_ramp = 2.0; /* ||Xdot_z||^2 + ||Ydot_z||^2 */
+    w->sprob.h_free = w->h_free;
+    w->sprob.f = w->f;
+    w->sprob.eq = w->rows_eq;
+    w->sprob.beq = w->beq;
+    w->sprob.in = w->rows_in;
+    w->sprob.lb = w->lb;
+    w->sprob.ub = w->ub;
+    w->sprob.sp_idx = w->sp_idx;
+    w->sprob.sp_val = w->sp_val;
+    w->prob.dims.n = n;
+    w->prob.dims.meq = meq;
+    w->prob.dims.min = w->sprob.dims.min;
+    w->prob.H = w->H;
+    w->prob.f = w->f;
+    w->prob.Aeq = w->Aeq;
+    w->prob.beq = w->beq;
+    w->prob.A = w->A;
+    w->prob.lb = w->lb;
+    w->prob.ub = w->ub;
+}
+
+/* Expand the structured build into H, Aeq, A (the dense path, dumps, checks). */
+static void expand_dense(const ismpc_mpc_t *w)
+{
+    ismpc_qps_expand(&w->sprob, w->H, w->Aeq, w->A);
+    *w->dense_stale = 0;
+}
+
+/* The standard MPC's cost: CoM jerk norms (Sec. VII-A), H = 2 M'M per axis, f = 2 M' j0. */
+static void standard_cost(ismpc_mpc_t *w, const ismpc_mpc_state_t *s)
+{
+    const int C = w->C, n = w->prob.dims.n;
+    const double eta2 = w->lip.eta * w->lip.eta;
+    int axis, i, l;
+    for (axis = 0; axis < 2; axis++) {
+        const double *st = axis == 0 ? s->x : s->y;
+        double v[3] = {st[0], st[1], st[2]};
+        for (i = 0; i < C; i++) {
+            w->jerk_free[i] = eta2 * v[1];
+            ismpc_lip_step(&w->lip, v, 0.0, v);
+        }
+        for (i = 0; i < C; i++) {
+            double sum = 0.0;
+            for (l = i; l < C; l++)
+                sum += w->jerk_M[l * C + i] * w->jerk_free[l];
+            w->f[axis * C + i] = 2.0 * sum;
+            for (l = 0; l < C; l++)
+                w->H[(size_t)(axis * C + i) * n + axis * C + l] = w->jerk_MtM[i * C + l];
+        }
+    }
 }
 
 static ismpc_status build_qp(ismpc_mpc_t *w, long tick, const ismpc_mpc_state_t *s,
@@ -306,7 +464,7 @@ static ismpc_status build_qp(ismpc_mpc_t *w, long tick, const ismpc_mpc_state_t 
 {
     const int C = w->C, P = w->P;
     const double delta = w->p.delta;
-    int n, m, i, l, j, fidx, axis;
+    int i, j, fidx, axis;
     const double z0[2] = {s->x[2], s->y[2]};
 
     /* footstep variables: not down at t_k, down before t_{k+C} */
@@ -322,84 +480,57 @@ static ismpc_status build_qp(ismpc_mpc_t *w, long tick, const ismpc_mpc_state_t 
         if (w->n_free > w->max_free)
             return ISMPC_ERR_DIMS;
     }
-    n = 2 * C + 2 * w->n_free;
-    m = 2 * C + 2 * w->n_free;
-    memset(w->H, 0, (size_t)n * (size_t)n * sizeof(double));
-    memset(w->f, 0, (size_t)n * sizeof(double));
-    memset(w->A, 0, (size_t)m * (size_t)n * sizeof(double));
-    memset(w->Aeq, 0, 2 * (size_t)n * sizeof(double));
+    w->n_sp = 0;
+    w->sprob.dims.nf = 2 * w->n_free;
 
-    /* cost */
-    if (w->p.controller == ISMPC_CONTROLLER_STANDARD) {
-        /* CoM jerk norms (Sec. VII-A): H = 2 M'M per axis, f = 2 M' j0 */
-        for (axis = 0; axis < 2; axis++) {
-            const double *st = axis == 0 ? s->x : s->y;
-            const double eta2 = w->lip.eta * w->lip.eta;
-            double v[3] = {st[0], st[1], st[2]};
-            for (i = 0; i < C; i++) {
-                w->jerk_free[i] = eta2 * v[1];
-                ismpc_lip_step(&w->lip, v, 0.0, v);
-            }
-            for (i = 0; i < C; i++) {
-                double sum = 0.0;
-                for (l = i; l < C; l++)
-                    sum += w->jerk_M[l * C + i] * w->jerk_free[l];
-                w->f[axis * C + i] = 2.0 * sum;
-                for (l = 0; l < C; l++)
-                    w->H[(size_t)(axis * C + i) * n + axis * C + l] = w->jerk_MtM[i * C + l];
-            }
-        }
-    } else {
-        for (i = 0; i < 2 * C; i++)
-            w->H[(size_t)i * n + i] = 2.0; /* ||Xdot_z||^2 + ||Ydot_z||^2 */
-    }
+    /* cost: ||zdot||^2 + beta ||p_f - p_f^candidate||^2 (diagonal) */
+    for (i = 0; i < 2 * C; i++)
+        w->f[i] = 0.0;
     for (fidx = 0; fidx < w->n_free; fidx++) {
         const ismpc_footstep_t *fs = &plan->step[w->first_free + fidx];
-        const int vx = 2 * C + fidx, vy = 2 * C + w->n_free + fidx;
-        w->H[(size_t)vx * n + vx] = 2.0 * w->p.beta;
-        w->H[(size_t)vy * n + vy] = 2.0 * w->p.beta;
-        w->f[vx] = -2.0 * w->p.beta * fs->x;
-        w->f[vy] = -2.0 * w->p.beta * fs->y;
+        w->h_free[fidx] = w->h_free[w->n_free + fidx] = 2.0 * w->p.beta;
+        w->f[2 * C + fidx] = -2.0 * w->p.beta * fs->x;
+        w->f[2 * C + w->n_free + fidx] = -2.0 * w->p.beta * fs->y;
     }
+    for (i = 0; i < C; i++)
+        w->profile[i] = 1.0;
 
-    /* ZMP constraints (6), samples i = 1..C, in the region's own frame */
+    /* ZMP constraints (6), samples i = 1..C, in the region's own frame:
+     * z(i) = z0 + delta * sum_{l<i} zdot_l, centre = w0 p_j0 + w1 p_j1 */
     for (i = 1; i <= C; i++) {
         ismpc_region_t r;
-        double c, sn, fixed_x = 0.0, fixed_y = 0.0;
-        double *rx = w->A + (size_t)(2 * (i - 1)) * n, *ry = rx + n;
-        double off_x, off_y;
+        double c, sn, fixed_x = 0.0, fixed_y = 0.0, off_x, off_y;
+        ismpc_qps_row_t *rx = &w->rows_in[2 * (i - 1)], *ry = rx + 1;
+        int q;
         ismpc_timeline_region(plan, tick + i, &r);
         c = cos(r.theta);
         sn = sin(r.theta);
-        /* z(i) = z0 + delta * sum_{l<i} zdot_l */
-        for (l = 0; l < i; l++) {
-            rx[l] = delta * c;
-            rx[C + l] = delta * sn;
-            ry[l] = -delta * sn;
-            ry[C + l] = delta * c;
-        }
-        /* centre = w0 p_j0 + w1 p_j1 ; free parts enter with minus sign */
-        {
-            const int js[2] = {r.j0, r.j1};
-            const double ws[2] = {r.w0, r.w1};
-            int q;
-            for (q = 0; q < 2; q++) {
-                const int jj = js[q];
-                if (ws[q] == 0.0)
-                    continue;
-                if (is_free(w, jj)) {
-                    const int f = jj - w->first_free;
-                    const int vx = 2 * C + f, vy = 2 * C + w->n_free + f;
-                    rx[vx] -= c * ws[q];
-                    rx[vy] -= sn * ws[q];
-                    ry[vx] += sn * ws[q];
-                    ry[vy] -= c * ws[q];
-                } else {
-                    fixed_x += ws[q] * plan->step[jj].x;
-                    fixed_y += ws[q] * plan->step[jj].y;
-                }
+        row_begin(w, rx, i, 0, delta * c, delta * sn);
+        for (q = 0; q < 2; q++) {
+            const int jj = q == 0 ? r.j0 : r.j1;
+            const double wq = q == 0 ? r.w0 : r.w1;
+            if (wq == 0.0)
+                continue;
+            if (is_free(w, jj)) {
+                const int f = jj - w->first_free;
+                sp_add(w, rx->sp_begin, f, -c * wq);
+                sp_add(w, rx->sp_begin, w->n_free + f, -sn * wq);
+            } else {
+                fixed_x += wq * plan->step[jj].x;
+                fixed_y += wq * plan->step[jj].y;
             }
         }
+        row_end(w, rx);
+        row_begin(w, ry, i, 0, -delta * sn, delta * c);
+        for (q = 0; q < 2; q++) {
+            const int jj = q == 0 ? r.j0 : r.j1;
+            const double wq = q == 0 ? r.w0 : r.w1;
+            if (wq == 0.0 || !is_free(w, jj))
+                continue;
+            sp_add(w, ry->sp_begin, jj - w->first_free, sn * wq);
+            sp_add(w, ry->sp_begin, w->n_free + jj - w->first_free, -c * wq);
+        }
+        row_end(w, ry);
         off_x = c * (z0[0] - fixed_x) + sn * (z0[1] - fixed_y);
         off_y = -sn * (z0[0] - fixed_x) + c * (z0[1] - fixed_y);
         w->lb[2 * (i - 1)] = -r.half_x - off_x;
@@ -414,23 +545,29 @@ static ismpc_status build_qp(ismpc_mpc_t *w, long tick, const ismpc_mpc_state_t 
         const ismpc_footstep_t *prev = &plan->step[jp];
         const double c = cos(prev->theta), sn = sin(prev->theta);
         const double sign = plan->step[jj].foot == ISMPC_FOOT_LEFT ? 1.0 : -1.0;
-        double *rx = w->A + (size_t)(2 * C + 2 * fidx) * n, *ry = rx + n;
-        const int vx = 2 * C + fidx, vy = 2 * C + w->n_free + fidx;
+        ismpc_qps_row_t *rx = &w->rows_in[2 * C + 2 * fidx], *ry = rx + 1;
+        const int vx = fidx, vy = w->n_free + fidx;
+        const int pfree = is_free(w, jp);
         double off_x = 0.0, off_y = 0.0;
-        rx[vx] += c;
-        rx[vy] += sn;
-        ry[vx] -= sn;
-        ry[vy] += c;
-        if (is_free(w, jp)) {
-            const int px = vx - 1, py = vy - 1;
-            rx[px] -= c;
-            rx[py] -= sn;
-            ry[px] += sn;
-            ry[py] -= c;
+        row_begin(w, rx, 0, 0, 0.0, 0.0);
+        sp_add(w, rx->sp_begin, vx, c);
+        sp_add(w, rx->sp_begin, vy, sn);
+        if (pfree) {
+            sp_add(w, rx->sp_begin, vx - 1, -c);
+            sp_add(w, rx->sp_begin, vy - 1, -sn);
+        }
+        row_end(w, rx);
+        row_begin(w, ry, 0, 0, 0.0, 0.0);
+        sp_add(w, ry->sp_begin, vx, -sn);
+        sp_add(w, ry->sp_begin, vy, c);
+        if (pfree) {
+            sp_add(w, ry->sp_begin, vx - 1, sn);
+            sp_add(w, ry->sp_begin, vy - 1, -c);
         } else {
             off_x = -(c * prev->x + sn * prev->y);
             off_y = -(-sn * prev->x + c * prev->y);
         }
+        row_end(w, ry);
         w->lb[2 * C + 2 * fidx] = -0.5 * w->p.d_ax - off_x;
         w->ub[2 * C + 2 * fidx] = 0.5 * w->p.d_ax - off_x;
         w->lb[2 * C + 2 * fidx + 1] = sign * w->p.ell - 0.5 * w->p.d_ay - off_y;
@@ -440,14 +577,15 @@ static ismpc_status build_qp(ismpc_mpc_t *w, long tick, const ismpc_mpc_state_t 
     /* stability constraint (18) / (25), one row per axis */
     w->tail_has_free = 0;
     if (w->p.controller == ISMPC_CONTROLLER_ISMPC) {
+        for (i = 0; i < C; i++)
+            w->profile[C + i] = w->stab_a[i];
         for (axis = 0; axis < 2; axis++) {
             const double *st = axis == 0 ? s->x : s->y;
             const double xu = ismpc_lip_dcm(w->lip.eta, st[0], st[1]);
-            double *row = w->Aeq + (size_t)axis * n;
+            ismpc_qps_row_t *row = &w->rows_eq[axis];
             double fixed = 0.0;
             int t;
-            for (i = 0; i < C; i++)
-                row[axis * C + i] = w->stab_a[i];
+            row_begin(w, row, C, 1, axis == 0 ? 1.0 : 0.0, axis == 0 ? 0.0 : 1.0);
             for (t = C; t <= P; t++) {
                 ismpc_region_t r;
                 if (w->tail_w[t] == 0.0)
@@ -455,31 +593,29 @@ static ismpc_status build_qp(ismpc_mpc_t *w, long tick, const ismpc_mpc_state_t 
                 ismpc_timeline_region(plan, tick + t, &r);
                 if (is_free(w, r.j0) || is_free(w, r.j1))
                     w->tail_has_free = 1;
-                add_step_term(w, plan, row, r.j0, axis, w->tail_w[t] * r.w0, &fixed);
-                add_step_term(w, plan, row, r.j1, axis, w->tail_w[t] * r.w1, &fixed);
+                add_step_term(w, plan, row->sp_begin, r.j0, axis, w->tail_w[t] * r.w0, &fixed);
+                add_step_term(w, plan, row->sp_begin, r.j1, axis, w->tail_w[t] * r.w1, &fixed);
             }
+            row_end(w, row);
             w->tail_const[axis] = fixed;
             w->beq[axis] = w->kappa * (xu - z0[axis]) + w->rho * z0[axis] - fixed;
         }
     }
-
-    w->prob.dims.n = n;
-    w->prob.dims.meq = w->p.controller == ISMPC_CONTROLLER_ISMPC ? 2 : 0;
-    w->prob.dims.min = m;
-    w->prob.H = w->H;
-    w->prob.f = w->f;
-    w->prob.Aeq = w->Aeq;
-    w->prob.beq = w->beq;
-    w->prob.A = w->A;
-    w->prob.lb = w->lb;
-    w->prob.ub = w->ub;
+    set_problem_views(w, w->p.controller == ISMPC_CONTROLLER_ISMPC ? 2 : 0);
+    if (w->structured) {
+        *w->dense_stale = 1;
+    } else {
+        expand_dense(w);
+        if (w->p.controller == ISMPC_CONTROLLER_STANDARD)
+            standard_cost(w, s);
+    }
     w->tick = tick;
     w->built = 1;
     return ISMPC_OK;
 }
 
-/* Fallback: the stability rows as the penalty W |Aeq x - beq|^2 (H += 2W a a', f -= 2W b a). */
-static void soften_stability(ismpc_mpc_t *w)
+/* Dense fallback: the stability rows as the penalty W |Aeq x - beq|^2 (H += 2W a a', f -= 2W b a). */
+static void soften_stability_dense(ismpc_mpc_t *w)
 {
     const int n = w->prob.dims.n;
     const double W = w->p.fallback_weight;
@@ -495,6 +631,33 @@ static void soften_stability(ismpc_mpc_t *w)
         }
     }
     w->prob.dims.meq = 0;
+}
+
+/* Structured fallback, the same optimum: a slack s per axis with cost W s^2 and the stability row
+ * a x - s = b, so that the cost stays diagonal (eliminating s gives W |a x - b|^2). */
+static void soften_stability_structured(ismpc_mpc_t *w)
+{
+    const int nf = 2 * w->n_free;
+    int axis, e;
+    for (axis = 0; axis < 2; axis++) {
+        ismpc_qps_row_t *row = &w->rows_eq[axis];
+        const int begin = w->n_sp;
+        for (e = row->sp_begin; e < row->sp_begin + row->sp_count; e++) {
+            w->sp_idx[w->n_sp] = w->sp_idx[e];
+            w->sp_val[w->n_sp] = w->sp_val[e];
+            w->n_sp++;
+        }
+        w->sp_idx[w->n_sp] = nf + axis;
+        w->sp_val[w->n_sp] = -1.0;
+        w->n_sp++;
+        row->sp_begin = begin;
+        row->sp_count = w->n_sp - begin;
+        w->h_free[nf + axis] = 2.0 * w->p.fallback_weight;
+        w->f[2 * w->C + nf + axis] = 0.0;
+    }
+    w->sprob.dims.nf = nf + 2;
+    set_problem_views(w, 2);
+    *w->dense_stale = 1;
 }
 
 /* Map the working set saved at the previous tick onto this tick's rows (time shift). */
@@ -519,12 +682,16 @@ static void restore_working_set(ismpc_mpc_t *w)
             count++;
         }
     }
-    ismpc_qp_set_active_set(w->qp, w->rows, w->sides, count);
+    if (w->structured)
+        ismpc_qps_set_active_set(w->qps, w->rows, w->sides, count);
+    else
+        ismpc_qp_set_active_set(w->qp, w->rows, w->sides, count);
 }
 
 static void save_working_set(ismpc_mpc_t *w)
 {
-    int q, count = ismpc_qp_active_set(w->qp, w->rows, w->sides, w->max_m);
+    int q, count = w->structured ? ismpc_qps_active_set(w->qps, w->rows, w->sides, w->max_m)
+                                 : ismpc_qp_active_set(w->qp, w->rows, w->sides, w->max_m);
     w->n_saved = 0;
     for (q = 0; q < count; q++) {
         active_entry_t *e = &w->saved[w->n_saved++];
@@ -556,6 +723,18 @@ static void predict(ismpc_mpc_t *w, const ismpc_mpc_state_t *s)
     w->have_pred = 1;
 }
 
+static ismpc_status run_solver(ismpc_mpc_t *w, ismpc_mpc_result_t *res)
+{
+    const double t0 = w->clock ? w->clock(w->clock_ctx) : 0.0;
+    ismpc_status st;
+    if (w->structured)
+        st = ismpc_qps_solve(w->qps, &w->sprob, w->x, w->y_eq, w->y_in, &res->qp);
+    else
+        st = ismpc_qp_solve(w->qp, &w->prob, w->x, w->y_eq, w->y_in, &res->qp);
+    res->qp_us += w->clock ? w->clock(w->clock_ctx) - t0 : 0.0;
+    return st;
+}
+
 ismpc_status ismpc_mpc_solve(ismpc_mpc_t *w, long tick, const ismpc_mpc_state_t *s,
                              const ismpc_footplan_t *plan, ismpc_mpc_result_t *res)
 {
@@ -571,11 +750,7 @@ ismpc_status ismpc_mpc_solve(ismpc_mpc_t *w, long tick, const ismpc_mpc_state_t 
     if (st != ISMPC_OK)
         return st;
     restore_working_set(w);
-    {
-        const double t0 = w->clock ? w->clock(w->clock_ctx) : 0.0;
-        st = ismpc_qp_solve(w->qp, &w->prob, w->x, w->y_eq, w->y_in, &res->qp);
-        res->qp_us = w->clock ? w->clock(w->clock_ctx) - t0 : 0.0;
-    }
+    st = run_solver(w, res);
     res->first_free = w->first_free;
     res->n_free = w->n_free;
     res->n_variables = w->prob.dims.n;
@@ -585,11 +760,15 @@ ismpc_status ismpc_mpc_solve(ismpc_mpc_t *w, long tick, const ismpc_mpc_state_t 
     res->hard_status = res->qp.status;
     if (res->qp.status == ISMPC_QP_INFEASIBLE && w->p.fallback == ISMPC_FALLBACK_SOFT &&
         w->prob.dims.meq > 0) {
-        const double t0 = w->clock ? w->clock(w->clock_ctx) : 0.0;
-        soften_stability(w);
-        ismpc_qp_reset(w->qp);
-        st = ismpc_qp_solve(w->qp, &w->prob, w->x, w->y_eq, w->y_in, &res->qp);
-        res->qp_us += w->clock ? w->clock(w->clock_ctx) - t0 : 0.0;
+        if (w->structured) {
+            soften_stability_structured(w);
+            ismpc_qps_reset(w->qps);
+        } else {
+            soften_stability_dense(w);
+            ismpc_qp_reset(w->qp);
+        }
+        st = run_solver(w, res);
+        res->n_variables = w->prob.dims.n;
         res->fallback = 1;
         if (st != ISMPC_OK && st != ISMPC_ERR_NUMERIC)
             return st;
@@ -648,7 +827,16 @@ int ismpc_mpc_control_ticks(const ismpc_mpc_t *w)
 
 const ismpc_qp_problem_t *ismpc_mpc_last_qp(const ismpc_mpc_t *w)
 {
-    return w && w->built ? &w->prob : NULL;
+    if (!w || !w->built)
+        return NULL;
+    if (*w->dense_stale)
+        expand_dense(w);
+    return &w->prob;
+}
+
+const ismpc_qps_problem_t *ismpc_mpc_last_structured_qp(const ismpc_mpc_t *w)
+{
+    return w && w->built ? &w->sprob : NULL;
 }
 
 void ismpc_mpc_reset(ismpc_mpc_t *w)
@@ -656,7 +844,10 @@ void ismpc_mpc_reset(ismpc_mpc_t *w)
     if (!w)
         return;
     w->n_saved = 0;
-    ismpc_qp_reset(w->qp);
+    if (w->structured)
+        ismpc_qps_reset(w->qps);
+    else
+        ismpc_qp_reset(w->qp);
 }
 
 ismpc_status ismpc_mpc_stability_row(const ismpc_mpc_t *w, int axis, ismpc_mpc_stability_t *out)

@@ -15,8 +15,16 @@
  * are the kinematic constraint (7) of free footstep f in the frame of its predecessor. Equality
  * rows 0 and 1 are the stability constraint for x and y (IS-MPC only).
  *
+ * Solvers (params qp_solver): structured (default for IS-MPC) hands the QP to ismpc_qps, whose
+ * cost and time per iteration are O(n + k^2) for k working-set rows; dense expands the same rows
+ * and hands them to ismpc_qp (the reference path; the standard MPC's dense jerk cost always uses
+ * it). Both return the same optimum.
+ *
  * Fallback (params fallback = soft): when the QP is infeasible it is solved again with the two
- * stability rows moved into the cost as fallback_weight * |Aeq x - beq|^2 (no equality rows).
+ * stability rows moved into the cost as fallback_weight * |Aeq x - beq|^2: on the dense path as
+ * that penalty (no equality rows), on the structured path through two slack variables s appended
+ * after the footsteps (cost fallback_weight * s^2, rows Aeq x - s = beq), which keeps the cost
+ * diagonal and has the same optimum.
  * The ZMP and kinematic constraints stay hard, so this QP is always feasible; the result is
  * flagged (res->fallback) and the hard verdict kept in res->hard_status.
  *
@@ -40,6 +48,7 @@
 #include "ismpc_export.h"
 #include "ismpc_params.h"
 #include "ismpc_qp.h"
+#include "ismpc_qps.h"
 #include "ismpc_status.h"
 #include "ismpc_timeline.h"
 
@@ -121,8 +130,16 @@ ISMPC_EXPORT const double *ismpc_mpc_prediction(const ismpc_mpc_t *mpc, int axis
 /** @return C, the control-horizon samples. */
 ISMPC_EXPORT int ismpc_mpc_control_ticks(const ismpc_mpc_t *mpc);
 
-/** @return the QP of the last build (valid until the next solve), e.g. to dump it. */
+/**
+ * @return the QP of the last build in dense form (valid until the next solve), e.g. to dump it or
+ * to check a solution with ismpc_qp_kkt_residual(). On the structured path the dense form is
+ * expanded on the first call after a solve (O(n m), outside the tick's own cost).
+ */
 ISMPC_EXPORT const ismpc_qp_problem_t *ismpc_mpc_last_qp(const ismpc_mpc_t *mpc);
+
+/** @return the QP of the last build in the structured form of ismpc_qps.h (valid until the next
+ *  solve); the dense path builds the same rows before expanding them. */
+ISMPC_EXPORT const ismpc_qps_problem_t *ismpc_mpc_last_structured_qp(const ismpc_mpc_t *mpc);
 
 /**
  * Primal and dual solution of the last solve (valid until the next solve): x [n], y_eq [meq],

@@ -23,6 +23,7 @@ static const char *const tail_words[] = {"truncated", "periodic", "anticipative"
 static const char *const form_words[] = {"position", "velocity", NULL};
 static const char *const residual_words[] = {"truncated", "periodic", NULL};
 static const char *const fallback_words[] = {"none", "soft", NULL};
+static const char *const solver_words[] = {"structured", "dense", NULL};
 
 #define DBL(name) {#name, FIELD_DOUBLE, offsetof(ismpc_params_t, name), NULL}
 static const field_t fields[] = {
@@ -37,6 +38,7 @@ static const field_t fields[] = {
     {"qp_max_iterations", FIELD_INT, offsetof(ismpc_params_t, qp_max_iterations), NULL},
     {"fallback", FIELD_ENUM, offsetof(ismpc_params_t, fallback), fallback_words},
     DBL(fallback_weight),
+    {"qp_solver", FIELD_ENUM, offsetof(ismpc_params_t, qp_solver), solver_words},
 };
 #undef DBL
 
@@ -60,6 +62,7 @@ static void common_defaults(ismpc_params_t *p)
     p->qp_max_iterations = 2000;
     p->fallback = ISMPC_FALLBACK_NONE;
     p->fallback_weight = 1e6;
+    p->qp_solver = ISMPC_QP_SOLVER_STRUCTURED;
 }
 
 ismpc_status ismpc_params_preset(ismpc_params_t *p, const char *name)
@@ -218,8 +221,8 @@ ismpc_status ismpc_params_validate(const ismpc_params_t *p, char *err, size_t er
     if ((unsigned)p->controller > ISMPC_CONTROLLER_STANDARD || (unsigned)p->tail > ISMPC_TAIL_ANTICIPATIVE ||
         (unsigned)p->tail_form > ISMPC_TAIL_FORM_VELOCITY ||
         (unsigned)p->tail_residual > ISMPC_RESIDUAL_PERIODIC ||
-        (unsigned)p->fallback > ISMPC_FALLBACK_SOFT) {
-        ismpc_internal_msg(err, errlen, "controller, tail, tail_form, tail_residual or fallback holds an "
+        (unsigned)p->fallback > ISMPC_FALLBACK_SOFT || (unsigned)p->qp_solver > ISMPC_QP_SOLVER_DENSE) {
+        ismpc_internal_msg(err, errlen, "controller, tail, tail_form, tail_residual, fallback or qp_solver holds an "
                                         "unknown value");
         return ISMPC_ERR_PARAM;
     }

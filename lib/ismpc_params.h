@@ -54,6 +54,13 @@ typedef enum {
                                   fallback_weight: always feasible, flagged and counted */
 } ismpc_fallback_t;
 
+/** Which QP solver the IS-MPC runs on (the standard MPC's dense jerk cost always uses the dense
+ *  one). */
+typedef enum {
+    ISMPC_QP_SOLVER_STRUCTURED = 0, /**< ismpc_qps: diagonal cost, ramp-structured rows (default) */
+    ISMPC_QP_SOLVER_DENSE           /**< ismpc_qp: the dense reference path */
+} ismpc_qp_solver_t;
+
 /** Maximum length of a preset name, including the terminator. */
 #define ISMPC_PARAMS_NAME_LEN 16
 
@@ -88,6 +95,7 @@ typedef struct {
     int qp_max_iterations; /**< QP iteration cap per tick, > 0 */
     ismpc_fallback_t fallback; /**< infeasible QP: none (default) or soft stability constraint */
     double fallback_weight;    /**< weight of the softened stability constraint, > 0 */
+    ismpc_qp_solver_t qp_solver; /**< structured (default) or dense */
 } ismpc_params_t;
 
 /** Fill @p p with the preset @p name ("nao" or "hrp4"). @return ISMPC_ERR_PARAM if unknown. */
@@ -96,7 +104,8 @@ ISMPC_EXPORT ismpc_status ismpc_params_preset(ismpc_params_t *p, const char *nam
 /**
  * Set the field named @p key from the text @p value (numbers, `inf`, or the enum words of the
  * scenario format: controller ismpc|standard, tail truncated|periodic|anticipative,
- * tail_form position|velocity, tail_residual truncated|periodic, fallback none|soft). The key
+ * tail_form position|velocity, tail_residual truncated|periodic, fallback none|soft,
+ * qp_solver structured|dense). The key
  * `robot` is refused
  * here: a preset is chosen with ismpc_params_preset().
  * @param[out] err  message naming the key and the problem (may be NULL)

@@ -227,6 +227,95 @@ START_TEST(nao_steps_in_place_on_request)
 }
 END_TEST
 
+/* Commands arriving while walking (ismpc_gait_update_velocity): repeating the same command every
+ * 0.2 s walks exactly as one command does; a zero command at 3 s stops the robot through the gait
+ * without touching the step under way. */
+static int walk_with_updates(double repeat, double stop_at, ismpc_footstep_t *steps, int cap)
+{
+    ismpc_params_t p;
+    ismpc_gait_start_t start;
+    ismpc_gait_output_t out;
+    ismpc_mpc_state_t s, next;
+    const ismpc_footstep_t *log;
+    ismpc_velocity_segment_t cmd = {0.0, 0.1, 0.0, 0.0};
+    void *mem;
+    ismpc_gait_t *g;
+    long k;
+    int n, j;
+    ck_assert_int_eq(ismpc_params_preset(&p, "nao"), ISMPC_OK);
+    p.beta = 1e4;
+    memset(&start, 0, sizeof start);
+    start.left[1] = 0.5 * p.ell;
+    start.right[1] = -0.5 * p.ell;
+    mem = malloc(ismpc_gait_work_size(&p));
+    ck_assert_int_eq(ismpc_gait_init(&g, mem, ismpc_gait_work_size(&p), &p, &start, NULL, 0), ISMPC_OK);
+    ck_assert_int_eq(ismpc_gait_update_velocity(g, &cmd, 1), ISMPC_OK);
+    memset(&s, 0, sizeof s);
+    for (k = 0; k < 800; k++) {
+        const double t = k * p.delta;
+        if (repeat > 0.0 && k > 0 && k % lround(repeat / p.delta) == 0) {
+            cmd.t = t;
+            ck_assert_int_eq(ismpc_gait_update_velocity(g, &cmd, 1), ISMPC_OK);
+        }
+        if (stop_at > 0.0 && k == lround(stop_at / p.delta)) {
+            ismpc_velocity_segment_t zero = {0.0, 0.0, 0.0, 0.0};
+            zero.t = t;
+            ck_assert_int_eq(ismpc_gait_update_velocity(g, &zero, 1), ISMPC_OK);
+            repeat = 0.0;
+        }
+        ck_assert_int_eq(ismpc_gait_tick(g, k, &s, NULL, &next, NULL, &out), ISMPC_OK);
+        ck_assert_msg(out.mpc.qp.status == ISMPC_QP_SOLVED, "tick %ld: QP %s", k,
+                      ismpc_qp_result_str(out.mpc.qp.status));
+        s = next;
+    }
+    n = ismpc_gait_landed(g, &log);
+    ck_assert_int_le(n, cap);
+    for (j = 0; j < n; j++)
+        steps[j] = log[j];
+    if (stop_at > 0.0)
+        ck_assert_int_eq(out.mode, ISMPC_GAIT_STANDING);
+    free(mem);
+    return n;
+}
+
+START_TEST(nao_commands_while_walking)
+{
+    static ismpc_footstep_t once[ISMPC_GAIT_LOG], repeated[ISMPC_GAIT_LOG], stopped[ISMPC_GAIT_LOG];
+    int n1, n2, n3, j;
+    ismpc_velocity_segment_t bad[2] = {{1.0, 0, 0, 0}, {1.0, 0, 0, 0}};
+    n1 = walk_with_updates(0.0, 0.0, once, ISMPC_GAIT_LOG);
+    n2 = walk_with_updates(0.2, 0.0, repeated, ISMPC_GAIT_LOG);
+    ck_assert_int_ge(n1, 10);
+    ck_assert_int_eq(n1, n2);
+    for (j = 0; j < n1; j++)
+        ck_assert_msg(once[j].x == repeated[j].x && once[j].y == repeated[j].y &&
+                      once[j].land_tick == repeated[j].land_tick,
+                      "footstep %d differs with repeated commands", j);
+    n3 = walk_with_updates(0.2, 3.0, stopped, ISMPC_GAIT_LOG);
+    /* the footsteps down by the stop are the same; the robot stops within two steps */
+    for (j = 0; j < n3 && stopped[j].land_tick <= 300; j++)
+        ck_assert(stopped[j].x == once[j].x && stopped[j].y == once[j].y);
+    ck_assert_int_le(n3, j + 3);
+    ck_assert_int_lt(n3, n1);
+    {
+        ismpc_params_t p;
+        ismpc_gait_start_t start;
+        void *mem;
+        ismpc_gait_t *g;
+        ismpc_params_preset(&p, "nao");
+        memset(&start, 0, sizeof start);
+        mem = malloc(ismpc_gait_work_size(&p));
+        ck_assert_int_eq(ismpc_gait_init(&g, mem, ismpc_gait_work_size(&p), &p, &start, NULL, 0), ISMPC_OK);
+        ck_assert_int_eq(ismpc_gait_update_velocity(g, bad, 2), ISMPC_ERR_ARG);
+        ck_assert_int_eq(ismpc_gait_update_velocity(g, bad, 0), ISMPC_ERR_ARG);
+        bad[1].t = 2.0;
+        bad[1].vx = NAN;
+        ck_assert_int_eq(ismpc_gait_update_velocity(g, bad, 2), ISMPC_ERR_NUMERIC);
+        free(mem);
+    }
+}
+END_TEST
+
 /* HRP-4 at 0.1 then 0.3 m/s (Figs. 15-16): longer and quicker steps, then a stop. */
 START_TEST(hrp4_speedup_lengthens_and_quickens_steps)
 {
@@ -338,6 +427,7 @@ int main(void)
     tcase_add_test(tc, nao_circle_footsteps_are_tangent);
     tcase_add_test(tc, nao_pause_stops_and_resumes);
     tcase_add_test(tc, nao_steps_in_place_on_request);
+    tcase_add_test(tc, nao_commands_while_walking);
     tcase_add_loop_test(tc, nao_walks, 0, (int)(sizeof NAO_CASES / sizeof NAO_CASES[0]));
     tcase_add_test(tl, hrp4_speedup_lengthens_and_quickens_steps);
     tcase_add_loop_test(tl, hrp4_walks, 0, (int)(sizeof HRP4_CASES / sizeof HRP4_CASES[0]));

@@ -1,17 +1,20 @@
 /*
- * ismpc-bench: solve and tick times along closed-loop LIP runs of regular walking.
+ * ismpc-bench: QP and tick times of the IS-MPC along closed-loop LIP runs, on both QP paths.
  *
- * For NAO (delta 0.01, Tc 1.0, C = 100), HRP-4 (delta 0.01, Tc 1.6, C = 160) and HRP-4 at its
- * 200 Hz control rate (delta 0.005, C = 320), with fixed footsteps (beta = inf) and with footstep
- * variables (beta = 1e4), anticipative tail: the QP alone and the whole MPC iteration (build +
- * solve + integration), median / p99 / max in microseconds, and QP iterations. As a baseline
- * measured in the same run, every 10th QP is solved again from a cold start by a second solver
- * workspace; the ratio cold / warm of the medians is printed.
- *
- * Then the gait generator along the shipped velocity scenarios (NAO forward-backward, HRP-4 at
- * 0.1 then 0.3 m/s at 100 Hz and at 200 Hz, the latter cut to 6 s): the whole tick and the QP.
+ * 1. The gait generator from velocity commands (footsteps + QP build + solve + swing per tick,
+ *    footstep adaptation beta 1e4, anticipative tail), closed loop on the LIP, for NAO (delta 0.01,
+ *    Tc 1.0, C = 100), HRP-4 (delta 0.01, Tc 1.6, C = 160) and HRP-4 at its 200 Hz control rate
+ *    (delta 0.005, C = 320): the whole tick and the QP alone, median / p99 / max in us, QP
+ *    iterations, for the structured path (ismpc_qps) and the dense reference path (ismpc_qp), and
+ *    the ratio dense / structured of the medians, both measured in this run.
+ *    Along the structured run every QP is also expanded to dense form and solved by the dense
+ *    solver (outside the timed tick): the largest difference in x and in the objective, and the
+ *    largest KKT residual of the structured answer on the dense problem, are printed.
+ * 2. Explicit footsteps (regular walking, fixed footsteps and beta 1e4) on both paths.
+ * 3. How the structured tick grows with the control horizon: HRP-4 at 200 Hz with C = 50 .. 800.
  *
  * Absolute times on shared machines are noisy; compare ratios and iteration counts across runs.
+ * `--quick` shortens every run (a smoke test of the tool itself).
  */
 #include <math.h>
 #include <stdio.h>
@@ -22,185 +25,278 @@
 #include "ismpc_stats.h"
 
 typedef struct {
-    const char *name;
-    const char *robot;
-    double delta;
-    double beta;
-    double step_length; /* m */
-    double duration;    /* s */
-} config_t;
+    ismpc_samples_t qp, tick, iters;
+    long ticks;
+    int end_state;
+    /* agreement with the dense solver (structured runs with checking on) */
+    long checked, status_mismatch;
+    double max_dx, max_dobj, max_kkt;
+} run_stats_t;
 
-/* Regular walking: 1 s initial double support, steps of the preset's Ts_bar with a 60/40 split. */
-static void make_walk(ismpc_scenario_t *sc, const config_t *c)
+static void stats_free(run_stats_t *s)
 {
-    const ismpc_params_t *p = &sc->params;
-    const double half = 0.5 * p->ell, Ts = p->Ts_bar, Tds = (1.0 - p->ss_fraction) * Ts;
-    double t = p->T_init_ds + p->ss_fraction * Ts;
-    int j;
-    sc->footsteps[0].x = 0.0;
-    sc->footsteps[0].y = -half;
-    sc->footsteps[1].x = 0.0;
-    sc->footsteps[1].y = half;
-    sc->footsteps[0].theta = sc->footsteps[1].theta = 0.0;
-    sc->footsteps[0].t = sc->footsteps[1].t = 0.0;
-    for (j = 2; j < ISMPC_MAX_FOOTSTEPS && t < c->duration + p->Tp + 2.0; j++) {
-        sc->footsteps[j].x = (j - 1) * c->step_length;
-        sc->footsteps[j].y = (j % 2 == 0) ? -half : half;
-        sc->footsteps[j].theta = 0.0;
-        sc->footsteps[j].t = floor(t / p->delta + 0.5) * p->delta;
-        t += Ts;
-    }
-    sc->n_footsteps = j;
-    sc->params.T_ds = floor(Tds / p->delta + 0.5) * p->delta;
+    ismpc_samples_free(&s->qp);
+    ismpc_samples_free(&s->tick);
+    ismpc_samples_free(&s->iters);
 }
 
-/* Run @p sc in closed loop and print one table row: the QP alone and the whole tick. With
- * @p cold_baseline, every 10th QP is solved again from a cold start by a second solver
- * workspace, and the ratio of the medians is printed. */
-static int measure(const char *name, ismpc_scenario_t *sc, int cold_baseline)
+/* A dense solver for the checks, sized for the scenario's largest QP. */
+typedef struct {
+    ismpc_qp_t *qp;
+    void *mem;
+    double *x, *y_eq, *y_in;
+} dense_ref_t;
+
+static int dense_ref_init(dense_ref_t *d, const ismpc_params_t *p)
 {
-    ismpc_runner_settings_t rs;
-    ismpc_runner_t *r;
-    ismpc_samples_t qp = {0}, tick = {0}, iters = {0}, warm = {0}, cold = {0};
-    ismpc_qp_t *cold_qp = NULL;
     ismpc_qp_dims_t dims;
     ismpc_qp_settings_t qs = ismpc_qp_settings_default();
-    void *mem, *cold_mem = NULL;
-    double *x = NULL;
-    char ratio[32] = "-";
+    dims.n = 2 * ismpc_params_control_ticks(p) + 2 * p->max_footsteps + 2;
+    dims.meq = 2;
+    dims.min = dims.n;
+    qs.max_iterations = 100000;
+    d->mem = malloc(ismpc_qp_work_size(&dims));
+    d->x = malloc((size_t)dims.n * sizeof(double));
+    d->y_eq = malloc(2 * sizeof(double));
+    d->y_in = malloc((size_t)dims.min * sizeof(double));
+    if (!d->mem || !d->x || !d->y_eq || !d->y_in ||
+        ismpc_qp_init(&d->qp, d->mem, ismpc_qp_work_size(&dims), &dims, &qs) != ISMPC_OK)
+        return -1;
+    return 0;
+}
+
+static void dense_ref_free(dense_ref_t *d)
+{
+    free(d->mem);
+    free(d->x);
+    free(d->y_eq);
+    free(d->y_in);
+}
+
+/* Solve the last QP of @p mpc with the dense solver and compare with the structured answer. */
+static void check_with_dense(const ismpc_mpc_t *mpc, const ismpc_qp_info_t *mine, dense_ref_t *d,
+                             run_stats_t *s)
+{
+    const ismpc_qp_problem_t *prob = ismpc_mpc_last_qp(mpc);
+    const double *x, *y_eq, *y_in;
+    ismpc_qp_info_t info;
+    ismpc_qp_kkt_t kkt;
+    int i;
+    if (!prob || ismpc_mpc_last_solution(mpc, &x, &y_eq, &y_in) != ISMPC_OK)
+        return;
+    ismpc_qp_solve(d->qp, prob, d->x, d->y_eq, d->y_in, &info);
+    s->checked++;
+    if (info.status != mine->status) {
+        s->status_mismatch++;
+        return;
+    }
+    if (info.status != ISMPC_QP_SOLVED)
+        return;
+    for (i = 0; i < prob->dims.n; i++)
+        if (fabs(x[i] - d->x[i]) > s->max_dx)
+            s->max_dx = fabs(x[i] - d->x[i]);
+    if (fabs(info.objective - mine->objective) / fmax(1.0, fabs(info.objective)) > s->max_dobj)
+        s->max_dobj = fabs(info.objective - mine->objective) / fmax(1.0, fabs(info.objective));
+    if (ismpc_qp_kkt_residual(prob, x, y_eq, y_in, &kkt) == ISMPC_OK && kkt.max > s->max_kkt)
+        s->max_kkt = kkt.max;
+}
+
+/* Run @p sc in closed loop on @p solver; with @p check, compare every QP with the dense solver. */
+static int run(const ismpc_scenario_t *sc_in, ismpc_qp_solver_t solver, int check, run_stats_t *s)
+{
+    static ismpc_scenario_t sc;
+    ismpc_runner_settings_t rs;
+    ismpc_runner_t *r;
+    dense_ref_t dref;
+    void *mem;
     size_t need;
     char err[256];
-    long k = 0;
-    const int C = ismpc_params_control_ticks(&sc->params);
-
-    need = ismpc_runner_work_size(sc);
+    memset(s, 0, sizeof *s);
+    sc = *sc_in;
+    sc.params.qp_solver = solver;
+    need = ismpc_runner_work_size(&sc);
     mem = malloc(need);
     rs.clock = ismpc_tool_now_us;
     rs.clock_ctx = NULL;
     rs.analyse_feasibility = 0;
-    if (!mem || ismpc_runner_init(&r, mem, need, sc, &rs, err, sizeof err) != ISMPC_OK) {
-        fprintf(stderr, "ismpc-bench: %s: %s\n", name, err);
+    if (!mem || ismpc_runner_init(&r, mem, need, &sc, &rs, err, sizeof err) != ISMPC_OK) {
+        fprintf(stderr, "ismpc-bench: %s\n", err);
         free(mem);
         return -1;
     }
-    if (cold_baseline) {
-        dims.n = 2 * C + 2 * sc->params.max_footsteps;
-        dims.meq = 2;
-        dims.min = dims.n;
-        qs.warm_start = 0;
-        qs.max_iterations = sc->params.qp_max_iterations;
-        cold_mem = malloc(ismpc_qp_work_size(&dims));
-        x = malloc((size_t)dims.n * sizeof *x);
-        if (!cold_mem || !x ||
-            ismpc_qp_init(&cold_qp, cold_mem, ismpc_qp_work_size(&dims), &dims, &qs) != ISMPC_OK) {
-            fprintf(stderr, "ismpc-bench: %s: no memory for the cold baseline\n", name);
-            free(x);
-            free(cold_mem);
-            free(mem);
-            return -1;
-        }
+    if (check && dense_ref_init(&dref, &sc.params) != 0) {
+        fprintf(stderr, "ismpc-bench: no memory for the dense check\n");
+        free(mem);
+        return -1;
     }
     while (ismpc_runner_state(r) == ISMPC_RUN_RUNNING) {
         ismpc_runner_record_t rec;
         ismpc_runner_step(r, &rec);
+        s->ticks++;
+        if (check)
+            check_with_dense(ismpc_runner_mpc(r), &rec.mpc.qp, &dref, s);
         if (rec.mpc.qp.status != ISMPC_QP_SOLVED)
             break;
-        ismpc_samples_push(&qp, rec.mpc.qp_us);
-        ismpc_samples_push(&tick, rec.tick_us);
-        ismpc_samples_push(&iters, rec.mpc.qp.iterations);
-        if (cold_qp && k++ % 10 == 0) {
-            ismpc_qp_info_t info;
-            const double t0 = ismpc_tool_now_us(NULL);
-            ismpc_qp_solve(cold_qp, ismpc_mpc_last_qp(ismpc_runner_mpc(r)), x, NULL, NULL, &info);
-            ismpc_samples_push(&cold, ismpc_tool_now_us(NULL) - t0);
-            ismpc_samples_push(&warm, rec.mpc.qp_us);
-        }
+        ismpc_samples_push(&s->qp, rec.mpc.qp_us);
+        ismpc_samples_push(&s->tick, rec.tick_us);
+        ismpc_samples_push(&s->iters, rec.mpc.qp.iterations);
     }
-    if (cold_qp)
-        snprintf(ratio, sizeof ratio, "%.2f",
-                 ismpc_samples_percentile(&cold, 50) / ismpc_samples_percentile(&warm, 50));
-    printf("%-30s %4d %6zu %8.0f %8.0f %8.0f %9.0f %8.0f %8.0f %5.0f %5.0f %8s   %s\n", name, C,
-           qp.n, ismpc_samples_percentile(&qp, 50), ismpc_samples_percentile(&qp, 99),
-           ismpc_samples_max(&qp), ismpc_samples_percentile(&tick, 50),
-           ismpc_samples_percentile(&tick, 99), ismpc_samples_max(&tick),
-           ismpc_samples_percentile(&iters, 50), ismpc_samples_max(&iters), ratio,
-           ismpc_run_state_str(ismpc_runner_state(r)));
-    fflush(stdout);
-    ismpc_samples_free(&qp);
-    ismpc_samples_free(&tick);
-    ismpc_samples_free(&iters);
-    ismpc_samples_free(&warm);
-    ismpc_samples_free(&cold);
-    free(x);
-    free(cold_mem);
+    s->end_state = ismpc_runner_state(r);
+    if (check)
+        dense_ref_free(&dref);
     free(mem);
     return 0;
 }
 
-/* Regular walking with explicit footsteps, with the cold-start baseline. */
-static int bench(const config_t *c)
+static void print_header(void)
 {
-    static ismpc_scenario_t sc;
-    memset(&sc, 0, sizeof sc);
-    ismpc_params_preset(&sc.params, c->robot);
-    sc.params.delta = c->delta;
-    sc.params.beta = c->beta;
-    sc.duration = c->duration;
-    make_walk(&sc, c);
-    return measure(c->name, &sc, 1);
+    printf("%-28s %4s %-10s %6s %8s %8s %8s %9s %8s %8s %5s %5s  %s\n", "run", "C", "path", "ticks",
+           "qp p50", "qp p99", "qp max", "tick p50", "tick p99", "tick max", "it50", "itmax", "end");
 }
 
-/* The gait generator along a shipped velocity scenario: the whole tick (footsteps + QP build +
- * solve + swing) and the QP alone. */
-static int bench_scenario(const char *name, const char *file, double delta, double max_duration)
+static void print_row(const char *name, int C, const char *path, const run_stats_t *s)
 {
-    static ismpc_scenario_t sc;
+    printf("%-28s %4d %-10s %6ld %8.1f %8.1f %8.1f %9.1f %8.1f %8.1f %5.0f %5.0f  %s\n", name, C, path,
+           s->ticks, ismpc_samples_percentile(&s->qp, 50), ismpc_samples_percentile(&s->qp, 99),
+           ismpc_samples_max(&s->qp), ismpc_samples_percentile(&s->tick, 50),
+           ismpc_samples_percentile(&s->tick, 99), ismpc_samples_max(&s->tick),
+           ismpc_samples_percentile(&s->iters, 50), ismpc_samples_max(&s->iters),
+           ismpc_run_state_str(s->end_state));
+    fflush(stdout);
+}
+
+/* Both paths on one scenario, with the dense check along the structured run. */
+static int compare_paths(const char *name, const ismpc_scenario_t *sc)
+{
+    run_stats_t st, de;
+    const int C = ismpc_params_control_ticks(&sc->params);
+    if (run(sc, ISMPC_QP_SOLVER_STRUCTURED, 1, &st) != 0 || run(sc, ISMPC_QP_SOLVER_DENSE, 0, &de) != 0)
+        return -1;
+    print_row(name, C, "structured", &st);
+    print_row(name, C, "dense", &de);
+    printf("%-28s      dense/structured: qp p50 %.1fx, tick p50 %.1fx; %ld QPs checked against the dense "
+           "solver: max |dx| %.1e, max rel. d(objective) %.1e, max KKT residual %.1e, %ld verdicts differ\n",
+           "", ismpc_samples_percentile(&de.qp, 50) / ismpc_samples_percentile(&st.qp, 50),
+           ismpc_samples_percentile(&de.tick, 50) / ismpc_samples_percentile(&st.tick, 50), st.checked,
+           st.max_dx, st.max_dobj, st.max_kkt, st.status_mismatch);
+    fflush(stdout);
+    stats_free(&st);
+    stats_free(&de);
+    return 0;
+}
+
+static int load(ismpc_scenario_t *sc, const char *file)
+{
     char path[4096], err[512];
     char *text;
     snprintf(path, sizeof path, "%s/tests/scenarios/%s", ISMPC_SOURCE_DIR, file);
     text = ismpc_read_text_file(path, err, sizeof err);
-    if (!text || ismpc_scenario_parse(&sc, text, path, err, sizeof err) != ISMPC_OK) {
+    if (!text || ismpc_scenario_parse(sc, text, path, err, sizeof err) != ISMPC_OK) {
         fprintf(stderr, "ismpc-bench: %s\n", err);
         free(text);
         return -1;
     }
     free(text);
-    sc.params.delta = delta;
-    if (sc.duration > max_duration)
-        sc.duration = max_duration;
-    return measure(name, &sc, 0);
+    return 0;
+}
+
+/* Regular walking with explicit footsteps: 1 s initial double support, steps of the preset's
+ * Ts_bar with its single/double split. */
+static void make_walk(ismpc_scenario_t *sc, const char *robot, double delta, double beta, double step,
+                      double duration)
+{
+    ismpc_params_t *p = &sc->params;
+    double half, Ts, Tds, t;
+    int j;
+    memset(sc, 0, sizeof *sc);
+    ismpc_params_preset(p, robot);
+    p->delta = delta;
+    p->beta = beta;
+    sc->duration = duration;
+    half = 0.5 * p->ell;
+    Ts = p->Ts_bar;
+    Tds = (1.0 - p->ss_fraction) * Ts;
+    t = p->T_init_ds + p->ss_fraction * Ts;
+    sc->footsteps[0].y = -half;
+    sc->footsteps[1].y = half;
+    for (j = 2; j < ISMPC_MAX_FOOTSTEPS && t < duration + p->Tp + 2.0; j++) {
+        sc->footsteps[j].x = (j - 1) * step;
+        sc->footsteps[j].y = (j % 2 == 0) ? -half : half;
+        sc->footsteps[j].t = floor(t / p->delta + 0.5) * p->delta;
+        t += Ts;
+    }
+    sc->n_footsteps = j;
+    p->T_ds = floor(Tds / p->delta + 0.5) * p->delta;
 }
 
 int main(int argc, char **argv)
 {
-    static const config_t configs[] = {
-        {"nao fixed footsteps", "nao", 0.01, INFINITY, 0.04, 8.0},
-        {"nao beta 1e4", "nao", 0.01, 1e4, 0.04, 8.0},
-        {"hrp4 fixed footsteps", "hrp4", 0.01, INFINITY, 0.12, 8.0},
-        {"hrp4 beta 1e4", "hrp4", 0.01, 1e4, 0.12, 8.0},
-        {"hrp4 200Hz fixed footsteps", "hrp4", 0.005, INFINITY, 0.12, 4.0},
-        {"hrp4 200Hz beta 1e4", "hrp4", 0.005, 1e4, 0.12, 4.0},
-    };
+    static ismpc_scenario_t sc;
+    static const int horizons[] = {50, 100, 200, 400, 800};
+    const int quick = argc > 1 && strcmp(argv[1], "--quick") == 0;
     size_t i;
-    int quick = argc > 1 && strcmp(argv[1], "--quick") == 0;
-    printf("IS-MPC on the LIP, closed loop, regular walking, anticipative tail (position form).\n"
-           "Times in us (monotonic clock); 'cold/warm' = median of cold-started re-solves of the "
-           "same QPs / median warm-started solve.\n\n");
-    printf("%-30s %4s %6s %8s %8s %8s %9s %8s %8s %5s %5s %8s   %s\n", "run", "C", "ticks", "qp p50",
-           "qp p99", "qp max", "tick p50", "tick p99", "tick max", "it50", "itmax", "cold/warm",
-           "end");
-    for (i = 0; i < sizeof configs / sizeof configs[0]; i++) {
-        config_t c = configs[i];
-        if (quick)
-            c.duration = c.delta * 300;
-        if (bench(&c) != 0)
-            return 1;
-    }
-    printf("\nThe gait generator from velocity commands (footsteps + QP build + solve + swing per "
-           "tick), beta 1e4:\n");
-    if (bench_scenario("gait nao forward-backward", "nao_forward_backward.scn", 0.01, quick ? 3.0 : 13.0) != 0 ||
-        bench_scenario("gait hrp4 vx 0.1 -> 0.3", "hrp4_speedup.scn", 0.01, quick ? 3.0 : 14.0) != 0 ||
-        bench_scenario("gait hrp4 200Hz vx 0.1 -> 0.3", "hrp4_speedup.scn", 0.005, quick ? 1.5 : 6.0) != 0)
+
+    printf("IS-MPC on the LIP, closed loop, anticipative tail (position form). Times in us "
+           "(monotonic clock).\n\n1. The gait generator from velocity commands, beta 1e4 "
+           "(whole tick = footsteps + QP build + solve + swing):\n");
+    print_header();
+    if (load(&sc, "nao_forward_backward.scn") != 0)
         return 1;
+    sc.duration = quick ? 2.0 : 13.0;
+    if (compare_paths("gait nao fwd-bwd", &sc) != 0)
+        return 1;
+    if (load(&sc, "hrp4_speedup.scn") != 0)
+        return 1;
+    sc.duration = quick ? 2.0 : 14.0;
+    if (compare_paths("gait hrp4 vx 0.1->0.3", &sc) != 0)
+        return 1;
+    if (load(&sc, "hrp4_speedup.scn") != 0)
+        return 1;
+    sc.params.delta = 0.005;
+    sc.duration = quick ? 1.5 : 6.0;
+    if (compare_paths("gait hrp4 200Hz vx 0.1->0.3", &sc) != 0)
+        return 1;
+
+    printf("\n2. Explicit footsteps, regular walking:\n");
+    print_header();
+    {
+        static const struct {
+            const char *name, *robot;
+            double delta, beta, step, duration;
+        } walks[] = {
+            {"nao fixed footsteps", "nao", 0.01, INFINITY, 0.04, 8.0},
+            {"nao beta 1e4", "nao", 0.01, 1e4, 0.04, 8.0},
+            {"hrp4 fixed footsteps", "hrp4", 0.01, INFINITY, 0.12, 8.0},
+            {"hrp4 beta 1e4", "hrp4", 0.01, 1e4, 0.12, 8.0},
+            {"hrp4 200Hz fixed footsteps", "hrp4", 0.005, INFINITY, 0.12, 4.0},
+            {"hrp4 200Hz beta 1e4", "hrp4", 0.005, 1e4, 0.12, 4.0},
+        };
+        for (i = 0; i < sizeof walks / sizeof walks[0]; i++) {
+            make_walk(&sc, walks[i].robot, walks[i].delta, walks[i].beta, walks[i].step,
+                      quick ? 300 * walks[i].delta : walks[i].duration);
+            if (compare_paths(walks[i].name, &sc) != 0)
+                return 1;
+        }
+    }
+
+    printf("\n3. Growth with the control horizon: the gait generator, HRP-4 at 200 Hz, vx 0.1 -> 0.3, "
+           "Tp = Tc + 1.6 s, structured path:\n");
+    print_header();
+    for (i = 0; i < sizeof horizons / sizeof horizons[0]; i++) {
+        run_stats_t st;
+        char name[64];
+        if (load(&sc, "hrp4_speedup.scn") != 0)
+            return 1;
+        sc.params.delta = 0.005;
+        sc.params.Tc = horizons[i] * 0.005;
+        sc.params.Tp = sc.params.Tc + 1.6;
+        sc.params.max_footsteps = 32;
+        sc.duration = quick ? 1.5 : 6.0;
+        snprintf(name, sizeof name, "gait hrp4 200Hz Tc %.2f s", sc.params.Tc);
+        if (run(&sc, ISMPC_QP_SOLVER_STRUCTURED, 0, &st) != 0)
+            return 1;
+        print_row(name, horizons[i], "structured", &st);
+        stats_free(&st);
+    }
     return 0;
 }

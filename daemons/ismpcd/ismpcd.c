@@ -1,0 +1,743 @@
+/*
+ * ismpcd: the IS-MPC gait generator over LCM.
+ *
+ * Subscribes <prefix>GAIT_CMD (gait_command_t) and <prefix>STATE (robot_state_t); publishes
+ * <prefix>PLAN (plan_t) every tick and <prefix>STATUS_ISMPCD (status_t) at --stats-interval and
+ * on transitions. One tick = one call of ismpc_gait_tick(): footsteps, the IS-MPC QP, swing.
+ *
+ * Lockstep (--lockstep): one tick per received state, answering its seq; robot time is the
+ * state's utime. Real-time (default): ticks on a fixed-rate timer (clock_nanosleep, TIMER_ABSTIME)
+ * at 1/delta, on the latest state.
+ * Closed loop (default): each tick starts from the measured CoM position and velocity of the
+ * state, the ZMP from the model's own prediction (Sec. VI-B). --open-loop: the model's own state.
+ *
+ * Nothing is allocated and nothing is printed inside a tick: plans and statuses are encoded into
+ * buffers allocated at start-up and handed to lcm_publish(); the generated *_publish() (which
+ * allocates) is not used. Faults are counted per code and reported in the status.
+ *
+ * Exit codes: 0 stopped (signal or --duration), 1 usage, 2 initialisation failed, 3 fault (the
+ * generator failed, or --exit-on-fault and a QP could not be solved).
+ */
+#include <errno.h>
+#include <getopt.h>
+#include <lcm/lcm.h>
+#include <math.h>
+#include <sched.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/mman.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "ismpc.h"
+#include "ismpc_gait_command_t.h"
+#include "ismpc_plan_t.h"
+#include "ismpc_robot_state_t.h"
+#include "ismpc_status_t.h"
+#include "ismpcd_input.h"
+#include "ismpcd_plan.h"
+
+#define EXIT_USAGE 1
+#define EXIT_INIT 2
+#define EXIT_FAULT 3
+
+#define N_FAULTS 16
+#define TICK_RING 1024
+#define READY_PERIOD_US 100000
+
+static volatile sig_atomic_t stop_requested;
+
+static void on_signal(int sig)
+{
+    (void)sig;
+    stop_requested = 1;
+}
+
+typedef struct {
+    /* options */
+    const char *lcm_url, *robot, *config, *prefix;
+    int lockstep, open_loop, mlock, rt_priority, exit_on_fault, quiet;
+    double cmd_timeout, stats_interval, duration;
+
+    /* set-up */
+    lcm_t *lcm;
+    char ch_cmd[64], ch_state[64], ch_plan[64], ch_status[64];
+    ismpc_params_t p;
+    ismpcd_limits_t lim;
+    int64_t period_us;
+    void *gait_mem;
+    size_t gait_bytes;
+    ismpc_gait_t *gait;
+    uint8_t *plan_buf, *status_buf;
+    int plan_cap, status_cap;
+
+    /* run state */
+    int daemon_state;        /* ISMPC_STATUS_T_STATE_* */
+    long tick;               /* next gait tick */
+    double t0;               /* s, robot time of gait tick 0 */
+    int64_t robot_utime;     /* us, robot time of the last tick */
+    ismpc_mpc_state_t model; /* the model's state at the next tick */
+    ismpc_plan_t plan;
+    int64_t plan_seq, status_seq;
+    ismpc_robot_state_t state; /* latest accepted state */
+    int have_state, state_fresh;
+    ismpcd_state_track_t track;
+
+    /* command */
+    ismpcd_command_t cmd;    /* the last accepted command */
+    int have_cmd, stale, cmd_pending; /* pending: accepted before the generator started */
+    int64_t cmd_seq;
+    double cmd_rx_time;      /* s, robot time the command was received */
+
+    /* counters */
+    int64_t fault_count[N_FAULTS];
+    int32_t last_fault;
+    int64_t last_fault_utime;
+    int64_t ticks, deadline_misses, fallbacks, msgs_rx, msgs_dropped, open_loop_ticks;
+    double tick_us[TICK_RING];
+    int ring_n, ring_pos;
+    int failed;              /* the generator returned an error: exit with EXIT_FAULT */
+} ismpcd_t;
+
+static double mono_us(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec * 1e6 + (double)ts.tv_nsec * 1e-3;
+}
+
+static int64_t wall_utime(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_REALTIME, &ts);
+    return (int64_t)ts.tv_sec * 1000000 + ts.tv_nsec / 1000;
+}
+
+static void raise_fault(ismpcd_t *d, int code)
+{
+    if (code <= 0 || code >= N_FAULTS)
+        return;
+    d->fault_count[code]++;
+    d->last_fault = code;
+    d->last_fault_utime = d->robot_utime;
+}
+
+/* Robot time now, s: the last state's in closed loop, the own clock otherwise. */
+static double robot_time(const ismpcd_t *d)
+{
+    if (d->have_state)
+        return (double)d->state.utime * 1e-6;
+    return d->t0 + (double)d->tick * d->p.delta;
+}
+
+/* ---- status ------------------------------------------------------------------------------- */
+
+static int cmp_double(const void *a, const void *b)
+{
+    const double x = *(const double *)a, y = *(const double *)b;
+    return x < y ? -1 : x > y;
+}
+
+static void publish_status(ismpcd_t *d)
+{
+    ismpc_status_t s;
+    double sorted[TICK_RING];
+    char name[] = "ismpcd";
+    int i, len;
+    memset(&s, 0, sizeof s);
+    s.utime = d->robot_utime;
+    s.seq = d->status_seq++;
+    s.wall_utime = wall_utime();
+    s.name = name;
+    s.pid = (int32_t)getpid();
+    s.state = (int8_t)d->daemon_state;
+    s.gait_mode = d->gait ? d->plan.gait_mode : ISMPC_PLAN_T_GAIT_STANDING;
+    s.fault_code = d->last_fault;
+    s.fault_utime = d->last_fault_utime;
+    for (i = 0; i < N_FAULTS; i++)
+        s.fault_count[i] = d->fault_count[i];
+    s.rate_hz = d->lockstep ? 0.0 : 1.0 / d->p.delta;
+    s.ticks = d->ticks;
+    if (d->ring_n > 0) {
+        memcpy(sorted, d->tick_us, (size_t)d->ring_n * sizeof(double));
+        qsort(sorted, (size_t)d->ring_n, sizeof(double), cmp_double);
+        s.tick_p50_us = sorted[(d->ring_n - 1) / 2];
+        s.tick_p99_us = sorted[(int)ceil(0.99 * d->ring_n) - 1];
+        s.tick_max_us = sorted[d->ring_n - 1];
+    }
+    s.deadline_misses = d->deadline_misses;
+    s.fallbacks = d->fallbacks;
+    s.msgs_rx = d->msgs_rx;
+    s.msgs_dropped = d->msgs_dropped;
+    s.last_cmd_age = d->have_cmd ? robot_time(d) - d->cmd_rx_time : -1.0;
+    len = ismpc_status_t_encode(d->status_buf, 0, d->status_cap, &s);
+    if (len > 0)
+        lcm_publish(d->lcm, d->ch_status, d->status_buf, (unsigned int)len);
+}
+
+static void set_state(ismpcd_t *d, int state)
+{
+    if (d->daemon_state == state)
+        return;
+    d->daemon_state = state;
+    publish_status(d);
+}
+
+/* ---- the gait generator ------------------------------------------------------------------- */
+
+/* Hand an accepted command to the generator; its segments start at robot time `now`. */
+static void apply_command(ismpcd_t *d, const ismpcd_command_t *c, double now)
+{
+    ismpc_velocity_segment_t seg[ISMPCD_MAX_SEGMENTS];
+    const double t_gait = now - d->t0;
+    int i;
+    for (i = 0; i < c->n_seg; i++) {
+        seg[i] = c->seg[i];
+        seg[i].t = t_gait + c->seg[i].t;
+    }
+    ismpc_gait_update_velocity(d->gait, seg, c->n_seg); /* steps under way keep their command */
+    ismpc_gait_set_paused(d->gait, c->mode == ISMPC_GAIT_COMMAND_T_MODE_PAUSE);
+    ismpc_gait_set_step_in_place(d->gait, c->mode == ISMPC_GAIT_COMMAND_T_MODE_STEP_IN_PLACE);
+}
+
+/* Start the generator standing where the robot is (the measured feet and CoM), or at the
+ * preset's standing pose when there is no state. */
+static int start_gait(ismpcd_t *d, const ismpc_robot_state_t *st)
+{
+    ismpc_gait_start_t start;
+    char err[256];
+    memset(&start, 0, sizeof start);
+    if (st) {
+        start.left[0] = st->lfoot_pos[0];
+        start.left[1] = st->lfoot_pos[1];
+        start.left[2] = ismpcd_quat_yaw(st->lfoot_quat);
+        start.right[0] = st->rfoot_pos[0];
+        start.right[1] = st->rfoot_pos[1];
+        start.right[2] = ismpcd_quat_yaw(st->rfoot_quat);
+        start.com[0] = st->com_pos[0];
+        start.com[1] = st->com_pos[1];
+        d->t0 = (double)st->utime * 1e-6;
+    } else {
+        start.left[1] = 0.5 * d->p.ell;
+        start.right[1] = -0.5 * d->p.ell;
+        d->t0 = 0.0;
+    }
+    if (ismpc_gait_init(&d->gait, d->gait_mem, d->gait_bytes, &d->p, &start, err, sizeof err) != ISMPC_OK) {
+        fprintf(stderr, "ismpcd: cannot start the gait generator: %s\n", err);
+        return -1;
+    }
+    memset(&d->model, 0, sizeof d->model);
+    d->model.x[0] = start.com[0];
+    d->model.y[0] = start.com[1];
+    if (st) {
+        /* resume from the measured state: its CoM velocity and ZMP */
+        d->model.x[1] = st->com_vel[0];
+        d->model.y[1] = st->com_vel[1];
+        d->model.x[2] = st->zmp[0];
+        d->model.y[2] = st->zmp[1];
+    } else {
+        d->model.x[2] = start.com[0];
+        d->model.y[2] = start.com[1];
+    }
+    d->plan.com_pos[0] = d->model.x[0];
+    d->plan.com_pos[1] = d->model.y[0];
+    d->plan.com_pos[2] = d->p.h_c;
+    d->plan.zmp[0] = d->model.x[2];
+    d->plan.zmp[1] = d->model.y[2];
+    d->tick = 0;
+    if (d->cmd_pending) {
+        apply_command(d, &d->cmd, d->t0);
+        d->cmd_rx_time = d->t0;
+        d->cmd_pending = 0;
+    }
+    return 0;
+}
+
+static void check_stale(ismpcd_t *d, double now)
+{
+    if (!d->have_cmd || d->stale || d->cmd_timeout <= 0.0 || now - d->cmd_rx_time <= d->cmd_timeout)
+        return;
+    {
+        /* stop in place through the normal gait */
+        ismpc_velocity_segment_t zero = {0.0, 0.0, 0.0, 0.0};
+        zero.t = now - d->t0;
+        ismpc_gait_update_velocity(d->gait, &zero, 1);
+        ismpc_gait_set_step_in_place(d->gait, 0);
+        d->stale = 1;
+        raise_fault(d, ISMPC_STATUS_T_FAULT_CMD_STALE);
+    }
+}
+
+/* One tick on the latest state (NULL: open loop). Publishes the plan. */
+static void run_tick(ismpcd_t *d, const ismpc_robot_state_t *st)
+{
+    const double t_start = mono_us();
+    ismpc_gait_output_t out;
+    ismpc_mpc_state_t s, next;
+    double com_acc[2] = {0.0, 0.0};
+    ismpcd_tick_t info;
+    ismpc_status rc;
+    int len, solved;
+
+    if (!d->gait && start_gait(d, st) != 0) {
+        d->failed = 1;
+        return;
+    }
+    d->robot_utime = st ? st->utime : (int64_t)llround((d->t0 + (double)d->tick * d->p.delta) * 1e6);
+    check_stale(d, (double)d->robot_utime * 1e-6);
+
+    s = d->model;
+    if (st && !d->open_loop) {
+        s.x[0] = st->com_pos[0];
+        s.x[1] = st->com_vel[0];
+        s.y[0] = st->com_pos[1];
+        s.y[1] = st->com_vel[1];
+    } else if (!d->open_loop) {
+        d->open_loop_ticks++; /* closed loop without a fresh state: the model's own */
+    }
+    rc = ismpc_gait_tick(d->gait, d->tick, &s, NULL, &next, com_acc, &out);
+    if (rc != ISMPC_OK) {
+        raise_fault(d, ISMPC_STATUS_T_FAULT_GAIT);
+        d->plan.qp_status = ISMPC_PLAN_T_QP_NOT_RUN;
+        d->failed = 1;
+    }
+    solved = rc == ISMPC_OK && out.mpc.qp.status == ISMPC_QP_SOLVED;
+    if (rc == ISMPC_OK) {
+        if (out.mpc.fallback) {
+            d->fallbacks++;
+            raise_fault(d, ISMPC_STATUS_T_FAULT_QP_INFEASIBLE);
+        }
+        if (!solved) {
+            raise_fault(d, out.mpc.hard_status == ISMPC_QP_INFEASIBLE ? ISMPC_STATUS_T_FAULT_QP_INFEASIBLE
+                                                                      : ISMPC_STATUS_T_FAULT_QP_FAILED);
+            raise_fault(d, ISMPC_STATUS_T_FAULT_QP_FAILED);
+            if (d->exit_on_fault)
+                d->failed = 1;
+        }
+        if (solved)
+            d->model = next;
+        else
+            d->model = s; /* hold: the next tick starts again from here */
+        info.p = &d->p;
+        info.gait = d->gait;
+        info.out = &out;
+        info.next = &next;
+        info.com_acc = com_acc;
+        info.tick = d->tick;
+        info.t0 = d->t0;
+        info.solved = solved;
+        ismpcd_fill_plan(&info, &d->plan);
+        d->plan.qp_us = out.mpc.qp_us;
+    }
+    d->plan.utime = d->robot_utime;
+    d->plan.seq = d->plan_seq++;
+    d->plan.state_seq = st ? st->seq : -1;
+    d->plan.state_utime = st ? st->utime : -1;
+    d->plan.cmd_seq = d->have_cmd ? d->cmd_seq : -1;
+    d->plan.tick_us = mono_us() - t_start;
+    len = ismpc_plan_t_encode(d->plan_buf, 0, d->plan_cap, &d->plan);
+    if (len > 0)
+        lcm_publish(d->lcm, d->ch_plan, d->plan_buf, (unsigned int)len);
+    d->tick_us[d->ring_pos] = d->plan.tick_us;
+    d->ring_pos = (d->ring_pos + 1) % TICK_RING;
+    if (d->ring_n < TICK_RING)
+        d->ring_n++;
+    d->ticks++;
+    d->tick++;
+    if (d->failed)
+        d->daemon_state = ISMPC_STATUS_T_STATE_FAULT;
+    else if (d->daemon_state != ISMPC_STATUS_T_STATE_RUNNING)
+        set_state(d, ISMPC_STATUS_T_STATE_RUNNING);
+}
+
+/* ---- LCM handlers ------------------------------------------------------------------------- */
+
+static void on_command(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
+{
+    ismpcd_t *d = user;
+    ismpc_gait_command_t m;
+    ismpcd_command_t c;
+    int fault;
+    (void)channel;
+    d->msgs_rx++;
+    if (ismpc_gait_command_t_decode(rbuf->data, 0, (int)rbuf->data_size, &m) < 0) {
+        d->msgs_dropped++;
+        raise_fault(d, ISMPC_STATUS_T_FAULT_DECODE);
+        return;
+    }
+    fault = ismpcd_check_command(&m, &d->lim, &c);
+    ismpc_gait_command_t_decode_cleanup(&m);
+    if (fault != ISMPC_STATUS_T_FAULT_NONE)
+        raise_fault(d, fault);
+    if (fault != ISMPC_STATUS_T_FAULT_NONE && fault != ISMPC_STATUS_T_FAULT_CMD_CLAMPED) {
+        d->msgs_dropped++;
+        return; /* rejected: the last valid command stays */
+    }
+    d->cmd = c;
+    d->cmd_rx_time = robot_time(d);
+    if (d->gait)
+        apply_command(d, &c, d->cmd_rx_time);
+    else
+        d->cmd_pending = 1; /* applied when the generator starts on the first state */
+    d->have_cmd = 1;
+    d->stale = 0;
+    d->cmd_seq = c.seq;
+}
+
+static void on_state(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
+{
+    ismpcd_t *d = user;
+    ismpc_robot_state_t m;
+    int fault;
+    (void)channel;
+    d->msgs_rx++;
+    if (ismpc_robot_state_t_decode(rbuf->data, 0, (int)rbuf->data_size, &m) < 0) {
+        d->msgs_dropped++;
+        raise_fault(d, ISMPC_STATUS_T_FAULT_DECODE);
+        return;
+    }
+    fault = ismpcd_check_state(&d->track, &m, d->period_us);
+    if (fault != ISMPC_STATUS_T_FAULT_NONE)
+        raise_fault(d, fault);
+    if (fault == ISMPC_STATUS_T_FAULT_STATE_BACKWARDS || fault == ISMPC_STATUS_T_FAULT_STATE_NONFINITE) {
+        d->msgs_dropped++;
+        return;
+    }
+    d->state = m;
+    d->have_state = 1;
+    d->state_fresh = 1;
+    if (d->lockstep && !d->failed) {
+        run_tick(d, &d->state);
+        d->state_fresh = 0;
+    }
+}
+
+/* ---- options and set-up ------------------------------------------------------------------- */
+
+static void usage(FILE *f)
+{
+    fprintf(f,
+            "usage: ismpcd [options]\n"
+            "  -l, --lcm-url URL        LCM URL (default: $LCM_DEFAULT_URL or LCM's own default)\n"
+            "      --robot nao|hrp4     robot preset (default nao); HRP-4 runs at 200 Hz (delta 0.005)\n"
+            "      --config FILE        parameter overrides, `key = value` lines as in scenario files\n"
+            "      --channel-prefix P   channel prefix (default ISMPC_)\n"
+            "      --lockstep           one tick per received state (default: real time at 1/delta)\n"
+            "      --open-loop          run on the model's own state (default: measured CoM)\n"
+            "      --cmd-timeout SEC    stop when no command came for SEC of robot time (default 1;\n"
+            "                           0 disables)\n"
+            "      --stats-interval SEC status period, wall clock (default 1)\n"
+            "      --duration SEC       exit after SEC of robot time (default: run until signalled)\n"
+            "      --exit-on-fault      exit (code 3) when a QP cannot be solved\n"
+            "      --mlock              lock memory (mlockall); a failure is a warning\n"
+            "      --rt-priority N      SCHED_FIFO priority N; a failure is a warning\n"
+            "  -q, --quiet              no start-up line\n"
+            "  -h, --help               this text\n"
+            "exit codes: 0 stopped, 1 usage, 2 initialisation failed, 3 fault\n");
+}
+
+static int parse_double(const char *opt, const char *s, double lo, double *out)
+{
+    char *end;
+    double v;
+    errno = 0;
+    v = strtod(s, &end);
+    if (errno || end == s || *end || !isfinite(v) || v < lo) {
+        fprintf(stderr, "ismpcd: --%s: '%s' is not a number >= %g\n", opt, s, lo);
+        return -1;
+    }
+    *out = v;
+    return 0;
+}
+
+static int parse_options(ismpcd_t *d, int argc, char **argv)
+{
+    enum { O_ROBOT = 256, O_CONFIG, O_PREFIX, O_LOCKSTEP, O_OPEN, O_TIMEOUT, O_STATS, O_DURATION,
+           O_EXITF, O_MLOCK, O_RTPRIO };
+    static const struct option opts[] = {
+        {"lcm-url", required_argument, 0, 'l'}, {"robot", required_argument, 0, O_ROBOT},
+        {"config", required_argument, 0, O_CONFIG}, {"channel-prefix", required_argument, 0, O_PREFIX},
+        {"lockstep", no_argument, 0, O_LOCKSTEP}, {"open-loop", no_argument, 0, O_OPEN},
+        {"cmd-timeout", required_argument, 0, O_TIMEOUT}, {"stats-interval", required_argument, 0, O_STATS},
+        {"duration", required_argument, 0, O_DURATION}, {"exit-on-fault", no_argument, 0, O_EXITF},
+        {"mlock", no_argument, 0, O_MLOCK}, {"rt-priority", required_argument, 0, O_RTPRIO},
+        {"quiet", no_argument, 0, 'q'}, {"help", no_argument, 0, 'h'}, {0, 0, 0, 0}};
+    int c;
+    double v;
+    d->robot = "nao";
+    d->prefix = "ISMPC_";
+    d->cmd_timeout = 1.0;
+    d->stats_interval = 1.0;
+    d->duration = -1.0;
+    while ((c = getopt_long(argc, argv, "l:qh", opts, NULL)) != -1) {
+        switch (c) {
+        case 'l': d->lcm_url = optarg; break;
+        case O_ROBOT: d->robot = optarg; break;
+        case O_CONFIG: d->config = optarg; break;
+        case O_PREFIX: d->prefix = optarg; break;
+        case O_LOCKSTEP: d->lockstep = 1; break;
+        case O_OPEN: d->open_loop = 1; break;
+        case O_TIMEOUT:
+            if (parse_double("cmd-timeout", optarg, 0.0, &d->cmd_timeout))
+                return -1;
+            break;
+        case O_STATS:
+            if (parse_double("stats-interval", optarg, 0.01, &d->stats_interval))
+                return -1;
+            break;
+        case O_DURATION:
+            if (parse_double("duration", optarg, 0.0, &d->duration))
+                return -1;
+            break;
+        case O_EXITF: d->exit_on_fault = 1; break;
+        case O_MLOCK: d->mlock = 1; break;
+        case O_RTPRIO:
+            if (parse_double("rt-priority", optarg, 1.0, &v) || v > 99.0 || v != floor(v)) {
+                fprintf(stderr, "ismpcd: --rt-priority: '%s' is not an integer in 1..99\n", optarg);
+                return -1;
+            }
+            d->rt_priority = (int)v;
+            break;
+        case 'q': d->quiet = 1; break;
+        case 'h': usage(stdout); exit(0);
+        default: usage(stderr); return -1;
+        }
+    }
+    if (optind < argc) {
+        fprintf(stderr, "ismpcd: unexpected argument '%s'\n", argv[optind]);
+        return -1;
+    }
+    if (ismpcd_limits_for(d->robot, &d->lim) != 0) {
+        fprintf(stderr, "ismpcd: --robot: '%s' is not a robot (nao | hrp4)\n", d->robot);
+        return -1;
+    }
+    if (strlen(d->prefix) + strlen("STATUS_ISMPCD") > 63) {
+        fprintf(stderr, "ismpcd: --channel-prefix: '%s' makes channel names longer than 63 characters\n",
+                d->prefix);
+        return -1;
+    }
+    return 0;
+}
+
+/* Parameters: the preset, the daemon's rate for it, the overrides. */
+static int load_params(ismpcd_t *d)
+{
+    char err[320];
+    ismpc_params_preset(&d->p, d->robot);
+    if (!strcmp(d->robot, "hrp4"))
+        d->p.delta = 0.005; /* HRP-4's control rate is 200 Hz */
+    d->p.beta = 1e4;                        /* footstep adaptation on */
+    d->p.fallback = ISMPC_FALLBACK_SOFT;    /* documented fallback, reported in plan and status */
+    if (d->config) {
+        char *text = NULL;
+        long n;
+        FILE *f = fopen(d->config, "rb");
+        if (!f) {
+            fprintf(stderr, "ismpcd: --config %s: %s\n", d->config, strerror(errno));
+            return -1;
+        }
+        if (fseek(f, 0, SEEK_END) == 0 && (n = ftell(f)) >= 0 && fseek(f, 0, SEEK_SET) == 0 &&
+            (text = malloc((size_t)n + 1)) != NULL && fread(text, 1, (size_t)n, f) == (size_t)n) {
+            text[n] = '\0';
+        } else {
+            free(text);
+            text = NULL;
+        }
+        fclose(f);
+        if (!text) {
+            fprintf(stderr, "ismpcd: --config %s: cannot read the file\n", d->config);
+            return -1;
+        }
+        if (ismpc_scenario_parse_params(&d->p, text, d->config, err, sizeof err) != ISMPC_OK) {
+            fprintf(stderr, "ismpcd: %s\n", err);
+            free(text);
+            return -1;
+        }
+        free(text);
+    }
+    if (ismpc_params_validate(&d->p, err, sizeof err) != ISMPC_OK) {
+        fprintf(stderr, "ismpcd: parameters: %s\n", err);
+        return -1;
+    }
+    d->period_us = (int64_t)llround(d->p.delta * 1e6);
+    return 0;
+}
+
+static int setup(ismpcd_t *d)
+{
+    ismpc_plan_t probe;
+    ismpc_status_t sprobe;
+    char name[] = "ismpcd";
+    d->gait_bytes = ismpc_gait_work_size(&d->p);
+    d->gait_mem = malloc(d->gait_bytes);
+    memset(&probe, 0, sizeof probe);
+    memset(&sprobe, 0, sizeof sprobe);
+    sprobe.name = name;
+    d->plan_cap = ismpc_plan_t_encoded_size(&probe);
+    d->status_cap = ismpc_status_t_encoded_size(&sprobe) + 64;
+    d->plan_buf = malloc((size_t)d->plan_cap);
+    d->status_buf = malloc((size_t)d->status_cap);
+    if (!d->gait_bytes || !d->gait_mem || !d->plan_buf || !d->status_buf) {
+        fprintf(stderr, "ismpcd: out of memory (gait workspace %zu bytes)\n", d->gait_bytes);
+        return -1;
+    }
+    memset(d->gait_mem, 0, d->gait_bytes); /* touch it before the loop */
+    snprintf(d->ch_cmd, sizeof d->ch_cmd, "%sGAIT_CMD", d->prefix);
+    snprintf(d->ch_state, sizeof d->ch_state, "%sSTATE", d->prefix);
+    snprintf(d->ch_plan, sizeof d->ch_plan, "%sPLAN", d->prefix);
+    snprintf(d->ch_status, sizeof d->ch_status, "%sSTATUS_ISMPCD", d->prefix);
+    d->lcm = lcm_create(d->lcm_url);
+    if (!d->lcm) {
+        fprintf(stderr, "ismpcd: cannot create LCM on '%s' (udpm needs a multicast route: "
+                        "ip route add 224.0.0.0/4 dev lo, or run inside tools/netns-run)\n",
+                d->lcm_url ? d->lcm_url : "the default URL");
+        return -1;
+    }
+    {
+        lcm_subscription_t *sc = lcm_subscribe(d->lcm, d->ch_cmd, on_command, d);
+        lcm_subscription_t *ss = lcm_subscribe(d->lcm, d->ch_state, on_state, d);
+        if (!sc || !ss) {
+            fprintf(stderr, "ismpcd: cannot subscribe to %s / %s\n", d->ch_cmd, d->ch_state);
+            return -1;
+        }
+        /* lockstep must answer every state; real time wants the latest */
+        lcm_subscription_set_queue_capacity(ss, d->lockstep ? 1000 : 4);
+        lcm_subscription_set_queue_capacity(sc, 100);
+    }
+    if (d->mlock) {
+        if (mlockall(MCL_CURRENT | MCL_FUTURE) != 0)
+            fprintf(stderr, "ismpcd: warning: --mlock: mlockall failed: %s\n", strerror(errno));
+    }
+    if (d->rt_priority > 0) {
+        struct sched_param sp;
+        memset(&sp, 0, sizeof sp);
+        sp.sched_priority = d->rt_priority;
+        if (sched_setscheduler(0, SCHED_FIFO, &sp) != 0)
+            fprintf(stderr, "ismpcd: warning: --rt-priority %d: %s\n", d->rt_priority, strerror(errno));
+    }
+    return 0;
+}
+
+/* ---- loops -------------------------------------------------------------------------------- */
+
+static int duration_reached(const ismpcd_t *d)
+{
+    return d->duration >= 0.0 && d->gait && d->ticks > 0 &&
+           (double)d->robot_utime * 1e-6 - d->t0 >= d->duration - 0.5 * d->p.delta;
+}
+
+static void run_lockstep(ismpcd_t *d)
+{
+    double next_status = mono_us();
+    while (!stop_requested && !d->failed && !duration_reached(d)) {
+        const double now = mono_us();
+        const double status_period =
+            d->daemon_state == ISMPC_STATUS_T_STATE_READY ? READY_PERIOD_US : d->stats_interval * 1e6;
+        if (now >= next_status) {
+            publish_status(d);
+            next_status = now + status_period;
+        }
+        lcm_handle_timeout(d->lcm, 50);
+    }
+}
+
+static void timespec_add_ns(struct timespec *t, long ns)
+{
+    t->tv_nsec += ns;
+    while (t->tv_nsec >= 1000000000L) {
+        t->tv_nsec -= 1000000000L;
+        t->tv_sec++;
+    }
+}
+
+static double ts_us(const struct timespec *t)
+{
+    return (double)t->tv_sec * 1e6 + (double)t->tv_nsec * 1e-3;
+}
+
+static void run_realtime(ismpcd_t *d)
+{
+    const long period_ns = (long)(d->period_us * 1000);
+    struct timespec release;
+    double next_status;
+    clock_gettime(CLOCK_MONOTONIC, &release);
+    next_status = ts_us(&release);
+    while (!stop_requested && !d->failed && !duration_reached(d)) {
+        double done;
+        while (lcm_handle_timeout(d->lcm, 0) > 0) {
+        }
+        if (!d->gait && !d->open_loop && !d->have_state) {
+            /* closed loop: the generator starts where the first state puts the robot */
+            if (mono_us() >= next_status) {
+                publish_status(d);
+                next_status = mono_us() + READY_PERIOD_US;
+            }
+            timespec_add_ns(&release, period_ns);
+            clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &release, NULL);
+            continue;
+        }
+        run_tick(d, d->have_state && d->state_fresh && !d->open_loop ? &d->state : NULL);
+        d->state_fresh = 0;
+        done = mono_us();
+        if (done - ts_us(&release) > (double)d->period_us) {
+            d->deadline_misses++;
+            raise_fault(d, ISMPC_STATUS_T_FAULT_DEADLINE);
+        }
+        if (done >= next_status) {
+            publish_status(d);
+            next_status = done + d->stats_interval * 1e6;
+        }
+        timespec_add_ns(&release, period_ns);
+        if (mono_us() > ts_us(&release)) {
+            /* overran a whole period: skip the missed releases instead of catching up */
+            clock_gettime(CLOCK_MONOTONIC, &release);
+        }
+        while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &release, NULL) == EINTR && !stop_requested) {
+        }
+    }
+}
+
+int main(int argc, char **argv)
+{
+    static ismpcd_t d; /* large (tick ring, plan): static storage, one instance */
+    struct sigaction sa;
+    int rc;
+    if (parse_options(&d, argc, argv) != 0)
+        return EXIT_USAGE;
+    if (load_params(&d) != 0 || setup(&d) != 0)
+        return EXIT_INIT;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+    d.daemon_state = ISMPC_STATUS_T_STATE_READY;
+    d.cmd_seq = -1;
+    d.plan.qp_status = ISMPC_PLAN_T_QP_NOT_RUN;
+    if (!d.quiet)
+        fprintf(stderr, "ismpcd: %s, %s, %s, delta %g s (C = %d), channels %s*\n", d.robot,
+                d.lockstep ? "lockstep" : "real time", d.open_loop ? "open loop" : "closed loop",
+                d.p.delta, ismpc_params_control_ticks(&d.p), d.prefix);
+    publish_status(&d);
+    if (!d.lockstep && d.open_loop && start_gait(&d, NULL) != 0)
+        return EXIT_INIT;
+    if (d.lockstep)
+        run_lockstep(&d);
+    else
+        run_realtime(&d);
+    rc = d.failed ? EXIT_FAULT : 0;
+    if (d.failed) {
+        fprintf(stderr, "ismpcd: fault (code %d) at robot time %.3f s: stopping\n", (int)d.last_fault,
+                (double)d.robot_utime * 1e-6);
+        d.daemon_state = ISMPC_STATUS_T_STATE_FAULT;
+        publish_status(&d);
+    }
+    d.daemon_state = ISMPC_STATUS_T_STATE_STOPPING;
+    publish_status(&d);
+    lcm_destroy(d.lcm);
+    free(d.gait_mem);
+    free(d.plan_buf);
+    free(d.status_buf);
+    return rc;
+}

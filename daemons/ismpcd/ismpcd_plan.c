@@ -1,0 +1,140 @@
+#include "ismpcd_plan.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "ismpc_robot_state_t.h"
+
+static int8_t qp_code(int status)
+{
+    switch (status) {
+    case ISMPC_QP_SOLVED:
+        return ISMPC_PLAN_T_QP_SOLVED;
+    case ISMPC_QP_INFEASIBLE:
+        return ISMPC_PLAN_T_QP_INFEASIBLE;
+    case ISMPC_QP_ITERATION_LIMIT:
+        return ISMPC_PLAN_T_QP_ITERATION_LIMIT;
+    default:
+        return ISMPC_PLAN_T_QP_BAD_INPUT;
+    }
+}
+
+static int8_t foot_code(int foot)
+{
+    return foot == ISMPC_FOOT_LEFT ? ISMPC_PLAN_T_FOOT_LEFT
+                                   : foot == ISMPC_FOOT_RIGHT ? ISMPC_PLAN_T_FOOT_RIGHT
+                                                              : ISMPC_PLAN_T_FOOT_NONE;
+}
+
+/* A foot at rest on the ground. */
+static void foot_down(double pos[3], double vel[3], double *yaw, double *yaw_rate, double x,
+                      double y, double theta)
+{
+    pos[0] = x;
+    pos[1] = y;
+    pos[2] = 0.0;
+    vel[0] = vel[1] = vel[2] = 0.0;
+    *yaw = atan2(sin(theta), cos(theta));
+    *yaw_rate = 0.0;
+}
+
+static void set_foot(ismpc_plan_t *m, int foot, const double pos[3], const double vel[3], double yaw,
+                     double yaw_rate)
+{
+    double *p = foot == ISMPC_FOOT_LEFT ? m->lfoot_pos : m->rfoot_pos;
+    double *v = foot == ISMPC_FOOT_LEFT ? m->lfoot_vel : m->rfoot_vel;
+    memcpy(p, pos, 3 * sizeof(double));
+    memcpy(v, vel, 3 * sizeof(double));
+    if (foot == ISMPC_FOOT_LEFT) {
+        m->lfoot_yaw = yaw;
+        m->lfoot_yaw_rate = yaw_rate;
+    } else {
+        m->rfoot_yaw = yaw;
+        m->rfoot_yaw_rate = yaw_rate;
+    }
+}
+
+void ismpcd_fill_plan(const ismpcd_tick_t *t, ismpc_plan_t *m)
+{
+    const ismpc_footplan_t *fp = ismpc_gait_plan(t->gait);
+    const ismpc_gait_output_t *out = t->out;
+    const double delta = t->p->delta;
+    ismpc_swing_plan_ref_t sw;
+    int j, n;
+
+    m->gait_mode = (int8_t)out->mode;
+    m->stopping = out->stopping ? 1 : 0;
+    m->qp_status = qp_code(out->mpc.qp.status);
+    m->fallback = out->mpc.fallback ? 1 : 0;
+    m->qp_iterations = out->mpc.qp.iterations;
+    m->feasibility_margin = NAN; /* not computed by the daemon yet */
+    if (t->solved) {
+        m->com_pos[0] = t->next->x[0];
+        m->com_pos[1] = t->next->y[0];
+        m->com_pos[2] = t->p->h_c;
+        m->com_vel[0] = t->next->x[1];
+        m->com_vel[1] = t->next->y[1];
+        m->com_vel[2] = 0.0;
+        m->com_acc[0] = t->com_acc[0];
+        m->com_acc[1] = t->com_acc[1];
+        m->com_acc[2] = 0.0;
+        m->zmp[0] = t->next->x[2];
+        m->zmp[1] = t->next->y[2];
+        m->zmp[2] = 0.0;
+        m->zmp_vel[0] = out->mpc.zmp_velocity[0];
+        m->zmp_vel[1] = out->mpc.zmp_velocity[1];
+        m->zmp_vel[2] = 0.0;
+    } else {
+        m->zmp_vel[0] = m->zmp_vel[1] = m->zmp_vel[2] = 0.0;
+    }
+
+    /* feet at t_{k+1}, like the CoM reference */
+    if (ismpc_swing_from_plan(fp, t->tick + 1, delta, NULL, &sw) != ISMPC_OK)
+        sw = out->swing;
+    if (sw.swing_foot) {
+        const double zero[3] = {0.0, 0.0, 0.0};
+        double pos[3];
+        pos[0] = sw.stance_pose.x;
+        pos[1] = sw.stance_pose.y;
+        pos[2] = 0.0;
+        set_foot(m, sw.stance_foot, pos, zero, atan2(sin(sw.stance_pose.yaw), cos(sw.stance_pose.yaw)),
+                 0.0);
+        set_foot(m, sw.swing_foot, sw.swing.pos, sw.swing.vel, sw.swing.yaw, sw.swing.yaw_rate);
+        m->support = sw.stance_foot == ISMPC_FOOT_LEFT ? ISMPC_ROBOT_STATE_T_SUPPORT_LEFT
+                                                       : ISMPC_ROBOT_STATE_T_SUPPORT_RIGHT;
+        m->swing_foot = foot_code(sw.swing_foot);
+    } else {
+        /* both feet down: the support foot and the one before it */
+        for (j = 0; j < 2 && j < fp->count; j++) {
+            double pos[3], vel[3], yaw, rate;
+            foot_down(pos, vel, &yaw, &rate, fp->step[j].x, fp->step[j].y, fp->step[j].theta);
+            set_foot(m, fp->step[j].foot, pos, vel, yaw, rate);
+        }
+        m->support = ISMPC_ROBOT_STATE_T_SUPPORT_DOUBLE;
+        m->swing_foot = ISMPC_PLAN_T_FOOT_NONE;
+    }
+    m->torso_yaw = atan2(sin(m->lfoot_yaw) + sin(m->rfoot_yaw), cos(m->lfoot_yaw) + cos(m->rfoot_yaw));
+
+    /* the support foot and the footsteps ahead */
+    n = fp->count - 1;
+    if (n > 16)
+        n = 16;
+    if (n < 0)
+        n = 0;
+    m->num_steps = n;
+    for (j = 0; j < 16; j++) {
+        if (j < n) {
+            const ismpc_footstep_t *f = &fp->step[j + 1];
+            m->step_foot[j] = foot_code(f->foot);
+            m->step_x[j] = f->x;
+            m->step_y[j] = f->y;
+            m->step_theta[j] = f->theta;
+            m->step_t_land[j] = t->t0 + (double)f->land_tick * delta;
+            m->step_t_ss[j] = t->t0 + (double)f->ss_tick * delta;
+        } else {
+            m->step_foot[j] = ISMPC_PLAN_T_FOOT_NONE;
+            m->step_x[j] = m->step_y[j] = m->step_theta[j] = 0.0;
+            m->step_t_land[j] = m->step_t_ss[j] = 0.0;
+        }
+    }
+}

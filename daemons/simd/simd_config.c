@@ -1,0 +1,396 @@
+#include "simd_config.h"
+
+#include <errno.h>
+#include <getopt.h>
+#include <limits.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#ifndef SIMD_VERSION
+#define SIMD_VERSION "unknown"
+#endif
+
+/* channel names are the prefix + at most this many characters ("STATUS_ISMPCD") */
+#define LONGEST_CHANNEL_SUFFIX 13
+/* LCM_MAX_CHANNEL_NAME_LENGTH in lcm 1.3.1 */
+#define MAX_CHANNEL 63
+/* text files larger than this are not scenarios */
+#define MAX_FILE_BYTES (1 << 20)
+
+void simd_usage(FILE *out)
+{
+    int i;
+    fprintf(out,
+            "usage: simd [OPTIONS]\n"
+            "Simulated robot for ismpcd: publishes <prefix>STATE and <prefix>STATUS_SIMD, follows\n"
+            "<prefix>PLAN, obeys <prefix>SIM_CMD (reset, pause, resume, push, shutdown).\n"
+            "\n"
+            "  -l, --lcm-url URL          LCM URL (default: LCM_DEFAULT_URL, else LCM's default)\n"
+            "      --robot nao|hrp4       robot preset (default nao; a scenario's robot otherwise)\n"
+            "      --plant NAME           plant: ");
+    for (i = 0; simd_plant_at(i); i++)
+        fprintf(out, "%s%s", i ? " | " : "", simd_plant_at(i)->name);
+    fprintf(out, " (default lip)\n");
+    for (i = 0; simd_plant_at(i); i++)
+        fprintf(out, "                               %s: %s\n", simd_plant_at(i)->name,
+                simd_plant_at(i)->description);
+    fprintf(out,
+            "      --scenario FILE        start (com, footsteps), pushes and duration of a scenario\n"
+            "      --config FILE          parameter overrides, 'key = value' lines (h_c, mass, ...)\n"
+            "      --channel-prefix STR   channel prefix (default ISMPC_)\n"
+            "      --lockstep             wait for the plan answering each state (default: real time)\n"
+            "      --period SEC           control period (default 0.01 nao, 0.005 hrp4)\n"
+            "      --dt SEC               physics substep (default 0.001)\n"
+            "      --zmp-lag SEC          first-order lag of the actual ZMP (default 0: none)\n"
+            "      --duration SEC         robot time to stop at (default: the scenario's, else none)\n"
+            "      --lockstep-timeout-ms N  lockstep: fault when no answer within N ms (default 10000)\n"
+            "      --start-timeout-ms N   lockstep: wait N ms for ismpcd READY (default 30000)\n"
+            "      --rt-factor F          real time: 1 = wall clock, 0 = as fast as possible (default 1)\n"
+            "      --stats-interval SEC   status period, robot time (default 1.0)\n"
+            "      --exit-on-fault        exit 3 on a lockstep timeout instead of holding the state\n"
+            "  -q, --quiet                no summary line at exit\n"
+            "  -v, --verbose              one line per status message on stderr\n"
+            "  -h, --help                 this text\n"
+            "      --version              print the version\n"
+            "\n"
+            "Exit codes: 0 done (duration, CMD_SHUTDOWN, SIGINT/SIGTERM), 1 usage, 2 init failure,\n"
+            "3 fault (fall; lockstep timeout with --exit-on-fault).\n");
+}
+
+static int parse_double(const char *opt, const char *text, double lo, int lo_open, double hi,
+                        double *out)
+{
+    char *end;
+    double v;
+    errno = 0;
+    v = strtod(text, &end);
+    if (end == text || *end != '\0' || errno == ERANGE || !isfinite(v)) {
+        fprintf(stderr, "simd: --%s '%s': not a number\n", opt, text);
+        return -1;
+    }
+    if ((lo_open ? !(v > lo) : !(v >= lo)) || !(v <= hi)) {
+        fprintf(stderr, "simd: --%s %s: must be in %s%g, %g]\n", opt, text, lo_open ? "(" : "[", lo,
+                hi);
+        return -1;
+    }
+    *out = v;
+    return 0;
+}
+
+static int parse_int(const char *opt, const char *text, long lo, long hi, int *out)
+{
+    char *end;
+    long v;
+    errno = 0;
+    v = strtol(text, &end, 10);
+    if (end == text || *end != '\0' || errno == ERANGE) {
+        fprintf(stderr, "simd: --%s '%s': not an integer\n", opt, text);
+        return -1;
+    }
+    if (v < lo || v > hi) {
+        fprintf(stderr, "simd: --%s %s: must be in [%ld, %ld]\n", opt, text, lo, hi);
+        return -1;
+    }
+    *out = (int)v;
+    return 0;
+}
+
+static int check_prefix(const char *prefix)
+{
+    const char *c;
+    if (strlen(prefix) > MAX_CHANNEL - LONGEST_CHANNEL_SUFFIX) {
+        fprintf(stderr, "simd: --channel-prefix '%s': longer than %d characters (channel names "
+                        "are at most %d)\n", prefix, MAX_CHANNEL - LONGEST_CHANNEL_SUFFIX, MAX_CHANNEL);
+        return -1;
+    }
+    /* LCM subscribes by regular expression: no metacharacters */
+    for (c = prefix; *c; c++) {
+        if (!((*c >= 'A' && *c <= 'Z') || (*c >= 'a' && *c <= 'z') || (*c >= '0' && *c <= '9') ||
+              *c == '_' || *c == '-' || *c == '/')) {
+            fprintf(stderr, "simd: --channel-prefix '%s': character '%c' not allowed (letters, "
+                            "digits, '_', '-', '/')\n", prefix, *c);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+enum {
+    OPT_ROBOT = 256, OPT_PLANT, OPT_SCENARIO, OPT_CONFIG, OPT_PREFIX, OPT_LOCKSTEP, OPT_PERIOD,
+    OPT_DT, OPT_ZMP_LAG, OPT_DURATION, OPT_LOCKSTEP_TIMEOUT, OPT_START_TIMEOUT, OPT_RT_FACTOR,
+    OPT_STATS_INTERVAL, OPT_EXIT_ON_FAULT, OPT_VERSION
+};
+
+int simd_parse_args(int argc, char **argv, simd_options_t *o)
+{
+    static const struct option longopts[] = {
+        {"lcm-url", required_argument, NULL, 'l'},
+        {"robot", required_argument, NULL, OPT_ROBOT},
+        {"plant", required_argument, NULL, OPT_PLANT},
+        {"scenario", required_argument, NULL, OPT_SCENARIO},
+        {"config", required_argument, NULL, OPT_CONFIG},
+        {"channel-prefix", required_argument, NULL, OPT_PREFIX},
+        {"lockstep", no_argument, NULL, OPT_LOCKSTEP},
+        {"period", required_argument, NULL, OPT_PERIOD},
+        {"dt", required_argument, NULL, OPT_DT},
+        {"zmp-lag", required_argument, NULL, OPT_ZMP_LAG},
+        {"duration", required_argument, NULL, OPT_DURATION},
+        {"lockstep-timeout-ms", required_argument, NULL, OPT_LOCKSTEP_TIMEOUT},
+        {"start-timeout-ms", required_argument, NULL, OPT_START_TIMEOUT},
+        {"rt-factor", required_argument, NULL, OPT_RT_FACTOR},
+        {"stats-interval", required_argument, NULL, OPT_STATS_INTERVAL},
+        {"exit-on-fault", no_argument, NULL, OPT_EXIT_ON_FAULT},
+        {"quiet", no_argument, NULL, 'q'},
+        {"verbose", no_argument, NULL, 'v'},
+        {"help", no_argument, NULL, 'h'},
+        {"version", no_argument, NULL, OPT_VERSION},
+        {NULL, 0, NULL, 0}};
+    ismpc_params_t probe;
+    int c, bad = 0;
+
+    memset(o, 0, sizeof *o);
+    o->lcm_url = NULL;
+    o->robot = "nao";
+    o->plant = "lip";
+    o->prefix = "ISMPC_";
+    o->period = 0.0;
+    o->dt = 0.001;
+    o->zmp_lag = 0.0;
+    o->duration = -1.0;
+    o->lockstep_timeout_ms = 10000;
+    o->start_timeout_ms = 30000;
+    o->rt_factor = 1.0;
+    o->stats_interval = 1.0;
+
+    while (!bad && (c = getopt_long(argc, argv, "l:qvh", longopts, NULL)) != -1) {
+        switch (c) {
+        case 'l': o->lcm_url = optarg; break;
+        case OPT_ROBOT:
+            if (ismpc_params_preset(&probe, optarg) != ISMPC_OK) {
+                fprintf(stderr, "simd: --robot '%s': unknown robot (nao | hrp4)\n", optarg);
+                bad = 1;
+            }
+            o->robot = optarg;
+            o->robot_given = 1;
+            break;
+        case OPT_PLANT:
+            if (!simd_plant_find(optarg)) {
+                fprintf(stderr, "simd: --plant '%s': unknown plant (%s)\n", optarg, simd_plant_names());
+                bad = 1;
+            }
+            o->plant = optarg;
+            break;
+        case OPT_SCENARIO: o->scenario_path = optarg; break;
+        case OPT_CONFIG: o->config_path = optarg; break;
+        case OPT_PREFIX:
+            bad = check_prefix(optarg) != 0;
+            o->prefix = optarg;
+            break;
+        case OPT_LOCKSTEP: o->lockstep = 1; break;
+        case OPT_PERIOD:
+            bad = parse_double("period", optarg, 0.0, 1, 1.0, &o->period) != 0;
+            if (!bad && fabs(o->period * 1e6 - (double)llround(o->period * 1e6)) > 1e-3) {
+                fprintf(stderr, "simd: --period %s: must be a whole number of microseconds\n", optarg);
+                bad = 1;
+            }
+            break;
+        case OPT_DT: bad = parse_double("dt", optarg, 0.0, 1, 1.0, &o->dt) != 0; break;
+        case OPT_ZMP_LAG: bad = parse_double("zmp-lag", optarg, 0.0, 0, 10.0, &o->zmp_lag) != 0; break;
+        case OPT_DURATION:
+            bad = parse_double("duration", optarg, 0.0, 1, 1e7, &o->duration) != 0;
+            break;
+        case OPT_LOCKSTEP_TIMEOUT:
+            bad = parse_int("lockstep-timeout-ms", optarg, 1, 86400000L, &o->lockstep_timeout_ms) != 0;
+            break;
+        case OPT_START_TIMEOUT:
+            bad = parse_int("start-timeout-ms", optarg, 1, 86400000L, &o->start_timeout_ms) != 0;
+            break;
+        case OPT_RT_FACTOR: bad = parse_double("rt-factor", optarg, 0.0, 0, 1e6, &o->rt_factor) != 0; break;
+        case OPT_STATS_INTERVAL:
+            bad = parse_double("stats-interval", optarg, 0.0, 1, 3600.0, &o->stats_interval) != 0;
+            break;
+        case OPT_EXIT_ON_FAULT: o->exit_on_fault = 1; break;
+        case 'q': o->quiet = 1; break;
+        case 'v': o->verbose = 1; break;
+        case 'h': simd_usage(stdout); return -1;
+        case OPT_VERSION: printf("simd %s\n", SIMD_VERSION); return -1;
+        default: bad = 1; break; /* getopt_long has named the option */
+        }
+    }
+    if (!bad && optind < argc) {
+        fprintf(stderr, "simd: unexpected argument '%s'\n", argv[optind]);
+        bad = 1;
+    }
+    if (bad) {
+        fprintf(stderr, "run 'simd --help' for the options\n");
+        return SIMD_EXIT_USAGE;
+    }
+    return SIMD_EXIT_OK;
+}
+
+/* The whole file, NUL-terminated (free() it), or NULL with a message naming the file. */
+static char *read_text_file(const char *what, const char *path, char *err, size_t errlen)
+{
+    FILE *f = fopen(path, "rb");
+    char *buf;
+    size_t n;
+    if (!f) {
+        snprintf(err, errlen, "%s %s: cannot open: %s", what, path, strerror(errno));
+        return NULL;
+    }
+    buf = (char *)malloc(MAX_FILE_BYTES + 1);
+    if (!buf) {
+        fclose(f);
+        snprintf(err, errlen, "%s %s: out of memory", what, path);
+        return NULL;
+    }
+    n = fread(buf, 1, MAX_FILE_BYTES + 1, f);
+    if (ferror(f)) {
+        snprintf(err, errlen, "%s %s: read error: %s", what, path, strerror(errno));
+        fclose(f);
+        free(buf);
+        return NULL;
+    }
+    fclose(f);
+    if (n > MAX_FILE_BYTES) {
+        snprintf(err, errlen, "%s %s: larger than %d bytes", what, path, MAX_FILE_BYTES);
+        free(buf);
+        return NULL;
+    }
+    if (memchr(buf, '\0', n)) {
+        snprintf(err, errlen, "%s %s: not a text file (NUL byte)", what, path);
+        free(buf);
+        return NULL;
+    }
+    buf[n] = '\0';
+    return buf;
+}
+
+/* Start pose of a scenario with explicit footsteps: its first two footsteps, sides as the
+ * timeline assigns them (ismpc_footplan_build()). */
+static int start_from_footsteps(const ismpc_scenario_t *sc, const char *path, ismpc_gait_start_t *st,
+                                char *err, size_t errlen)
+{
+    ismpc_footplan_t *plan = (ismpc_footplan_t *)malloc(sizeof *plan);
+    char why[256];
+    int j;
+    if (!plan) {
+        snprintf(err, errlen, "scenario %s: out of memory", path);
+        return -1;
+    }
+    if (ismpc_footplan_build(plan, sc->footsteps, 2, sc->params.delta, sc->params.T_ds,
+                             sc->params.T_init_ds, sc->params.d_zx, sc->params.d_zy, why,
+                             sizeof why) != ISMPC_OK) {
+        snprintf(err, errlen, "scenario %s: initial footsteps: %s", path, why);
+        free(plan);
+        return -1;
+    }
+    for (j = 0; j < 2; j++) {
+        double *foot = plan->step[j].foot == ISMPC_FOOT_LEFT ? st->left : st->right;
+        foot[0] = plan->step[j].x;
+        foot[1] = plan->step[j].y;
+        foot[2] = plan->step[j].theta;
+    }
+    free(plan);
+    return 0;
+}
+
+int simd_load_setup(const simd_options_t *o, const char *scenario_path, simd_setup_t *setup,
+                    char *err, size_t errlen)
+{
+    ismpc_scenario_t *sc = NULL;
+    simd_plant_options_t *po = &setup->plant;
+    ismpc_gait_start_t *st = &po->start;
+    char why[512];
+    char *text;
+    int i;
+
+    memset(setup, 0, sizeof *setup);
+    if (!scenario_path)
+        scenario_path = o->scenario_path;
+    if (scenario_path) {
+        sc = (ismpc_scenario_t *)malloc(sizeof *sc);
+        if (!sc) {
+            snprintf(err, errlen, "scenario %s: out of memory", scenario_path);
+            return SIMD_EXIT_INIT;
+        }
+        text = read_text_file("scenario", scenario_path, err, errlen);
+        if (!text) {
+            free(sc);
+            return SIMD_EXIT_INIT;
+        }
+        if (ismpc_scenario_parse(sc, text, scenario_path, why, sizeof why) != ISMPC_OK) {
+            snprintf(err, errlen, "%s", why);
+            free(text);
+            free(sc);
+            return SIMD_EXIT_INIT;
+        }
+        free(text);
+        if (o->robot_given && strcmp(sc->params.robot, o->robot) != 0) {
+            snprintf(err, errlen, "--robot %s conflicts with 'robot = %s' in scenario %s", o->robot,
+                     sc->params.robot, scenario_path);
+            free(sc);
+            return SIMD_EXIT_USAGE;
+        }
+        po->params = sc->params;
+    } else if (ismpc_params_preset(&po->params, o->robot) != ISMPC_OK) {
+        snprintf(err, errlen, "--robot '%s': unknown robot (nao | hrp4)", o->robot);
+        return SIMD_EXIT_USAGE;
+    }
+
+    if (o->config_path) {
+        text = read_text_file("config", o->config_path, err, errlen);
+        if (!text) {
+            free(sc);
+            return SIMD_EXIT_INIT;
+        }
+        if (ismpc_scenario_parse_params(&po->params, text, o->config_path, why, sizeof why) !=
+            ISMPC_OK) {
+            snprintf(err, errlen, "%s", why);
+            free(text);
+            free(sc);
+            return SIMD_EXIT_INIT;
+        }
+        free(text);
+    }
+
+    /* standing start: the scenario's first two footsteps, else the feet ell apart about the
+     * origin heading x (as ismpc_runner_init() starts velocity-command runs); the CoM at rest
+     * at the scenario's `com`, else midway between the feet */
+    memset(st, 0, sizeof *st);
+    if (sc && sc->n_footsteps >= 2) {
+        if (start_from_footsteps(sc, scenario_path, st, err, errlen) != 0) {
+            free(sc);
+            return SIMD_EXIT_INIT;
+        }
+    } else {
+        st->left[1] = 0.5 * po->params.ell;
+        st->right[1] = -0.5 * po->params.ell;
+    }
+    st->com[0] = 0.5 * (st->left[0] + st->right[0]);
+    st->com[1] = 0.5 * (st->left[1] + st->right[1]);
+    if (sc && sc->has_com) {
+        st->com[0] = sc->com[0];
+        st->com[1] = sc->com[1];
+    }
+
+    if (sc) {
+        setup->n_push = sc->n_push;
+        for (i = 0; i < sc->n_push; i++)
+            setup->push[i] = sc->push[i];
+    }
+    setup->duration = o->duration > 0.0 ? o->duration : (sc ? sc->duration : -1.0);
+    free(sc);
+
+    po->model_path = NULL;
+    po->period = o->period > 0.0 ? o->period : (strcmp(po->params.robot, "hrp4") == 0 ? 0.005 : 0.01);
+    po->dt = o->dt;
+    po->zmp_lag = o->zmp_lag;
+    if (po->dt > po->period * (1.0 + 1e-12)) {
+        snprintf(err, errlen, "--dt %g: longer than the control period %g s (--period)", po->dt,
+                 po->period);
+        return SIMD_EXIT_USAGE;
+    }
+    return SIMD_EXIT_OK;
+}

@@ -1,0 +1,38 @@
+/* The plants simd can run: add a plant by listing its ops here (and its file in simd.cmake). */
+#include "simd_plant.h"
+
+#include <string.h>
+
+static const simd_plant_ops_t *const plants[] = {&simd_plant_lip};
+
+#define NUM_PLANTS ((int)(sizeof plants / sizeof plants[0]))
+
+const simd_plant_ops_t *simd_plant_find(const char *name)
+{
+    int i;
+    if (!name)
+        return NULL;
+    for (i = 0; i < NUM_PLANTS; i++)
+        if (strcmp(plants[i]->name, name) == 0)
+            return plants[i];
+    return NULL;
+}
+
+const char *simd_plant_names(void)
+{
+    static char names[128];
+    int i;
+    if (names[0] == '\0') {
+        for (i = 0; i < NUM_PLANTS; i++) {
+            if (i > 0)
+                strncat(names, " | ", sizeof names - strlen(names) - 1);
+            strncat(names, plants[i]->name, sizeof names - strlen(names) - 1);
+        }
+    }
+    return names;
+}
+
+const simd_plant_ops_t *simd_plant_at(int i)
+{
+    return (i >= 0 && i < NUM_PLANTS) ? plants[i] : NULL;
+}

@@ -1,0 +1,127 @@
+/**
+ * @file simd_plant.h
+ * @brief The simulated robot behind simd: a plant the daemon drives one control period at a time.
+ *
+ * A plant is a table of functions (simd_plant_ops_t) and an opaque instance. The daemon creates
+ * one from simd_plant_options_t and then, at each control tick k (robot time t_k = k * period
+ * since the last reset, counted by the plant):
+ *
+ *     read_state()  -> the state at t_k (the daemon stamps utime and seq and publishes it)
+ *     apply_plan()  -> the plan answering it becomes the reference for [t_k, t_k+1)
+ *     step()        -> one control period, in as many physics substeps as the plant likes
+ *     fallen()      -> did the robot fall during it?
+ *
+ * A plan applies to the next step() only: a step without a fresh plan holds the last reference
+ * positions (the LIP plant keeps its commanded ZMP still where the last plan ended it; a
+ * humanoid keeps its last posture references). Before the first plan the robot stands at rest.
+ *
+ * Conventions: calls that can fail return ismpc_status (0 = ok; ismpc_status_str() explains);
+ * create() is the only call that allocates; no call prints, exits or keeps globals; SI units,
+ * world frame z up and x forward, quaternions w, x, y, z. The functions are C, so a C++ plant
+ * (ODE) implements them behind `extern "C"` and exports its simd_plant_ops_t.
+ */
+#ifndef SIMD_PLANT_H
+#define SIMD_PLANT_H
+
+#include <stddef.h>
+
+#include "ismpc.h"
+#include "ismpc_plan_t.h"
+#include "ismpc_robot_state_t.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/** Most pushes a plant holds at once (pending or acting); finished ones free their slot. */
+#define SIMD_PLANT_MAX_PUSHES 32
+
+/** What a plant is created from. */
+typedef struct {
+    ismpc_params_t params;     /**< validated robot parameters (preset + overrides): the LIP plant
+                                    uses h_c, g, mass; params.robot names the robot */
+    const char *model_path;    /**< robot model file (URDF) for a physics plant, NULL: the robot's
+                                    default model; the LIP plant ignores it */
+    double period;             /**< s, control period: one step(), > 0 */
+    double dt;                 /**< s, physics substep, in (0, period] */
+    double zmp_lag;            /**< s, first-order lag of the actual ZMP behind the commanded one,
+                                    >= 0 (0: the ZMP follows the command exactly); LIP plant only */
+    ismpc_gait_start_t start;  /**< the start, standing at rest: feet (x m, y m, yaw rad, sole on
+                                    the ground) and the CoM (x, y m) */
+} simd_plant_options_t;
+
+/** A plant's functions. Every function but create() takes the instance create() made. */
+typedef struct {
+    const char *name;        /**< value of simd's --plant */
+    const char *description; /**< one line for --help */
+
+    /**
+     * Create a plant standing at opt->start, robot time 0.
+     * @param[out] plant  the instance
+     * @param[out] err    message naming the option or file at fault (may be NULL)
+     * @return ISMPC_ERR_PARAM for bad options, ISMPC_ERR_MEMORY when out of memory, others as the
+     *         plant documents (a model file that does not load, ...).
+     */
+    ismpc_status (*create)(const simd_plant_options_t *opt, void **plant, char *err, size_t errlen);
+
+    /** Release everything create() took (NULL is fine). */
+    void (*destroy)(void *plant);
+
+    /** Back to the start of create(): standing at rest, time 0, no reference, no pushes, not
+     *  fallen. */
+    ismpc_status (*reset)(void *plant);
+
+    /**
+     * Take @p plan as the reference for the next step(). Nothing changes on error.
+     * @return ISMPC_ERR_NUMERIC for NaN/inf in a field the plant uses, ISMPC_ERR_ARG for a field
+     *         out of its range (support code, ...).
+     */
+    ismpc_status (*apply_plan)(void *plant, const ismpc_plan_t *plan);
+
+    /** Advance one control period (nothing happens once fallen). @return ISMPC_OK unless the
+     *  physics failed. */
+    ismpc_status (*step)(void *plant);
+
+    /**
+     * Apply the world-frame force @p force [3] (N) on @p body over [start, start + duration)
+     * robot time (s); a start in the past means now.
+     * @param body  link name, NULL or "" for the torso (the LIP plant: the CoM; it also accepts
+     *              "com" and "torso", and refuses other names)
+     * @return ISMPC_ERR_NUMERIC for NaN/inf, ISMPC_ERR_ARG for duration <= 0 or an unknown body,
+     *         ISMPC_ERR_DIMS when SIMD_PLANT_MAX_PUSHES pushes are pending or acting.
+     */
+    ismpc_status (*push)(void *plant, const char *body, const double force[3], double start,
+                         double duration);
+
+    /**
+     * The state at the current robot time: every field but utime and seq (the daemon's), with
+     * flags FLAG_FALLEN once fallen and FLAG_PUSHED when a push acted during the last step or
+     * acts now.
+     */
+    void (*read_state)(const void *plant, ismpc_robot_state_t *state);
+
+    /**
+     * @param[out] why  when fallen, what was seen ("|CoM - ZMP| = 0.31 m > h_c = 0.23 m at t =
+     *                  1.24 s"); may be NULL
+     * @return 1 once the robot has fallen (until reset()), else 0.
+     */
+    int (*fallen)(const void *plant, char *why, size_t whylen);
+} simd_plant_ops_t;
+
+/** The LIP plant (plant_lip.c). */
+extern const simd_plant_ops_t simd_plant_lip;
+
+/** @return the plant called @p name, NULL if there is none. */
+const simd_plant_ops_t *simd_plant_find(const char *name);
+
+/** @return the plant names, separated by " | " (for messages and --help). */
+const char *simd_plant_names(void);
+
+/** @return the i-th plant (0-based), NULL past the last. */
+const simd_plant_ops_t *simd_plant_at(int i);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,921 @@
+/*
+ * Structured dual active-set QP solver (Goldfarb-Idnani in range-space / Schur-complement form),
+ * declared in ismpc_qps.h. Variable stacking: x = [r0 (C), r1 (C), u (nf)], H = D diagonal.
+ *
+ * Every working-set member k is kept as a one-sided constraint n_k'x <= b_k with n_k = s_k a_k,
+ * multiplier mu_k (>= 0 for inequalities, free for equalities), so that
+ *     D x + f + N mu = 0,   x = -D^{-1}(f + N mu),   y = s * mu  (header convention),
+ *     upper side s = +1, b = ub;  lower side s = -1, b = -lb;  equality b = s * beq.
+ * S = N' D^{-1} N = L L' (L lower triangular, row-major, leading dimension k_max). Adding the
+ * violated row p with multiplier t moves mu_W by -t r, S r = N' D^{-1} n_p, and reduces its
+ * violation at the rate pivot = n_p' D^{-1} n_p - (N' D^{-1} n_p)' r (the squared D^{-1/2} norm of
+ * the part of n_p outside the span of N). x is recomputed from the multipliers after every step.
+ *
+ * Structure: with the prefix sums
+ *     G_{p,q}[L] = sum_{l<L} profile_p[l] profile_q[l]     (once per solve)
+ *     Q_{p,b}[L] = sum_{l<L} profile_p[l] x_b[l]           (after every change of x)
+ * a dot product of two rows under D^{-1} costs O(1 + sparse entries) and a row value O(1 + sparse
+ * entries); x itself is a sum of truncated profiles, built from suffix sums in O(C n_profiles).
+ */
+#include "ismpc_qps.h"
+
+#include <math.h>
+#include <stddef.h>
+#include <string.h>
+
+#define QPS_ALIGN 16u
+
+enum { KIND_EQ = 0, KIND_IN = 1 };
+
+struct ismpc_qps {
+    ismpc_qps_dims_t max_dims;
+    ismpc_qps_settings_t settings;
+    int k_max;       /* working-set capacity, also the leading dimension of L */
+    double *L;       /* [k_max*k_max] Cholesky factor of S, row-major, lower */
+    double *mu;      /* [k_max] oriented multipliers of the working set */
+    double *v;       /* [k_max] N' D^{-1} n_p of the candidate row */
+    double *w;       /* [k_max] L^{-1} v (the new row of L when p is appended) */
+    double *r;       /* [k_max] S^{-1} v, the dual step direction */
+    double *tmp;     /* [k_max] scratch */
+    int *ws_kind;    /* [k_max] KIND_EQ / KIND_IN */
+    int *ws_row;     /* [k_max] row index in eq or in */
+    int *ws_sign;    /* [k_max] s_k */
+    int *saved_row;  /* [k_max] stored working set (inequality rows) for the warm start */
+    int *saved_side; /* [k_max] */
+    int n_saved;
+    int *in_ws;      /* [min] 0, or the side of row i in the working set */
+    double *row_norm; /* [min] 2-norms of the inequality rows */
+    double *x;       /* [n] current iterate */
+    double *x0;      /* [n] unconstrained minimiser -D^{-1} f */
+    double *G;       /* [np*np*(C+1)] profile Gram prefix sums */
+    double *Q;       /* [np*2*(C+1)] prefix sums of the profiles times the iterate */
+    double *acc;     /* [np*2*(C+1)] gradient weight of each (profile, block, len) */
+    double *scat;    /* [nf] sparse part of the candidate, divided by h_free; zero between uses */
+    int k;           /* working-set size */
+    int k_eq;        /* equalities at the front of the working set */
+};
+
+/* A row being added: its multiplier is not in mu yet but is part of the iterate. */
+typedef struct {
+    int active, kind, row, sign;
+    double mu;
+} pending_t;
+
+typedef struct {
+    ismpc_qp_result_t status;
+    int iterations;
+    pending_t pend;
+} run_state_t;
+
+/* ---------------------------------------------------------------------------------------------
+ * Sizes, settings, memory
+ * ------------------------------------------------------------------------------------------- */
+
+static size_t round_up(size_t v)
+{
+    return (v + (QPS_ALIGN - 1u)) & ~(size_t)(QPS_ALIGN - 1u);
+}
+
+static int dims_valid(const ismpc_qps_dims_t *d)
+{
+    /* the limits keep every product below far from size_t overflow */
+    return d != NULL && d->C >= 0 && d->nf >= 0 && 2 * (long)d->C + d->nf >= 1
+           && d->C <= (1 << 16) && d->nf <= (1 << 16) && d->n_profiles >= 0
+           && d->n_profiles <= ISMPC_QPS_MAX_PROFILES && d->meq >= 0 && d->meq <= (1 << 24)
+           && d->min >= 0 && d->min <= (1 << 24) && d->nnz >= 0 && d->nnz <= (1 << 24);
+}
+
+static int capacity(const ismpc_qps_dims_t *d)
+{
+    long cap = 2L * d->C + d->nf;
+    if ((long)d->meq + d->min < cap)
+        cap = (long)d->meq + d->min;
+    return cap < ISMPC_QPS_MAX_ACTIVE ? (int)cap : ISMPC_QPS_MAX_ACTIVE;
+}
+
+static size_t layout_size(const ismpc_qps_dims_t *d)
+{
+    size_t k = (size_t)capacity(d), n = 2u * (size_t)d->C + (size_t)d->nf;
+    size_t np = (size_t)d->n_profiles, c1 = (size_t)d->C + 1u, m = (size_t)d->min;
+    size_t total = round_up(sizeof(struct ismpc_qps));
+    total += round_up(k * k * sizeof(double));              /* L */
+    total += 5u * round_up(k * sizeof(double));             /* mu, v, w, r, tmp */
+    total += 5u * round_up(k * sizeof(int));                /* ws_*, saved_* */
+    total += round_up(m * sizeof(int)) + round_up(m * sizeof(double)); /* in_ws, row_norm */
+    total += 2u * round_up(n * sizeof(double));             /* x, x0 */
+    total += round_up(np * np * c1 * sizeof(double));       /* G */
+    total += 2u * round_up(np * 2u * c1 * sizeof(double));  /* Q, acc */
+    total += round_up((size_t)d->nf * sizeof(double));      /* scat */
+    return total;
+}
+
+static int settings_valid(const ismpc_qps_settings_t *s)
+{
+    return s->max_iterations > 0 && isfinite(s->feas_tol) && s->feas_tol > 0.0
+           && isfinite(s->dep_tol) && s->dep_tol > 0.0 && s->dep_tol < 1.0
+           && (s->warm_start == 0 || s->warm_start == 1);
+}
+
+ismpc_qps_settings_t ismpc_qps_settings_default(void)
+{
+    ismpc_qps_settings_t s;
+    s.max_iterations = ISMPC_QP_DEFAULT_MAX_ITERATIONS;
+    s.feas_tol = ISMPC_QP_DEFAULT_FEAS_TOL;
+    s.dep_tol = ISMPC_QP_DEFAULT_DEP_TOL;
+    s.warm_start = 1;
+    return s;
+}
+
+size_t ismpc_qps_work_size(const ismpc_qps_dims_t *max_dims)
+{
+    return dims_valid(max_dims) ? layout_size(max_dims) + QPS_ALIGN : 0u;
+}
+
+static void *carve(unsigned char **cursor, size_t bytes)
+{
+    void *p = *cursor;
+    *cursor += round_up(bytes);
+    return p;
+}
+
+ismpc_status ismpc_qps_init(ismpc_qps_t **qp, void *mem, size_t mem_size,
+                            const ismpc_qps_dims_t *max_dims, const ismpc_qps_settings_t *settings)
+{
+    ismpc_qps_settings_t s;
+    unsigned char *cursor;
+    size_t misalign, k, n, np, c1, m;
+    ismpc_qps_t *w;
+
+    if (qp == NULL || mem == NULL || max_dims == NULL)
+        return ISMPC_ERR_ARG;
+    *qp = NULL;
+    if (!dims_valid(max_dims))
+        return ISMPC_ERR_ARG;
+    s = settings != NULL ? *settings : ismpc_qps_settings_default();
+    if (!settings_valid(&s))
+        return ISMPC_ERR_PARAM;
+    if (mem_size < ismpc_qps_work_size(max_dims))
+        return ISMPC_ERR_MEMORY;
+    /* as in ismpc_qp.c: size_t holds a pointer on every target we build for */
+    misalign = (size_t)mem % QPS_ALIGN;
+    cursor = (unsigned char *)mem + (misalign ? QPS_ALIGN - misalign : 0u);
+
+    k = (size_t)capacity(max_dims);
+    n = 2u * (size_t)max_dims->C + (size_t)max_dims->nf;
+    np = (size_t)max_dims->n_profiles;
+    c1 = (size_t)max_dims->C + 1u;
+    m = (size_t)max_dims->min;
+    w = (ismpc_qps_t *)carve(&cursor, sizeof(struct ismpc_qps));
+    memset(w, 0, sizeof(*w));
+    w->max_dims = *max_dims;
+    w->settings = s;
+    w->k_max = (int)k;
+    w->L = (double *)carve(&cursor, k * k * sizeof(double));
+    w->mu = (double *)carve(&cursor, k * sizeof(double));
+    w->v = (double *)carve(&cursor, k * sizeof(double));
+    w->w = (double *)carve(&cursor, k * sizeof(double));
+    w->r = (double *)carve(&cursor, k * sizeof(double));
+    w->tmp = (double *)carve(&cursor, k * sizeof(double));
+    w->ws_kind = (int *)carve(&cursor, k * sizeof(int));
+    w->ws_row = (int *)carve(&cursor, k * sizeof(int));
+    w->ws_sign = (int *)carve(&cursor, k * sizeof(int));
+    w->saved_row = (int *)carve(&cursor, k * sizeof(int));
+    w->saved_side = (int *)carve(&cursor, k * sizeof(int));
+    w->in_ws = (int *)carve(&cursor, m * sizeof(int));
+    w->row_norm = (double *)carve(&cursor, m * sizeof(double));
+    w->x = (double *)carve(&cursor, n * sizeof(double));
+    w->x0 = (double *)carve(&cursor, n * sizeof(double));
+    w->G = (double *)carve(&cursor, np * np * c1 * sizeof(double));
+    w->Q = (double *)carve(&cursor, np * 2u * c1 * sizeof(double));
+    w->acc = (double *)carve(&cursor, np * 2u * c1 * sizeof(double));
+    w->scat = (double *)carve(&cursor, (size_t)max_dims->nf * sizeof(double));
+    memset(w->scat, 0, (size_t)max_dims->nf * sizeof(double));
+    *qp = w;
+    return ISMPC_OK;
+}
+
+ismpc_status ismpc_qps_set_settings(ismpc_qps_t *qp, const ismpc_qps_settings_t *settings)
+{
+    if (qp == NULL || settings == NULL)
+        return ISMPC_ERR_ARG;
+    if (!settings_valid(settings))
+        return ISMPC_ERR_PARAM;
+    qp->settings = *settings;
+    return ISMPC_OK;
+}
+
+int ismpc_qps_active_set(const ismpc_qps_t *qp, int *rows, int *sides, int cap)
+{
+    int k;
+    if (qp == NULL)
+        return 0;
+    for (k = 0; k < qp->n_saved && k < cap; ++k) {
+        if (rows != NULL)
+            rows[k] = qp->saved_row[k];
+        if (sides != NULL)
+            sides[k] = qp->saved_side[k];
+    }
+    return qp->n_saved;
+}
+
+ismpc_status ismpc_qps_set_active_set(ismpc_qps_t *qp, const int *rows, const int *sides,
+                                      int count)
+{
+    int k;
+    if (qp == NULL || count < 0 || (count > 0 && (rows == NULL || sides == NULL)))
+        return ISMPC_ERR_ARG;
+    if (count > qp->k_max)
+        return ISMPC_ERR_DIMS;
+    for (k = 0; k < count; ++k)
+        if (rows[k] < 0 || (sides[k] != -1 && sides[k] != 1))
+            return ISMPC_ERR_ARG;
+    for (k = 0; k < count; ++k) {
+        qp->saved_row[k] = rows[k];
+        qp->saved_side[k] = sides[k];
+    }
+    qp->n_saved = count;
+    return ISMPC_OK;
+}
+
+void ismpc_qps_reset(ismpc_qps_t *qp)
+{
+    if (qp != NULL)
+        qp->n_saved = 0;
+}
+
+/* ---------------------------------------------------------------------------------------------
+ * Input checks
+ * ------------------------------------------------------------------------------------------- */
+
+static int all_finite(const double *a, size_t count)
+{
+    size_t i;
+    for (i = 0; i < count; ++i)
+        if (!isfinite(a[i]))
+            return 0;
+    return 1;
+}
+
+/* ISMPC_ERR_ARG for an index out of range, ISMPC_ERR_NUMERIC for a non-finite coefficient. */
+static ismpc_status check_rows(const ismpc_qps_problem_t *p, const ismpc_qps_row_t *rows, int m)
+{
+    const ismpc_qps_dims_t *d = &p->dims;
+    int i;
+    for (i = 0; i < m; ++i) {
+        const ismpc_qps_row_t *a = &rows[i];
+        if (a->len < 0 || a->len > d->C || (a->len > 0 && (a->profile < 0
+            || a->profile >= d->n_profiles)) || a->sp_begin < 0 || a->sp_count < 0
+            || a->sp_begin > d->nnz - a->sp_count)
+            return ISMPC_ERR_ARG;
+    }
+    for (i = 0; i < m; ++i)
+        if (!isfinite(rows[i].c[0]) || !isfinite(rows[i].c[1]))
+            return ISMPC_ERR_NUMERIC;
+    return ISMPC_OK;
+}
+
+static ismpc_status check_problem(const ismpc_qps_problem_t *p)
+{
+    const ismpc_qps_dims_t *d = &p->dims;
+    ismpc_status rc;
+    int i;
+    if (d->C < 0 || d->nf < 0 || d->n_profiles < 0 || d->meq < 0 || d->min < 0 || d->nnz < 0
+        || 2L * d->C + d->nf < 1)
+        return ISMPC_ERR_ARG;
+    if (p->f == NULL || (d->C > 0 && d->n_profiles > 0 && p->profile == NULL)
+        || (d->nf > 0 && p->h_free == NULL) || (d->meq > 0 && (p->eq == NULL || p->beq == NULL))
+        || (d->min > 0 && (p->in == NULL || p->lb == NULL || p->ub == NULL))
+        || (d->nnz > 0 && (p->sp_idx == NULL || p->sp_val == NULL)))
+        return ISMPC_ERR_ARG;
+    for (i = 0; i < d->nnz; ++i)
+        if (p->sp_idx[i] < 0 || p->sp_idx[i] >= d->nf)
+            return ISMPC_ERR_ARG;
+    rc = check_rows(p, p->eq, d->meq);
+    if (rc == ISMPC_OK)
+        rc = check_rows(p, p->in, d->min);
+    if (rc != ISMPC_OK)
+        return rc;
+    if ((d->C > 0 && !(isfinite(p->h_ramp) && p->h_ramp > 0.0))
+        || !all_finite(p->f, 2u * (size_t)d->C + (size_t)d->nf)
+        || (d->C > 0 && !all_finite(p->profile, (size_t)d->n_profiles * (size_t)d->C))
+        || !all_finite(p->beq, (size_t)d->meq) || !all_finite(p->sp_val, (size_t)d->nnz))
+        return ISMPC_ERR_NUMERIC;
+    for (i = 0; i < d->nf; ++i)
+        if (!(isfinite(p->h_free[i]) && p->h_free[i] > 0.0))
+            return ISMPC_ERR_NUMERIC;
+    for (i = 0; i < d->min; ++i) {
+        double lo = p->lb[i], hi = p->ub[i];
+        if (isnan(lo) || isnan(hi) || lo > hi || lo == INFINITY || hi == -INFINITY)
+            return ISMPC_ERR_NUMERIC;
+    }
+    return ISMPC_OK;
+}
+
+/* ---------------------------------------------------------------------------------------------
+ * Structured row kernels
+ * ------------------------------------------------------------------------------------------- */
+
+static const ismpc_qps_row_t *row_of(const ismpc_qps_problem_t *p, int kind, int row)
+{
+    return kind == KIND_EQ ? &p->eq[row] : &p->in[row];
+}
+
+/* b of the oriented constraint s a x <= b */
+static double row_rhs(const ismpc_qps_problem_t *p, int kind, int row, int sign)
+{
+    if (kind == KIND_EQ)
+        return sign * p->beq[row];
+    return sign > 0 ? p->ub[row] : -p->lb[row];
+}
+
+static void compute_gram(ismpc_qps_t *w, const ismpc_qps_problem_t *p)
+{
+    const int C = p->dims.C, np = p->dims.n_profiles;
+    int a, b, l;
+    if (C == 0)
+        return; /* G is read only for rows with len > 0; profile may be NULL */
+    for (a = 0; a < np; ++a) {
+        for (b = 0; b < np; ++b) {
+            double *g = w->G + (size_t)(a * np + b) * (size_t)(C + 1);
+            const double *pa = p->profile + (size_t)a * C, *pb = p->profile + (size_t)b * C;
+            g[0] = 0.0;
+            for (l = 0; l < C; ++l)
+                g[l + 1] = g[l] + pa[l] * pb[l];
+        }
+    }
+}
+
+/* Q_{p,b}[L] for the vector vec (stacked like x). */
+static void update_prefix(ismpc_qps_t *w, const ismpc_qps_problem_t *p, const double *vec)
+{
+    const int C = p->dims.C, np = p->dims.n_profiles;
+    int a, b, l;
+    if (C == 0)
+        return;
+    for (a = 0; a < np; ++a) {
+        const double *pa = p->profile + (size_t)a * C;
+        for (b = 0; b < 2; ++b) {
+            double *q = w->Q + (size_t)(a * 2 + b) * (size_t)(C + 1);
+            const double *xb = vec + (size_t)b * C;
+            q[0] = 0.0;
+            for (l = 0; l < C; ++l)
+                q[l + 1] = q[l] + pa[l] * xb[l];
+        }
+    }
+}
+
+/* a x for the vector whose prefix sums Q currently holds. */
+static double row_value(const ismpc_qps_t *w, const ismpc_qps_problem_t *p,
+                        const ismpc_qps_row_t *a, const double *vec)
+{
+    const int C = p->dims.C, end = a->sp_begin + a->sp_count;
+    const double *u = vec + 2 * (size_t)C;
+    double s = 0.0;
+    int e;
+    if (a->len > 0) {
+        const double *q = w->Q + (size_t)(a->profile * 2) * (size_t)(C + 1);
+        s = a->c[0] * q[a->len] + a->c[1] * q[(size_t)(C + 1) + (size_t)a->len];
+    }
+    for (e = a->sp_begin; e < end; ++e)
+        s += p->sp_val[e] * u[p->sp_idx[e]];
+    return s;
+}
+
+/* scat[idx] += val / h (or val when by_h is 0), or clears the touched entries (clear = 1). */
+static void scatter(ismpc_qps_t *w, const ismpc_qps_problem_t *p, const ismpc_qps_row_t *a,
+                    int by_h, int clear)
+{
+    const int end = a->sp_begin + a->sp_count;
+    int e;
+    for (e = a->sp_begin; e < end; ++e) {
+        const int i = p->sp_idx[e];
+        if (clear)
+            w->scat[i] = 0.0;
+        else
+            w->scat[i] += by_h ? p->sp_val[e] / p->h_free[i] : p->sp_val[e];
+    }
+}
+
+/* a' D^{-1} a_p for the scattered row a_p (unoriented); with ramp_scale = 1 / h_ramp. */
+static double dot_scattered(const ismpc_qps_t *w, const ismpc_qps_problem_t *p,
+                            const ismpc_qps_row_t *a, const ismpc_qps_row_t *ap, double ramp_scale)
+{
+    const int end = a->sp_begin + a->sp_count;
+    const int len = a->len < ap->len ? a->len : ap->len;
+    double s = 0.0;
+    int e;
+    if (len > 0) {
+        const int np = p->dims.n_profiles;
+        const double g = w->G[(size_t)(a->profile * np + ap->profile) * (size_t)(p->dims.C + 1)
+                              + (size_t)len];
+        s = (a->c[0] * ap->c[0] + a->c[1] * ap->c[1]) * ramp_scale * g;
+    }
+    for (e = a->sp_begin; e < end; ++e)
+        s += p->sp_val[e] * w->scat[p->sp_idx[e]];
+    return s;
+}
+
+/* 2-norm of a row from the Gram prefix sums (repeated sparse indices merged). */
+static double row_norm2(ismpc_qps_t *w, const ismpc_qps_problem_t *p, const ismpc_qps_row_t *a)
+{
+    double s;
+    scatter(w, p, a, 0, 0);
+    s = dot_scattered(w, p, a, a, 1.0);
+    scatter(w, p, a, 0, 1);
+    return sqrt(s > 0.0 ? s : 0.0);
+}
+
+/* Gradient contribution coef * a: ramp part into acc, sparse part into g_u. */
+static void add_gradient(ismpc_qps_t *w, const ismpc_qps_problem_t *p, const ismpc_qps_row_t *a,
+                         double coef, double *g_u)
+{
+    const int C = p->dims.C, end = a->sp_begin + a->sp_count;
+    int e;
+    if (a->len > 0) {
+        double *acc = w->acc + (size_t)(a->profile * 2) * (size_t)(C + 1);
+        acc[a->len] += coef * a->c[0];
+        acc[(size_t)(C + 1) + (size_t)a->len] += coef * a->c[1];
+    }
+    for (e = a->sp_begin; e < end; ++e)
+        g_u[p->sp_idx[e]] += coef * p->sp_val[e];
+}
+
+/* x = -D^{-1}(f + N mu + n_p mu_p), then the prefix sums of x. */
+static void compute_x(ismpc_qps_t *w, const ismpc_qps_problem_t *p, const pending_t *pend)
+{
+    const int C = p->dims.C, nf = p->dims.nf, np = p->dims.n_profiles;
+    const size_t n = 2u * (size_t)C + (size_t)nf;
+    double *x = w->x;
+    int j, a, b, l;
+    memcpy(x, p->f, n * sizeof(double));
+    memset(w->acc, 0, (size_t)np * 2u * (size_t)(C + 1) * sizeof(double));
+    for (j = 0; j < w->k; ++j)
+        add_gradient(w, p, row_of(p, w->ws_kind[j], w->ws_row[j]), w->ws_sign[j] * w->mu[j],
+                     x + 2 * (size_t)C);
+    if (pend != NULL && pend->active)
+        add_gradient(w, p, row_of(p, pend->kind, pend->row), pend->sign * pend->mu,
+                     x + 2 * (size_t)C);
+    /* a row with len L adds its weight to samples l < L: suffix sums over L */
+    for (a = 0; a < np && C > 0; ++a) {
+        const double *pa = p->profile + (size_t)a * C;
+        for (b = 0; b < 2; ++b) {
+            const double *acc = w->acc + (size_t)(a * 2 + b) * (size_t)(C + 1);
+            double *xb = x + (size_t)b * C, run = 0.0;
+            for (l = C - 1; l >= 0; --l) {
+                run += acc[l + 1];
+                xb[l] += pa[l] * run;
+            }
+        }
+    }
+    for (l = 0; l < 2 * C; ++l)
+        x[l] = -x[l] / p->h_ramp;
+    for (j = 0; j < nf; ++j)
+        x[2 * C + j] = -x[2 * C + j] / p->h_free[j];
+    update_prefix(w, p, x);
+}
+
+/* ---------------------------------------------------------------------------------------------
+ * Cholesky factor of S and working-set updates
+ * ------------------------------------------------------------------------------------------- */
+
+/* out = L^{-1} b (k x k) */
+static void solve_lower(const ismpc_qps_t *w, const double *b, double *out)
+{
+    int i, j;
+    for (i = 0; i < w->k; ++i) {
+        const double *Li = w->L + (size_t)i * (size_t)w->k_max;
+        double s = b[i];
+        for (j = 0; j < i; ++j)
+            s -= Li[j] * out[j];
+        out[i] = s / Li[i];
+    }
+}
+
+/* out = L^{-T} b, by rows of L (row i of L is column i of L'); b and out may alias */
+static void solve_upper(const ismpc_qps_t *w, const double *b, double *out)
+{
+    int i, j;
+    if (out != b)
+        memcpy(out, b, (size_t)w->k * sizeof(double));
+    for (i = w->k - 1; i >= 0; --i) {
+        const double *Li = w->L + (size_t)i * (size_t)w->k_max;
+        out[i] /= Li[i];
+        for (j = 0; j < i; ++j)
+            out[j] -= Li[j] * out[i];
+    }
+}
+
+/* v = N' D^{-1} n_p for the oriented candidate (a, sign); @return n_p' D^{-1} n_p. */
+static double prepare_candidate(ismpc_qps_t *w, const ismpc_qps_problem_t *p,
+                                const ismpc_qps_row_t *a, int sign)
+{
+    const double rs = p->dims.C > 0 ? 1.0 / p->h_ramp : 0.0;
+    double nn;
+    int j;
+    scatter(w, p, a, 1, 0);
+    for (j = 0; j < w->k; ++j)
+        w->v[j] = w->ws_sign[j] * sign
+                  * dot_scattered(w, p, row_of(p, w->ws_kind[j], w->ws_row[j]), a, rs);
+    nn = dot_scattered(w, p, a, a, rs);
+    scatter(w, p, a, 1, 1);
+    return nn;
+}
+
+/* w = L^{-1} v; @return the pivot n_p' D^{-1} n_p - |w|^2. */
+static double forward_pivot(ismpc_qps_t *w, double nn)
+{
+    double s = 0.0;
+    int j;
+    solve_lower(w, w->v, w->w);
+    for (j = 0; j < w->k; ++j)
+        s += w->w[j] * w->w[j];
+    return nn - s;
+}
+
+static int is_dependent(const ismpc_qps_t *w, double pivot, double nn)
+{
+    const double tol = w->settings.dep_tol * w->settings.dep_tol;
+    return !(pivot > (tol > ISMPC_QPS_PIVOT_FLOOR ? tol : ISMPC_QPS_PIVOT_FLOOR) * nn);
+}
+
+/* Append the candidate (w must be L^{-1} v): L gets the row [w', sqrt(pivot)]. */
+static void ws_append(ismpc_qps_t *w, int kind, int row, int sign, double mu, double pivot)
+{
+    double *Lk = w->L + (size_t)w->k * (size_t)w->k_max;
+    memcpy(Lk, w->w, (size_t)w->k * sizeof(double));
+    Lk[w->k] = sqrt(pivot);
+    w->ws_kind[w->k] = kind;
+    w->ws_row[w->k] = row;
+    w->ws_sign[w->k] = sign;
+    w->mu[w->k] = mu;
+    if (kind == KIND_IN)
+        w->in_ws[row] = sign;
+    else
+        w->k_eq++;
+    w->k++;
+}
+
+/*
+ * Remove working-set entry j (an inequality). Deleting row and column j of S leaves the factor
+ * [L11 0; L31 L33] with L33~ L33~' = L33 L33' + c c' (c: column j of L below the diagonal): a
+ * rank-one update of the trailing block, O(k^2), no square roots of differences.
+ */
+static void ws_drop(ismpc_qps_t *w, int j)
+{
+    const size_t ld = (size_t)w->k_max;
+    const int k = w->k, m = k - 1 - j;
+    double *c = w->tmp;
+    int i, t;
+    w->in_ws[w->ws_row[j]] = 0;
+    for (t = 0; t < m; ++t)
+        c[t] = w->L[(size_t)(j + 1 + t) * ld + (size_t)j];
+    for (i = j + 1; i < k; ++i) {
+        double *dst = w->L + (size_t)(i - 1) * ld;
+        const double *src = w->L + (size_t)i * ld;
+        memmove(dst, src, (size_t)j * sizeof(double));
+        memmove(dst + j, src + j + 1, (size_t)(i - j) * sizeof(double));
+        w->ws_kind[i - 1] = w->ws_kind[i];
+        w->ws_row[i - 1] = w->ws_row[i];
+        w->ws_sign[i - 1] = w->ws_sign[i];
+        w->mu[i - 1] = w->mu[i];
+        w->v[i - 1] = w->v[i];
+    }
+    for (t = 0; t < m; ++t) {
+        double *Lt = w->L + (size_t)(j + t) * ld;
+        const double d = Lt[j + t], rho = hypot(d, c[t]), cs = rho / d, sn = c[t] / d;
+        Lt[j + t] = rho;
+        for (i = t + 1; i < m; ++i) {
+            double *Li = w->L + (size_t)(j + i) * ld;
+            Li[j + t] = (Li[j + t] + sn * c[i]) / cs;
+            c[i] = cs * c[i] - sn * Li[j + t];
+        }
+    }
+    w->k = k - 1;
+}
+
+/* Multipliers of the working set as equalities: S mu = N' x0 - b, so that N' x = b. */
+static void solve_working_set(ismpc_qps_t *w, const ismpc_qps_problem_t *p)
+{
+    int j;
+    update_prefix(w, p, w->x0);
+    for (j = 0; j < w->k; ++j) {
+        const int kind = w->ws_kind[j], row = w->ws_row[j], s = w->ws_sign[j];
+        w->tmp[j] = s * row_value(w, p, row_of(p, kind, row), w->x0) - row_rhs(p, kind, row, s);
+    }
+    solve_lower(w, w->tmp, w->r);
+    solve_upper(w, w->r, w->mu);
+}
+
+/* ---------------------------------------------------------------------------------------------
+ * The dual iterations
+ * ------------------------------------------------------------------------------------------- */
+
+/*
+ * Add the oriented row (kind, row, sign): dual steps that drop blocking inequalities until the
+ * full step makes the row active (then it is appended). A dependent consistent equality is
+ * skipped. @return 1 to go on, 0 when st->status is final.
+ */
+static int add_row(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t *st, int kind,
+                   int row, int sign)
+{
+    const ismpc_qps_row_t *a = row_of(p, kind, row);
+    const double b = row_rhs(p, kind, row, sign), nn = prepare_candidate(w, p, a, sign);
+    int j;
+    st->pend.active = 1;
+    st->pend.kind = kind;
+    st->pend.row = row;
+    st->pend.sign = sign;
+    st->pend.mu = 0.0;
+    for (;;) {
+        const double viol = sign * row_value(w, p, a, w->x) - b, pivot = forward_pivot(w, nn);
+        const int indep = !is_dependent(w, pivot, nn);
+        double t1 = INFINITY, t2 = INFINITY, t;
+        int block = -1;
+        if (!indep && kind == KIND_EQ) {
+            /* a combination of the equalities already in: consistent or contradictory */
+            double scale = row_norm2(w, p, a);
+            st->pend.active = 0;
+            if (fabs(viol) <= w->settings.feas_tol * (scale > 0.0 ? scale : 1.0))
+                return 1;
+            st->status = ISMPC_QP_INFEASIBLE;
+            return 0;
+        }
+        solve_upper(w, w->w, w->r);
+        for (j = w->k_eq; j < w->k; ++j) {
+            if (w->r[j] > 0.0) {
+                const double ratio = (w->mu[j] > 0.0 ? w->mu[j] : 0.0) / w->r[j];
+                if (ratio < t1) {
+                    t1 = ratio;
+                    block = j;
+                }
+            }
+        }
+        if (indep)
+            t2 = viol > 0.0 ? viol / pivot : 0.0;
+        if (block < 0 && !indep) {
+            /* n_p is a combination of the working set with no multiplier to release */
+            st->status = ISMPC_QP_INFEASIBLE;
+            return 0;
+        }
+        if ((indep && t2 <= t1 && w->k == w->k_max)
+            || st->iterations >= w->settings.max_iterations) {
+            st->status = ISMPC_QP_ITERATION_LIMIT; /* the cap, or the working set is full */
+            return 0;
+        }
+        t = t1 < t2 ? t1 : t2;
+        for (j = 0; j < w->k; ++j)
+            w->mu[j] -= t * w->r[j];
+        st->pend.mu += t;
+        st->iterations++;
+        if (indep && t2 <= t1) {
+            ws_append(w, kind, row, sign, st->pend.mu, pivot);
+            st->pend.active = 0;
+            compute_x(w, p, NULL);
+            return 1;
+        }
+        w->mu[block] = 0.0;
+        ws_drop(w, block);
+        compute_x(w, p, &st->pend);
+    }
+}
+
+/* Most violated inequality side (violation divided by the row norm); -1 if none > feas_tol. */
+static int pick_violated(const ismpc_qps_t *w, const ismpc_qps_problem_t *p, int *sign_out)
+{
+    double best_v = w->settings.feas_tol;
+    int i, best = -1;
+    for (i = 0; i < p->dims.min; ++i) {
+        const double nrm = w->row_norm[i];
+        double ax, v;
+        if (w->in_ws[i] != 0 || nrm == 0.0)
+            continue;
+        ax = row_value(w, p, &p->in[i], w->x);
+        v = (p->lb[i] - ax) / nrm;
+        if (v > best_v) {
+            best_v = v;
+            best = i;
+            *sign_out = -1;
+        }
+        v = (ax - p->ub[i]) / nrm;
+        if (v > best_v) {
+            best_v = v;
+            best = i;
+            *sign_out = 1;
+        }
+    }
+    return best;
+}
+
+/* Solve on the working set as equalities; drop the most negative multiplier until none is. */
+static int drop_wrong_signs(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t *st)
+{
+    for (;;) {
+        int j, worst = -1;
+        double worst_mu = 0.0;
+        solve_working_set(w, p);
+        for (j = w->k_eq; j < w->k; ++j) {
+            if (w->mu[j] < worst_mu) {
+                worst_mu = w->mu[j];
+                worst = j;
+            }
+        }
+        if (worst < 0 || st->iterations >= w->settings.max_iterations) {
+            compute_x(w, p, NULL);
+            if (worst < 0)
+                return 1;
+            st->status = ISMPC_QP_ITERATION_LIMIT;
+            return 0;
+        }
+        ws_drop(w, worst);
+        st->iterations++;
+    }
+}
+
+/* Warm start: add the stored rows with zero multipliers, then repair the signs. */
+static int warm_start(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t *st)
+{
+    int e, added = 0;
+    for (e = 0; e < w->n_saved && w->k < w->k_max; ++e) {
+        const int row = w->saved_row[e], side = w->saved_side[e];
+        double nn, pivot;
+        if (row >= p->dims.min || w->in_ws[row] != 0 || w->row_norm[row] == 0.0
+            || !isfinite(side > 0 ? p->ub[row] : p->lb[row]))
+            continue;
+        if (st->iterations >= w->settings.max_iterations)
+            break;
+        nn = prepare_candidate(w, p, &p->in[row], side);
+        pivot = forward_pivot(w, nn);
+        if (is_dependent(w, pivot, nn))
+            continue;
+        ws_append(w, KIND_IN, row, side, 0.0, pivot);
+        st->iterations++;
+        added++;
+    }
+    return added == 0 || drop_wrong_signs(w, p, st);
+}
+
+static void run(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t *st)
+{
+    const double tol = w->settings.feas_tol;
+    int i, sign = 0;
+    for (i = 0; i < p->dims.min; ++i) {
+        /* a zero row cannot be repaired by any x */
+        if (w->row_norm[i] == 0.0 && (p->lb[i] > tol || p->ub[i] < -tol)) {
+            st->status = ISMPC_QP_INFEASIBLE;
+            return;
+        }
+    }
+    for (i = 0; i < p->dims.meq; ++i) {
+        const double r = row_value(w, p, &p->eq[i], w->x) - p->beq[i];
+        if (!add_row(w, p, st, KIND_EQ, i, r >= 0.0 ? 1 : -1))
+            return;
+    }
+    if (w->settings.warm_start && !warm_start(w, p, st))
+        return;
+    for (;;) {
+        i = pick_violated(w, p, &sign);
+        if (i < 0) {
+            st->status = ISMPC_QP_SOLVED;
+            return;
+        }
+        if (!add_row(w, p, st, KIND_IN, i, sign))
+            return;
+    }
+}
+
+/* ---------------------------------------------------------------------------------------------
+ * Solve, expansion
+ * ------------------------------------------------------------------------------------------- */
+
+static void report(ismpc_qps_t *w, const ismpc_qps_problem_t *p, const run_state_t *st,
+                   double *x, double *y_eq, double *y_in, ismpc_qp_info_t *info)
+{
+    const int C = p->dims.C, nf = p->dims.nf;
+    double obj = 0.0, worst = 0.0;
+    int j;
+    memcpy(x, w->x, (2u * (size_t)C + (size_t)nf) * sizeof(double));
+    if (y_eq != NULL)
+        memset(y_eq, 0, (size_t)p->dims.meq * sizeof(double));
+    if (y_in != NULL)
+        memset(y_in, 0, (size_t)p->dims.min * sizeof(double));
+    w->n_saved = 0;
+    for (j = 0; j < w->k; ++j) {
+        const double y = w->ws_sign[j] * w->mu[j];
+        if (w->ws_kind[j] == KIND_EQ) {
+            if (y_eq != NULL)
+                y_eq[w->ws_row[j]] = y;
+        } else {
+            if (y_in != NULL)
+                y_in[w->ws_row[j]] = y;
+            w->saved_row[w->n_saved] = w->ws_row[j];
+            w->saved_side[w->n_saved] = w->ws_sign[j];
+            w->n_saved++;
+        }
+    }
+    if (st->pend.active) {
+        double *y = st->pend.kind == KIND_EQ ? y_eq : y_in;
+        if (y != NULL)
+            y[st->pend.row] += st->pend.sign * st->pend.mu;
+    }
+    for (j = 0; j < 2 * C; ++j)
+        obj += x[j] * (0.5 * p->h_ramp * x[j] + p->f[j]);
+    for (j = 0; j < nf; ++j)
+        obj += x[2 * C + j] * (0.5 * p->h_free[j] * x[2 * C + j] + p->f[2 * C + j]);
+    for (j = 0; j < p->dims.meq; ++j) {
+        const double v = fabs(row_value(w, p, &p->eq[j], x) - p->beq[j]);
+        worst = v > worst ? v : worst;
+    }
+    for (j = 0; j < p->dims.min; ++j) {
+        const double ax = row_value(w, p, &p->in[j], x);
+        worst = p->lb[j] - ax > worst ? p->lb[j] - ax : worst;
+        worst = ax - p->ub[j] > worst ? ax - p->ub[j] : worst;
+    }
+    info->status = st->status;
+    info->iterations = st->iterations;
+    info->n_active = w->k - w->k_eq;
+    info->objective = obj;
+    info->max_violation = worst;
+}
+
+ismpc_status ismpc_qps_solve(ismpc_qps_t *qp, const ismpc_qps_problem_t *prob, double *x,
+                             double *y_eq, double *y_in, ismpc_qp_info_t *info)
+{
+    const ismpc_qps_dims_t *d, *mx;
+    ismpc_status rc;
+    run_state_t st;
+    int i;
+
+    if (info != NULL) {
+        memset(info, 0, sizeof(*info));
+        info->status = ISMPC_QP_BAD_INPUT;
+    }
+    if (qp == NULL || prob == NULL || x == NULL || info == NULL)
+        return ISMPC_ERR_ARG;
+    d = &prob->dims;
+    mx = &qp->max_dims;
+    if (d->C < 0 || d->nf < 0 || d->n_profiles < 0 || d->meq < 0 || d->min < 0 || d->nnz < 0)
+        return ISMPC_ERR_ARG;
+    if (d->C > mx->C || d->nf > mx->nf || d->n_profiles > mx->n_profiles || d->meq > mx->meq
+        || d->min > mx->min || d->nnz > mx->nnz)
+        return ISMPC_ERR_DIMS;
+    rc = check_problem(prob);
+    if (rc != ISMPC_OK)
+        return rc;
+
+    compute_gram(qp, prob);
+    qp->k = 0;
+    qp->k_eq = 0;
+    for (i = 0; i < d->min; ++i) {
+        qp->in_ws[i] = 0;
+        qp->row_norm[i] = row_norm2(qp, prob, &prob->in[i]);
+    }
+    compute_x(qp, prob, NULL); /* empty working set: the unconstrained minimiser */
+    memcpy(qp->x0, qp->x, (2u * (size_t)d->C + (size_t)d->nf) * sizeof(double));
+    memset(&st, 0, sizeof(st));
+    st.status = ISMPC_QP_SOLVED;
+    run(qp, prob, &st);
+    update_prefix(qp, prob, qp->x);
+    report(qp, prob, &st, x, y_eq, y_in, info);
+    return ISMPC_OK;
+}
+
+static void expand_rows(const ismpc_qps_problem_t *p, const ismpc_qps_row_t *rows, int m,
+                        double *A)
+{
+    const int C = p->dims.C;
+    const size_t n = 2u * (size_t)C + (size_t)p->dims.nf;
+    int i, b, l, e;
+    memset(A, 0, (size_t)m * n * sizeof(double));
+    for (i = 0; i < m; ++i) {
+        const ismpc_qps_row_t *a = &rows[i];
+        double *Ai = A + (size_t)i * n;
+        for (b = 0; b < 2; ++b)
+            for (l = 0; l < a->len; ++l)
+                Ai[(size_t)b * C + l] = a->c[b] * p->profile[(size_t)a->profile * C + l];
+        for (e = a->sp_begin; e < a->sp_begin + a->sp_count; ++e)
+            Ai[2 * (size_t)C + (size_t)p->sp_idx[e]] += p->sp_val[e];
+    }
+}
+
+ismpc_status ismpc_qps_expand(const ismpc_qps_problem_t *prob, double *H, double *Aeq, double *A)
+{
+    size_t n, i;
+    ismpc_status rc;
+    if (prob == NULL || H == NULL)
+        return ISMPC_ERR_ARG;
+    rc = check_problem(prob);
+    if (rc != ISMPC_OK)
+        return rc;
+    if ((prob->dims.meq > 0 && Aeq == NULL) || (prob->dims.min > 0 && A == NULL))
+        return ISMPC_ERR_ARG;
+    n = 2u * (size_t)prob->dims.C + (size_t)prob->dims.nf;
+    memset(H, 0, n * n * sizeof(double));
+    for (i = 0; i < n; ++i)
+        H[i * n + i] = i < 2u * (size_t)prob->dims.C ? prob->h_ramp
+                                                    : prob->h_free[i - 2u * (size_t)prob->dims.C];
+    if (prob->dims.meq > 0)
+        expand_rows(prob, prob->eq, prob->dims.meq, Aeq);
+    if (prob->dims.min > 0)
+        expand_rows(prob, prob->in, prob->dims.min, A);
+    return ISMPC_OK;
+}
