@@ -1,6 +1,7 @@
 # Thin user-facing wrapper around CMake. Every verb installs what is missing and builds first.
 #   make test    unit + scenario tests, release build and an ASan/UBSan build
-#   make demo    the main job: HRP-4's cusp walk and the paper's Sims 2 and 4 on the LIP, with plots
+#   make demo    the main job: the paper's Sims 2 and 4 and HRP-4's cusp walk on the LIP, then
+#                ismpcd + simd (LIP plant) walking commands over LCM, recorded and plotted
 #   make bench   solve and tick times (median / p99 / max)
 # Options: WERROR=ON (CI), JOBS=N.
 
@@ -48,7 +49,8 @@ demo: build
 	    --footsteps $(DEMO)/$$s.footsteps.csv --plot $(DEMO)/$$s.png; rc=$$?; \
 	  [ $$rc -eq 0 ] || [ $$rc -eq 3 ] || exit $$rc; \
 	done
-	@echo "demo: plots in $(DEMO)/*.png"
+	@tools/demo-daemons.sh $(RELEASE) $(DEMO) tests/scenarios/hrp4_cusp.scn tests/scenarios/nao_l.scn
+	@echo "demo: plots in $(DEMO)/*.png, LCM logs in $(DEMO)/*.lcm"
 
 clean:
 	rm -rf $(BUILD)
