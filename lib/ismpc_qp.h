@@ -91,7 +91,7 @@ typedef struct {
 /** Default iteration cap. */
 #define ISMPC_QP_DEFAULT_MAX_ITERATIONS 2000
 /** Default feasibility tolerance. */
-#define ISMPC_QP_DEFAULT_FEAS_TOL 1e-9
+#define ISMPC_QP_DEFAULT_FEAS_TOL 1e-12
 /** Default linear-dependence tolerance. */
 #define ISMPC_QP_DEFAULT_DEP_TOL 1e-12
 

@@ -6,10 +6,11 @@
  * multiplier mu_k (>= 0 for inequalities, free for equalities), so that
  *     D x + f + N mu = 0,   x = -D^{-1}(f + N mu),   y = s * mu  (header convention),
  *     upper side s = +1, b = ub;  lower side s = -1, b = -lb;  equality b = s * beq.
- * S = N' D^{-1} N = L L' (L lower triangular, row-major, leading dimension k_max). Adding the
+ * S = N' D^{-1} N = L L' (L lower triangular, rows packed: row i at i(i+1)/2). Adding the
  * violated row p with multiplier t moves mu_W by -t r, S r = N' D^{-1} n_p, and reduces its
- * violation at the rate pivot = n_p' D^{-1} n_p - (N' D^{-1} n_p)' r (the squared D^{-1/2} norm of
- * the part of n_p outside the span of N). x is recomputed from the multipliers after every step.
+ * violation at the rate pivot = n_p' D^{-1} n_p - (N' D^{-1} n_p)' r, the squared D^{-1/2} norm of
+ * the part n_p - N r of n_p outside the span of N (computed in that form, see residual_pivot()).
+ * x is recomputed from the multipliers after every step.
  *
  * Structure: with the prefix sums
  *     G_{p,q}[L] = sum_{l<L} profile_p[l] profile_q[l]     (once per solve)
@@ -30,11 +31,11 @@ enum { KIND_EQ = 0, KIND_IN = 1 };
 struct ismpc_qps {
     ismpc_qps_dims_t max_dims;
     ismpc_qps_settings_t settings;
-    int k_max;       /* working-set capacity, also the leading dimension of L */
-    double *L;       /* [k_max*k_max] Cholesky factor of S, row-major, lower */
+    int k_max;       /* working-set capacity */
+    double *L;       /* [k_max(k_max+1)/2] Cholesky factor of S, lower, packed rows */
     double *mu;      /* [k_max] oriented multipliers of the working set */
     double *v;       /* [k_max] N' D^{-1} n_p of the candidate row */
-    double *w;       /* [k_max] L^{-1} v (the new row of L when p is appended) */
+    double *wv;      /* [k_max] L^{-1} v (the new row of L when p is appended) */
     double *r;       /* [k_max] S^{-1} v, the dual step direction */
     double *tmp;     /* [k_max] scratch */
     int *ws_kind;    /* [k_max] KIND_EQ / KIND_IN */
@@ -47,6 +48,7 @@ struct ismpc_qps {
     double *row_norm; /* [min] 2-norms of the inequality rows */
     double *x;       /* [n] current iterate */
     double *x0;      /* [n] unconstrained minimiser -D^{-1} f */
+    double *dx;      /* [n] scratch: n_p - N r, primal corrections */
     double *G;       /* [np*np*(C+1)] profile Gram prefix sums */
     double *Q;       /* [np*2*(C+1)] prefix sums of the profiles times the iterate */
     double *acc;     /* [np*2*(C+1)] gradient weight of each (profile, block, len) */
@@ -64,6 +66,7 @@ typedef struct {
 typedef struct {
     ismpc_qp_result_t status;
     int iterations;
+    int refreshed; /* the multipliers were recomputed after a failed final check */
     pending_t pend;
 } run_state_t;
 
@@ -85,28 +88,38 @@ static int dims_valid(const ismpc_qps_dims_t *d)
            && d->min >= 0 && d->min <= (1 << 24) && d->nnz >= 0 && d->nnz <= (1 << 24);
 }
 
+/* A working set never needs more than n independent rows, nor more rows than there are. */
 static int capacity(const ismpc_qps_dims_t *d)
 {
-    long cap = 2L * d->C + d->nf;
-    if ((long)d->meq + d->min < cap)
-        cap = (long)d->meq + d->min;
-    return cap < ISMPC_QPS_MAX_ACTIVE ? (int)cap : ISMPC_QPS_MAX_ACTIVE;
+    const long n = 2L * d->C + d->nf, m = (long)d->meq + d->min;
+    return (int)(n < m ? n : m);
 }
 
-static size_t layout_size(const ismpc_qps_dims_t *d)
+/*
+ * The arrays after the struct, 16-byte aligned, in one list for sizing and carving: with
+ * base = NULL only the size is computed (the pointers go to a dummy).
+ */
+static size_t layout(const ismpc_qps_dims_t *d, ismpc_qps_t *w, unsigned char *base)
 {
-    size_t k = (size_t)capacity(d), n = 2u * (size_t)d->C + (size_t)d->nf;
-    size_t np = (size_t)d->n_profiles, c1 = (size_t)d->C + 1u, m = (size_t)d->min;
-    size_t total = round_up(sizeof(struct ismpc_qps));
-    total += round_up(k * k * sizeof(double));              /* L */
-    total += 5u * round_up(k * sizeof(double));             /* mu, v, w, r, tmp */
-    total += 5u * round_up(k * sizeof(int));                /* ws_*, saved_* */
-    total += round_up(m * sizeof(int)) + round_up(m * sizeof(double)); /* in_ws, row_norm */
-    total += 2u * round_up(n * sizeof(double));             /* x, x0 */
-    total += round_up(np * np * c1 * sizeof(double));       /* G */
-    total += 2u * round_up(np * 2u * c1 * sizeof(double));  /* Q, acc */
-    total += round_up((size_t)d->nf * sizeof(double));      /* scat */
-    return total;
+    const size_t k = (size_t)capacity(d), n = 2u * (size_t)d->C + (size_t)d->nf;
+    const size_t np = (size_t)d->n_profiles, c1 = (size_t)d->C + 1u, m = (size_t)d->min;
+    double **dptr[] = {&w->L, &w->mu, &w->v, &w->wv, &w->r, &w->tmp, &w->row_norm, &w->x, &w->x0,
+                       &w->dx, &w->G, &w->Q, &w->acc, &w->scat};
+    const size_t dlen[] = {k * (k + 1u) / 2u, k, k, k, k, k, m, n, n, n, np * np * c1, np * 2u * c1,
+                           np * 2u * c1, (size_t)d->nf};
+    int **iptr[] = {&w->ws_kind, &w->ws_row, &w->ws_sign, &w->saved_row, &w->saved_side,
+                    &w->in_ws};
+    const size_t ilen[] = {k, k, k, k, k, m};
+    size_t off = round_up(sizeof(struct ismpc_qps)), i;
+    for (i = 0; i < sizeof dlen / sizeof dlen[0]; ++i) {
+        *dptr[i] = base != NULL ? (double *)(void *)(base + off) : NULL;
+        off += round_up(dlen[i] * sizeof(double));
+    }
+    for (i = 0; i < sizeof ilen / sizeof ilen[0]; ++i) {
+        *iptr[i] = base != NULL ? (int *)(void *)(base + off) : NULL;
+        off += round_up(ilen[i] * sizeof(int));
+    }
+    return off;
 }
 
 static int settings_valid(const ismpc_qps_settings_t *s)
@@ -128,22 +141,16 @@ ismpc_qps_settings_t ismpc_qps_settings_default(void)
 
 size_t ismpc_qps_work_size(const ismpc_qps_dims_t *max_dims)
 {
-    return dims_valid(max_dims) ? layout_size(max_dims) + QPS_ALIGN : 0u;
-}
-
-static void *carve(unsigned char **cursor, size_t bytes)
-{
-    void *p = *cursor;
-    *cursor += round_up(bytes);
-    return p;
+    ismpc_qps_t dummy;
+    return dims_valid(max_dims) ? layout(max_dims, &dummy, NULL) + QPS_ALIGN : 0u;
 }
 
 ismpc_status ismpc_qps_init(ismpc_qps_t **qp, void *mem, size_t mem_size,
                             const ismpc_qps_dims_t *max_dims, const ismpc_qps_settings_t *settings)
 {
     ismpc_qps_settings_t s;
-    unsigned char *cursor;
-    size_t misalign, k, n, np, c1, m;
+    unsigned char *base;
+    size_t misalign;
     ismpc_qps_t *w;
 
     if (qp == NULL || mem == NULL || max_dims == NULL)
@@ -158,37 +165,13 @@ ismpc_status ismpc_qps_init(ismpc_qps_t **qp, void *mem, size_t mem_size,
         return ISMPC_ERR_MEMORY;
     /* as in ismpc_qp.c: size_t holds a pointer on every target we build for */
     misalign = (size_t)mem % QPS_ALIGN;
-    cursor = (unsigned char *)mem + (misalign ? QPS_ALIGN - misalign : 0u);
-
-    k = (size_t)capacity(max_dims);
-    n = 2u * (size_t)max_dims->C + (size_t)max_dims->nf;
-    np = (size_t)max_dims->n_profiles;
-    c1 = (size_t)max_dims->C + 1u;
-    m = (size_t)max_dims->min;
-    w = (ismpc_qps_t *)carve(&cursor, sizeof(struct ismpc_qps));
+    base = (unsigned char *)mem + (misalign ? QPS_ALIGN - misalign : 0u);
+    w = (ismpc_qps_t *)(void *)base;
     memset(w, 0, sizeof(*w));
+    layout(max_dims, w, base);
     w->max_dims = *max_dims;
     w->settings = s;
-    w->k_max = (int)k;
-    w->L = (double *)carve(&cursor, k * k * sizeof(double));
-    w->mu = (double *)carve(&cursor, k * sizeof(double));
-    w->v = (double *)carve(&cursor, k * sizeof(double));
-    w->w = (double *)carve(&cursor, k * sizeof(double));
-    w->r = (double *)carve(&cursor, k * sizeof(double));
-    w->tmp = (double *)carve(&cursor, k * sizeof(double));
-    w->ws_kind = (int *)carve(&cursor, k * sizeof(int));
-    w->ws_row = (int *)carve(&cursor, k * sizeof(int));
-    w->ws_sign = (int *)carve(&cursor, k * sizeof(int));
-    w->saved_row = (int *)carve(&cursor, k * sizeof(int));
-    w->saved_side = (int *)carve(&cursor, k * sizeof(int));
-    w->in_ws = (int *)carve(&cursor, m * sizeof(int));
-    w->row_norm = (double *)carve(&cursor, m * sizeof(double));
-    w->x = (double *)carve(&cursor, n * sizeof(double));
-    w->x0 = (double *)carve(&cursor, n * sizeof(double));
-    w->G = (double *)carve(&cursor, np * np * c1 * sizeof(double));
-    w->Q = (double *)carve(&cursor, np * 2u * c1 * sizeof(double));
-    w->acc = (double *)carve(&cursor, np * 2u * c1 * sizeof(double));
-    w->scat = (double *)carve(&cursor, (size_t)max_dims->nf * sizeof(double));
+    w->k_max = capacity(max_dims);
     memset(w->scat, 0, (size_t)max_dims->nf * sizeof(double));
     *qp = w;
     return ISMPC_OK;
@@ -440,37 +423,50 @@ static void add_gradient(ismpc_qps_t *w, const ismpc_qps_problem_t *p, const ism
         g_u[p->sp_idx[e]] += coef * p->sp_val[e];
 }
 
-/* x = -D^{-1}(f + N mu + n_p mu_p), then the prefix sums of x. */
-static void compute_x(ismpc_qps_t *w, const ismpc_qps_problem_t *p, const pending_t *pend)
+/*
+ * out += sum_j coef_j n_j (working set) + extra_coef * extra (if extra is not NULL); out is stacked
+ * like x. The ramp part of a row with len L covers samples l < L: weights are accumulated per
+ * (profile, block, len) and spread with suffix sums, O(C n_profiles + k + sparse entries).
+ */
+static void add_rows(ismpc_qps_t *w, const ismpc_qps_problem_t *p, const double *coef,
+                     const ismpc_qps_row_t *extra, double extra_coef, double *out)
 {
-    const int C = p->dims.C, nf = p->dims.nf, np = p->dims.n_profiles;
-    const size_t n = 2u * (size_t)C + (size_t)nf;
-    double *x = w->x;
+    const int C = p->dims.C, np = p->dims.n_profiles;
     int j, a, b, l;
-    memcpy(x, p->f, n * sizeof(double));
     memset(w->acc, 0, (size_t)np * 2u * (size_t)(C + 1) * sizeof(double));
     for (j = 0; j < w->k; ++j)
-        add_gradient(w, p, row_of(p, w->ws_kind[j], w->ws_row[j]), w->ws_sign[j] * w->mu[j],
-                     x + 2 * (size_t)C);
-    if (pend != NULL && pend->active)
-        add_gradient(w, p, row_of(p, pend->kind, pend->row), pend->sign * pend->mu,
-                     x + 2 * (size_t)C);
-    /* a row with len L adds its weight to samples l < L: suffix sums over L */
+        add_gradient(w, p, row_of(p, w->ws_kind[j], w->ws_row[j]), w->ws_sign[j] * coef[j],
+                     out + 2 * (size_t)C);
+    if (extra != NULL)
+        add_gradient(w, p, extra, extra_coef, out + 2 * (size_t)C);
     for (a = 0; a < np && C > 0; ++a) {
         const double *pa = p->profile + (size_t)a * C;
         for (b = 0; b < 2; ++b) {
             const double *acc = w->acc + (size_t)(a * 2 + b) * (size_t)(C + 1);
-            double *xb = x + (size_t)b * C, run = 0.0;
+            double *ob = out + (size_t)b * C, run = 0.0;
             for (l = C - 1; l >= 0; --l) {
                 run += acc[l + 1];
-                xb[l] += pa[l] * run;
+                ob[l] += pa[l] * run;
             }
         }
     }
+}
+
+/* x = -D^{-1}(f + N mu + n_p mu_p), then the prefix sums of x. */
+static void compute_x(ismpc_qps_t *w, const ismpc_qps_problem_t *p, const pending_t *pend)
+{
+    const int C = p->dims.C, nf = p->dims.nf;
+    double *x = w->x;
+    int l;
+    memcpy(x, p->f, (2u * (size_t)C + (size_t)nf) * sizeof(double));
+    if (pend != NULL && pend->active)
+        add_rows(w, p, w->mu, row_of(p, pend->kind, pend->row), pend->sign * pend->mu, x);
+    else
+        add_rows(w, p, w->mu, NULL, 0.0, x);
     for (l = 0; l < 2 * C; ++l)
         x[l] = -x[l] / p->h_ramp;
-    for (j = 0; j < nf; ++j)
-        x[2 * C + j] = -x[2 * C + j] / p->h_free[j];
+    for (l = 0; l < nf; ++l)
+        x[2 * C + l] = -x[2 * C + l] / p->h_free[l];
     update_prefix(w, p, x);
 }
 
@@ -478,16 +474,36 @@ static void compute_x(ismpc_qps_t *w, const ismpc_qps_problem_t *p, const pendin
  * Cholesky factor of S and working-set updates
  * ------------------------------------------------------------------------------------------- */
 
+/* Row i of L (i + 1 entries). */
+static double *lrow(const ismpc_qps_t *w, int i)
+{
+    return w->L + (size_t)i * (size_t)(i + 1) / 2u;
+}
+
+/* sum_{j<n} a[j] b[j] with four independent partial sums: the solves are dot-product bound, and
+ * one accumulator makes them wait on the latency of every addition. */
+static double dot4(const double *a, const double *b, int n)
+{
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    int j = 0;
+    for (; j + 4 <= n; j += 4) {
+        s0 += a[j] * b[j];
+        s1 += a[j + 1] * b[j + 1];
+        s2 += a[j + 2] * b[j + 2];
+        s3 += a[j + 3] * b[j + 3];
+    }
+    for (; j < n; ++j)
+        s0 += a[j] * b[j];
+    return (s0 + s1) + (s2 + s3);
+}
+
 /* out = L^{-1} b (k x k) */
 static void solve_lower(const ismpc_qps_t *w, const double *b, double *out)
 {
-    int i, j;
+    int i;
     for (i = 0; i < w->k; ++i) {
-        const double *Li = w->L + (size_t)i * (size_t)w->k_max;
-        double s = b[i];
-        for (j = 0; j < i; ++j)
-            s -= Li[j] * out[j];
-        out[i] = s / Li[i];
+        const double *Li = lrow(w, i);
+        out[i] = (b[i] - dot4(Li, out, i)) / Li[i];
     }
 }
 
@@ -498,7 +514,7 @@ static void solve_upper(const ismpc_qps_t *w, const double *b, double *out)
     if (out != b)
         memcpy(out, b, (size_t)w->k * sizeof(double));
     for (i = w->k - 1; i >= 0; --i) {
-        const double *Li = w->L + (size_t)i * (size_t)w->k_max;
+        const double *Li = lrow(w, i);
         out[i] /= Li[i];
         for (j = 0; j < i; ++j)
             out[j] -= Li[j] * out[i];
@@ -521,28 +537,52 @@ static double prepare_candidate(ismpc_qps_t *w, const ismpc_qps_problem_t *p,
     return nn;
 }
 
-/* w = L^{-1} v; @return the pivot n_p' D^{-1} n_p - |w|^2. */
-static double forward_pivot(ismpc_qps_t *w, double nn)
+/* w = L^{-1} v, r = L^{-T} w = S^{-1} v. */
+static void step_direction(ismpc_qps_t *w)
 {
-    double s = 0.0;
-    int j;
-    solve_lower(w, w->v, w->w);
-    for (j = 0; j < w->k; ++j)
-        s += w->w[j] * w->w[j];
-    return nn - s;
+    solve_lower(w, w->v, w->wv);
+    solve_upper(w, w->wv, w->r);
 }
 
+/*
+ * The pivot: squared D^{-1/2}-norm of n_p - N r, the part of the candidate outside the span of
+ * the working set. The textbook n_p' D^{-1} n_p - |w|^2 is a difference of two numbers of the
+ * size of the row and loses everything when n_p is nearly dependent; the residual form keeps the
+ * relative accuracy. The ramp part of n_p - N r is a sum of truncated profiles (suffix sums, as
+ * for x). O(C n_profiles + k + sparse entries).
+ */
+static double residual_pivot(ismpc_qps_t *w, const ismpc_qps_problem_t *p,
+                             const ismpc_qps_row_t *a, int sign)
+{
+    const int C = p->dims.C, nf = p->dims.nf;
+    const size_t n = 2u * (size_t)C + (size_t)nf;
+    double s = 0.0;
+    int j;
+    for (j = 0; j < w->k; ++j)
+        w->tmp[j] = -w->r[j];
+    memset(w->dx, 0, n * sizeof(double));
+    add_rows(w, p, w->tmp, a, sign, w->dx);
+    for (j = 0; j < 2 * C; ++j)
+        s += w->dx[j] * w->dx[j];
+    s /= C > 0 ? p->h_ramp : 1.0;
+    for (j = 0; j < nf; ++j)
+        s += w->dx[2 * C + j] * w->dx[2 * C + j] / p->h_free[j];
+    return s;
+}
+
+/* Dependent: no room left (k = min(n, meq + min)) or the pivot is below the tolerance. */
 static int is_dependent(const ismpc_qps_t *w, double pivot, double nn)
 {
     const double tol = w->settings.dep_tol * w->settings.dep_tol;
-    return !(pivot > (tol > ISMPC_QPS_PIVOT_FLOOR ? tol : ISMPC_QPS_PIVOT_FLOOR) * nn);
+    return w->k >= w->k_max
+           || !(pivot > (tol > ISMPC_QPS_PIVOT_FLOOR ? tol : ISMPC_QPS_PIVOT_FLOOR) * nn);
 }
 
-/* Append the candidate (w must be L^{-1} v): L gets the row [w', sqrt(pivot)]. */
+/* Append the candidate (wv must be L^{-1} v): L gets the row [wv', sqrt(pivot)]. */
 static void ws_append(ismpc_qps_t *w, int kind, int row, int sign, double mu, double pivot)
 {
-    double *Lk = w->L + (size_t)w->k * (size_t)w->k_max;
-    memcpy(Lk, w->w, (size_t)w->k * sizeof(double));
+    double *Lk = lrow(w, w->k);
+    memcpy(Lk, w->wv, (size_t)w->k * sizeof(double));
     Lk[w->k] = sqrt(pivot);
     w->ws_kind[w->k] = kind;
     w->ws_row[w->k] = row;
@@ -562,16 +602,16 @@ static void ws_append(ismpc_qps_t *w, int kind, int row, int sign, double mu, do
  */
 static void ws_drop(ismpc_qps_t *w, int j)
 {
-    const size_t ld = (size_t)w->k_max;
     const int k = w->k, m = k - 1 - j;
     double *c = w->tmp;
     int i, t;
     w->in_ws[w->ws_row[j]] = 0;
     for (t = 0; t < m; ++t)
-        c[t] = w->L[(size_t)(j + 1 + t) * ld + (size_t)j];
+        c[t] = lrow(w, j + 1 + t)[j];
+    /* packed rows move down in order: each lands before the next one's source */
     for (i = j + 1; i < k; ++i) {
-        double *dst = w->L + (size_t)(i - 1) * ld;
-        const double *src = w->L + (size_t)i * ld;
+        double *dst = lrow(w, i - 1);
+        const double *src = lrow(w, i);
         memmove(dst, src, (size_t)j * sizeof(double));
         memmove(dst + j, src + j + 1, (size_t)(i - j) * sizeof(double));
         w->ws_kind[i - 1] = w->ws_kind[i];
@@ -581,11 +621,11 @@ static void ws_drop(ismpc_qps_t *w, int j)
         w->v[i - 1] = w->v[i];
     }
     for (t = 0; t < m; ++t) {
-        double *Lt = w->L + (size_t)(j + t) * ld;
+        double *Lt = lrow(w, j + t);
         const double d = Lt[j + t], rho = hypot(d, c[t]), cs = rho / d, sn = c[t] / d;
         Lt[j + t] = rho;
         for (i = t + 1; i < m; ++i) {
-            double *Li = w->L + (size_t)(j + i) * ld;
+            double *Li = lrow(w, j + i);
             Li[j + t] = (Li[j + t] + sn * c[i]) / cs;
             c[i] = cs * c[i] - sn * Li[j + t];
         }
@@ -593,15 +633,22 @@ static void ws_drop(ismpc_qps_t *w, int j)
     w->k = k - 1;
 }
 
+/* out[j] = s_j a_j vec - b_j for the working set; Q must hold the prefix sums of vec. */
+static void ws_residuals(const ismpc_qps_t *w, const ismpc_qps_problem_t *p, const double *vec,
+                         double *out)
+{
+    int j;
+    for (j = 0; j < w->k; ++j) {
+        const int kind = w->ws_kind[j], row = w->ws_row[j], s = w->ws_sign[j];
+        out[j] = s * row_value(w, p, row_of(p, kind, row), vec) - row_rhs(p, kind, row, s);
+    }
+}
+
 /* Multipliers of the working set as equalities: S mu = N' x0 - b, so that N' x = b. */
 static void solve_working_set(ismpc_qps_t *w, const ismpc_qps_problem_t *p)
 {
-    int j;
     update_prefix(w, p, w->x0);
-    for (j = 0; j < w->k; ++j) {
-        const int kind = w->ws_kind[j], row = w->ws_row[j], s = w->ws_sign[j];
-        w->tmp[j] = s * row_value(w, p, row_of(p, kind, row), w->x0) - row_rhs(p, kind, row, s);
-    }
+    ws_residuals(w, p, w->x0, w->tmp);
     solve_lower(w, w->tmp, w->r);
     solve_upper(w, w->r, w->mu);
 }
@@ -627,10 +674,12 @@ static int add_row(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t *st
     st->pend.sign = sign;
     st->pend.mu = 0.0;
     for (;;) {
-        const double viol = sign * row_value(w, p, a, w->x) - b, pivot = forward_pivot(w, nn);
-        const int indep = !is_dependent(w, pivot, nn);
-        double t1 = INFINITY, t2 = INFINITY, t;
-        int block = -1;
+        const double viol = sign * row_value(w, p, a, w->x) - b;
+        double pivot, t1 = INFINITY, t2 = INFINITY, t;
+        int block = -1, indep;
+        step_direction(w);
+        pivot = residual_pivot(w, p, a, sign);
+        indep = !is_dependent(w, pivot, nn);
         if (!indep && kind == KIND_EQ) {
             /* a combination of the equalities already in: consistent or contradictory */
             double scale = row_norm2(w, p, a);
@@ -640,7 +689,6 @@ static int add_row(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t *st
             st->status = ISMPC_QP_INFEASIBLE;
             return 0;
         }
-        solve_upper(w, w->w, w->r);
         for (j = w->k_eq; j < w->k; ++j) {
             if (w->r[j] > 0.0) {
                 const double ratio = (w->mu[j] > 0.0 ? w->mu[j] : 0.0) / w->r[j];
@@ -657,9 +705,8 @@ static int add_row(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t *st
             st->status = ISMPC_QP_INFEASIBLE;
             return 0;
         }
-        if ((indep && t2 <= t1 && w->k == w->k_max)
-            || st->iterations >= w->settings.max_iterations) {
-            st->status = ISMPC_QP_ITERATION_LIMIT; /* the cap, or the working set is full */
+        if (st->iterations >= w->settings.max_iterations) {
+            st->status = ISMPC_QP_ITERATION_LIMIT;
             return 0;
         }
         t = t1 < t2 ? t1 : t2;
@@ -731,12 +778,25 @@ static int drop_wrong_signs(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_st
     }
 }
 
-/* Warm start: add the stored rows with zero multipliers, then repair the signs. */
-static int warm_start(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t *st)
+/* Relative pivot below which a stored row is not re-added by the warm start. */
+#define WARM_PIVOT 1e-8
+/* Rebuild rounds of the warm start before wrong signs are dropped one at a time. */
+#define WARM_REBUILDS 3
+
+/*
+ * Append the inequality rows (rows, sides) to the working set with zero multipliers, skipping
+ * rows beyond min, rows already in, sides with an infinite bound and rows (nearly) dependent on
+ * the working set. O(k^2) per row, no O(n) pass: the textbook pivot n'D^{-1}n - |L^{-1}v|^2 is
+ * accurate enough when it is not small, so rows whose pivot is below WARM_PIVOT of their norm are
+ * left out here (the dual iterations add them back with the residual test if they are needed).
+ * @return the number of rows appended.
+ */
+static int append_rows(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t *st, const int *rows,
+                       const int *sides, int count, int counted)
 {
-    int e, added = 0;
-    for (e = 0; e < w->n_saved && w->k < w->k_max; ++e) {
-        const int row = w->saved_row[e], side = w->saved_side[e];
+    int e, j, added = 0;
+    for (e = 0; e < count; ++e) {
+        const int row = rows[e], side = sides[e];
         double nn, pivot;
         if (row >= p->dims.min || w->in_ws[row] != 0 || w->row_norm[row] == 0.0
             || !isfinite(side > 0 ? p->ub[row] : p->lb[row]))
@@ -744,14 +804,97 @@ static int warm_start(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t 
         if (st->iterations >= w->settings.max_iterations)
             break;
         nn = prepare_candidate(w, p, &p->in[row], side);
-        pivot = forward_pivot(w, nn);
-        if (is_dependent(w, pivot, nn))
+        solve_lower(w, w->v, w->wv);
+        pivot = nn;
+        for (j = 0; j < w->k; ++j)
+            pivot -= w->wv[j] * w->wv[j];
+        if (w->k >= w->k_max || !(pivot > WARM_PIVOT * nn))
             continue;
         ws_append(w, KIND_IN, row, side, 0.0, pivot);
-        st->iterations++;
+        st->iterations += counted;
         added++;
     }
-    return added == 0 || drop_wrong_signs(w, p, st);
+    return added;
+}
+
+/*
+ * Warm start: add the stored rows with zero multipliers, then repair the signs. When several
+ * multipliers come out negative (the problem changed a lot, e.g. at a touchdown), dropping them
+ * one by one costs O(k^2 + n) each; instead the working set is rebuilt from the rows whose
+ * multipliers are right (the equality rows stay: truncating the factor to its leading block keeps
+ * it valid), up to WARM_REBUILDS times, before the one-by-one repair finishes the job. A rebuild
+ * counts its dropped rows as iterations (the kept rows were counted when first added).
+ */
+static int warm_start(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t *st)
+{
+    int round, j;
+    if (append_rows(w, p, st, w->saved_row, w->saved_side, w->n_saved, 1) == 0)
+        return 1;
+    for (round = 0; round < WARM_REBUILDS; ++round) {
+        int wrong = 0, kept = 0;
+        solve_working_set(w, p);
+        for (j = w->k_eq; j < w->k; ++j)
+            wrong += w->mu[j] < 0.0;
+        if (wrong <= 1)
+            break;
+        /* the rows to keep, in order (saved_row/saved_side are free scratch now) */
+        for (j = w->k_eq; j < w->k; ++j) {
+            if (w->mu[j] >= 0.0) {
+                w->saved_row[kept] = w->ws_row[j];
+                w->saved_side[kept] = w->ws_sign[j];
+                kept++;
+            }
+            w->in_ws[w->ws_row[j]] = 0;
+        }
+        w->k = w->k_eq;
+        st->iterations += wrong;
+        w->n_saved = kept;
+        append_rows(w, p, st, w->saved_row, w->saved_side, kept, 0); /* already counted */
+    }
+    w->n_saved = 0;
+    return drop_wrong_signs(w, p, st);
+}
+
+/*
+ * One step of iterative refinement on the working-set rows: delta = S^{-1}(N'x - b), mu += delta,
+ * x -= D^{-1} N delta. x recomputed from large multipliers carries their cancellation; the
+ * correction is small and so is its rounding, and (x, mu) stay a stationary pair.
+ */
+static void refine(ismpc_qps_t *w, const ismpc_qps_problem_t *p)
+{
+    const int C = p->dims.C, nf = p->dims.nf;
+    int j;
+    ws_residuals(w, p, w->x, w->tmp);
+    solve_lower(w, w->tmp, w->r);
+    solve_upper(w, w->r, w->r);
+    memset(w->dx, 0, (2u * (size_t)C + (size_t)nf) * sizeof(double));
+    add_rows(w, p, w->r, NULL, 0.0, w->dx);
+    for (j = 0; j < 2 * C; ++j)
+        w->x[j] -= w->dx[j] / p->h_ramp;
+    for (j = 0; j < nf; ++j)
+        w->x[2 * C + j] -= w->dx[2 * C + j] / p->h_free[j];
+    for (j = 0; j < w->k; ++j) {
+        w->mu[j] += w->r[j];
+        if (j >= w->k_eq && w->mu[j] < 0.0)
+            w->mu[j] = 0.0; /* a weakly active row: rounding, not a wrong sign */
+    }
+    update_prefix(w, p, w->x);
+}
+
+/* Largest |s a x - b| of the working-set rows, divided by the row norm (0 for a zero norm). */
+static double working_set_residual(ismpc_qps_t *w, const ismpc_qps_problem_t *p)
+{
+    double worst = 0.0;
+    int j;
+    ws_residuals(w, p, w->x, w->tmp);
+    for (j = 0; j < w->k; ++j) {
+        const ismpc_qps_row_t *a = row_of(p, w->ws_kind[j], w->ws_row[j]);
+        const double nrm = w->ws_kind[j] == KIND_IN ? w->row_norm[w->ws_row[j]]
+                                                     : row_norm2(w, p, a);
+        if (nrm > 0.0 && fabs(w->tmp[j]) / nrm > worst)
+            worst = fabs(w->tmp[j]) / nrm;
+    }
+    return worst;
 }
 
 static void run(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t *st)
@@ -775,8 +918,26 @@ static void run(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t *st)
     for (;;) {
         i = pick_violated(w, p, &sign);
         if (i < 0) {
-            st->status = ISMPC_QP_SOLVED;
-            return;
+            /* a candidate optimum: refine x, then the working-set rows must hold too */
+            refine(w, p);
+            if (working_set_residual(w, p) > tol) {
+                /* Huge multipliers (a nearly infeasible problem, the dual running away) cancel
+                 * in x = -D^{-1}(f + N mu). Solve for them afresh once; if the rows do not hold
+                 * then either, no x meeting them to feas_tol can be found in this arithmetic. */
+                if (st->refreshed) {
+                    st->status = ISMPC_QP_INFEASIBLE;
+                    return;
+                }
+                st->refreshed = 1;
+                if (!drop_wrong_signs(w, p, st))
+                    return;
+                continue;
+            }
+            i = pick_violated(w, p, &sign); /* x moved by the refinement */
+            if (i < 0) {
+                st->status = ISMPC_QP_SOLVED;
+                return;
+            }
         }
         if (!add_row(w, p, st, KIND_IN, i, sign))
             return;

@@ -41,22 +41,35 @@
  * ismpc_qp_solve() and ismpc_qp_kkt_residual() apply to it directly.
  *
  * Differences from ismpc_qp.h:
- * - The working set holds at most ISMPC_QPS_MAX_ACTIVE rows (equalities included), and never more
- *   than n or meq + min. A solve that would need a larger one stops with ISMPC_QP_ITERATION_LIMIT
- *   (the same bounded-effort stop as the iteration cap).
- * - Linear dependence is judged on the Schur-complement pivot, which is a difference of two
- *   numbers of the size of the row's D^{-1}-norm and so carries rounding of order eps times it: a
- *   new row is dependent when its pivot is below max(dep_tol^2, ISMPC_QPS_PIVOT_FLOOR) times
+ * - Linear dependence is judged on the Schur-complement pivot, the squared D^{-1/2}-norm of the
+ *   part of the new row outside the span of the working set. It is computed from that residual
+ *   (not as a difference, which cancels), but the factor of S carries the rounding of its updates:
+ *   a new row is dependent when its pivot is below max(dep_tol^2, ISMPC_QPS_PIVOT_FLOOR) times
  *   n' D^{-1} n. A dependent equality row is skipped when it is consistent (violation at most
  *   feas_tol times its 2-norm at the point satisfying the earlier equalities) and makes the
  *   problem ISMPC_QP_INFEASIBLE otherwise.
+ * - x is recomputed from the multipliers after every step, so it never drifts from stationarity,
+ *   but large multipliers (a heavily weighted slack, say) cancel in x = -D^{-1}(f + N mu). At the
+ *   optimum one step of iterative refinement on the working-set rows (mu += S^{-1}(N'x - b),
+ *   x -= D^{-1} N S^{-1}(N'x - b)) restores their accuracy, and they are checked before
+ *   ISMPC_QP_SOLVED is reported. If a working-set row is still off its bound by more than
+ *   feas_tol (times its norm), the multipliers are solved for afresh once; if that does not hold
+ *   either (multipliers running away on a nearly infeasible problem) the verdict is
+ *   ISMPC_QP_INFEASIBLE: no point meeting every row to feas_tol can be found in double precision.
  * - There is no factorisation reuse across solves: the factor is rebuilt from the warm-start rows
- *   (O(k^2) each, cheap here).
+ *   (O(n + k^2) each, counted as iterations as in ismpc_qp).
  * - On ISMPC_QP_ITERATION_LIMIT and ISMPC_QP_INFEASIBLE the returned x and multipliers are the last
  *   iterate, including the partial multiplier of the row being added, so that they satisfy
  *   H x + f + Aeq' y_eq + A' y_in = 0; the stored working set is the one reached (a warm start
- *   from it continues the work). If the cap hits while the warm start repairs multiplier signs,
- *   some multipliers may still have the wrong sign. x is never returned as a solution then.
+ *   from it continues the work, if max_iterations leaves room for re-adding it). If the cap hits
+ *   while the warm start repairs multiplier signs, some multipliers may still have the wrong sign.
+ *   x is never returned as a solution then.
+ *
+ * Memory: the working set holds up to k_max = min(2C + nf, meq + min) rows (no working set needs
+ * more: a nearly infeasible problem may fill it before the dependent row that proves
+ * infeasibility comes), and its packed Cholesky factor takes k_max(k_max + 1)/2 doubles, e.g.
+ * 1.7 MB for C = 320, nf = 12 and 10.7 MB for C = 800, nf = 32; everything else is
+ * O(C n_profiles^2 + nf + min). Only the leading k rows are touched.
  */
 #ifndef ISMPC_QPS_H
 #define ISMPC_QPS_H
@@ -71,11 +84,10 @@
 extern "C" {
 #endif
 
-/** Largest working set (equality rows included) a workspace holds. */
-#define ISMPC_QPS_MAX_ACTIVE 256
 /** Largest number of weight profiles. */
 #define ISMPC_QPS_MAX_PROFILES 16
-/** Floor of the relative pivot below which a new working-set row counts as dependent. */
+/** Floor of the relative pivot below which a new working-set row counts as dependent (the
+ *  squared relative distance from the span: 1e-12 is an angle of 1e-6 rad). */
 #define ISMPC_QPS_PIVOT_FLOOR 1e-12
 
 /** One constraint row; see the file comment for its value a x. */
@@ -136,8 +148,8 @@ ISMPC_EXPORT ismpc_qps_settings_t ismpc_qps_settings_default(void);
 /**
  * @return bytes of caller memory for problems up to @p max_dims (every field is a maximum), or 0
  *         if the dims are invalid (a negative field, 2C + nf < 1, n_profiles above
- *         ISMPC_QPS_MAX_PROFILES, C or nf above 65536, meq, min or nnz above 2^24). The working
- *         set is sized min(2C + nf, meq + min, ISMPC_QPS_MAX_ACTIVE).
+ *         ISMPC_QPS_MAX_PROFILES, C or nf above 65536, meq, min or nnz above 2^24). See the file
+ *         comment for the size of the working set.
  */
 ISMPC_EXPORT size_t ismpc_qps_work_size(const ismpc_qps_dims_t *max_dims);
 
@@ -187,7 +199,7 @@ ISMPC_EXPORT int ismpc_qps_active_set(const ismpc_qps_t *qp, int *rows, int *sid
  * skipped then, not here.
  * @return ISMPC_ERR_ARG for a NULL @p qp, a NULL array with count > 0, count < 0, a negative row
  *         or a side other than -1/+1; ISMPC_ERR_DIMS if count exceeds the workspace's working-set
- *         size (see ismpc_qps_work_size()). Nothing is stored on error.
+ *         capacity min(2C + nf, meq + min) of its max dims. Nothing is stored on error.
  */
 ISMPC_EXPORT ismpc_status ismpc_qps_set_active_set(ismpc_qps_t *qp, const int *rows,
                                                    const int *sides, int count);

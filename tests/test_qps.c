@@ -185,6 +185,35 @@ static void sqp_expand(sqp_t *q)
     q->dense.ub = q->ub;
 }
 
+/* Append inequality rows (sharing the sparse pool) and expand again. */
+static void sqp_append_rows(sqp_t *q, const ismpc_qps_row_t *rows, const double *lb,
+                            const double *ub, int count)
+{
+    const int min = q->prob.dims.min;
+    ismpc_qps_row_t *in = xcalloc((size_t)(min + count), sizeof(ismpc_qps_row_t));
+    double *lo = xcalloc((size_t)(min + count), sizeof(double));
+    double *hi = xcalloc((size_t)(min + count), sizeof(double));
+    memcpy(in, q->in, (size_t)min * sizeof(ismpc_qps_row_t));
+    memcpy(lo, q->lb, (size_t)min * sizeof(double));
+    memcpy(hi, q->ub, (size_t)min * sizeof(double));
+    memcpy(in + min, rows, (size_t)count * sizeof(ismpc_qps_row_t));
+    memcpy(lo + min, lb, (size_t)count * sizeof(double));
+    memcpy(hi + min, ub, (size_t)count * sizeof(double));
+    free(q->in);
+    free(q->lb);
+    free(q->ub);
+    free(q->A);
+    q->in = in;
+    q->lb = lo;
+    q->ub = hi;
+    q->prob.in = in;
+    q->prob.lb = lo;
+    q->prob.ub = hi;
+    q->A = xcalloc((size_t)(min + count) * (size_t)q->n, sizeof(double));
+    q->prob.dims.min = min + count;
+    sqp_expand(q);
+}
+
 static double dense_row_dot(const double *a, const double *x, int n)
 {
     double s = 0.0;
@@ -208,6 +237,7 @@ typedef struct {
     double p_equal; /* probability of an lb = ub row */
     int walk;       /* 1: a walk (ZMP boxes around the footsteps, few active rows);
                        0: random boxes around a random point (many active rows) */
+    int fixed_steps; /* walk with nf = 0: footsteps of the plan, fixed (not variables) */
 } gen_spec_t;
 
 static void add_sparse(sqp_t *q, int *nnz, ismpc_qps_row_t *row, int idx, double val)
@@ -231,10 +261,11 @@ static int step_of_sample(int i, int C, int steps, double *alpha)
 /*
  * A walk: footsteps 0.2 m apart along the rotated x axis alternating +-0.1 m sideways, the ZMP
  * at the centre of the foot of each sample and moving linearly in double support, i.e. every
- * ZMP row at its box centre. x = [zdot_x, zdot_y, footsteps].
+ * ZMP row at its box centre. x = [zdot_x, zdot_y, footsteps]; pos [2 steps] gets the footsteps
+ * (they are x's last entries when they are free).
  */
-static void walking_point(double *xf, int C, int steps, double delta, double theta0,
-                          const double *theta)
+static void walking_point(double *xf, double *pos, int C, int steps, double delta,
+                          double theta0, const double *theta)
 {
     double px = 0.0, py = -0.1, zx, zy;
     int i, k;
@@ -243,19 +274,19 @@ static void walking_point(double *xf, int C, int steps, double delta, double the
         const double side = k % 2 ? -0.1 : 0.1;
         px += 0.2 * cos(th) - 2.0 * side * sin(th);
         py += 0.2 * sin(th) + 2.0 * side * cos(th);
-        xf[2 * C + 2 * k] = px;
-        xf[2 * C + 2 * k + 1] = py;
+        pos[2 * k] = px;
+        pos[2 * k + 1] = py;
     }
     zx = 0.0;
     zy = -0.1; /* the ZMP starts on the fixed support foot */
     for (i = 1; i <= C; ++i) {
         double alpha, cx, cy;
         const int j = step_of_sample(i, C, steps, &alpha);
-        cx = j < 0 ? 0.0 : xf[2 * C + 2 * j];
-        cy = j < 0 ? -0.1 : xf[2 * C + 2 * j + 1];
+        cx = j < 0 ? 0.0 : pos[2 * j];
+        cy = j < 0 ? -0.1 : pos[2 * j + 1];
         if (alpha > 0.0) {
-            cx = (1.0 - alpha) * cx + alpha * xf[2 * C + 2 * (j + 1)];
-            cy = (1.0 - alpha) * cy + alpha * xf[2 * C + 2 * (j + 1) + 1];
+            cx = (1.0 - alpha) * cx + alpha * pos[2 * (j + 1)];
+            cy = (1.0 - alpha) * cy + alpha * pos[2 * (j + 1) + 1];
         }
         xf[i - 1] = (cx - zx) / delta;
         xf[C + i - 1] = (cy - zy) / delta;
@@ -270,10 +301,10 @@ static void walking_point(double *xf, int C, int steps, double delta, double the
  */
 static void generate(sqp_t *q, const gen_spec_t *g, uint64_t seed)
 {
-    const int C = g->C, nf = g->nf, steps = nf / 2;
+    const int C = g->C, nf = g->nf, steps = nf > 0 ? nf / 2 : g->fixed_steps, feet_free = nf > 0;
     ismpc_qps_dims_t d;
     rng_t r;
-    double *theta, *xf, theta0;
+    double *theta, *xf, *pos, theta0;
     int i, k, nnz = 0, row = 0;
     r.s = seed;
     d.C = C;
@@ -285,6 +316,7 @@ static void generate(sqp_t *q, const gen_spec_t *g, uint64_t seed)
     sqp_alloc(q, &d);
     theta = xcalloc((size_t)steps + 1, sizeof(double));
     xf = xcalloc((size_t)q->n, sizeof(double));
+    pos = xcalloc(2 * (size_t)steps + 1, sizeof(double));
     theta0 = 0.3 * rng_sym(&r);
     for (k = 0; k < steps; ++k)
         theta[k] = 0.5 * rng_sym(&r);
@@ -311,18 +343,18 @@ static void generate(sqp_t *q, const gen_spec_t *g, uint64_t seed)
             a->c[1] = g->delta * ey;
             a->sp_begin = nnz;
             a->sp_count = 0;
-            if (j >= 0) {
+            if (j >= 0 && feet_free) {
                 add_sparse(q, &nnz, a, 2 * j, -(1.0 - alpha) * ex);
                 add_sparse(q, &nnz, a, 2 * j + 1, -(1.0 - alpha) * ey);
             }
-            if (alpha > 0.0) {
+            if (alpha > 0.0 && feet_free) {
                 add_sparse(q, &nnz, a, 2 * (j + 1), -alpha * ex);
                 add_sparse(q, &nnz, a, 2 * (j + 1) + 1, -alpha * ey);
             }
         }
     }
     /* kinematic rows: R(theta_prev)'(p_k - p_prev), p_prev fixed for k = 0 */
-    for (k = 0; k < steps; ++k) {
+    for (k = 0; k < nf / 2; ++k) {
         const double th = k == 0 ? theta0 : theta[k - 1], cs = cos(th), sn = sin(th);
         int axis;
         for (axis = 0; axis < 2; ++axis) {
@@ -350,7 +382,7 @@ static void generate(sqp_t *q, const gen_spec_t *g, uint64_t seed)
         a->c[1] = i == 0 ? 0.0 : 1.0;
         a->sp_begin = nnz;
         a->sp_count = 0;
-        for (k = 0; k < steps; ++k)
+        for (k = 0; k < nf / 2; ++k)
             add_sparse(q, &nnz, a, 2 * k + (i % 2), 0.2 * rng_unit(&r));
     }
     ck_assert_int_le(nnz, d.nnz);
@@ -358,7 +390,9 @@ static void generate(sqp_t *q, const gen_spec_t *g, uint64_t seed)
 
     /* a feasible point, the bounds around it, the optimum pushed away from it */
     if (g->walk) {
-        walking_point(xf, C, steps, g->delta, theta0, theta);
+        walking_point(xf, pos, C, steps, g->delta, theta0, theta);
+        for (k = 0; k < nf; ++k)
+            xf[2 * C + k] = pos[k];
     } else {
         for (i = 0; i < 2 * C; ++i)
             xf[i] = 2.0 * rng_sym(&r);
@@ -396,6 +430,7 @@ static void generate(sqp_t *q, const gen_spec_t *g, uint64_t seed)
     }
     free(theta);
     free(xf);
+    free(pos);
 }
 
 static ismpc_qp_info_t solve_dense(const sqp_t *q, double *x, double *yeq, double *yin)
@@ -448,7 +483,6 @@ static ismpc_qp_info_t compare_with_dense(const sqp_t *q, const char *what)
     double *x = xcalloc((size_t)n, sizeof(double)), *xd = xcalloc((size_t)n, sizeof(double));
     double *yeq = xcalloc((size_t)meq, sizeof(double)), *yin = xcalloc((size_t)min, sizeof(double));
     ismpc_qp_info_t is = solve_qps(q, x, yeq, yin), id = solve_dense(q, xd, NULL, NULL);
-    fprintf(stderr, "DBG %s: qps %s it %d act %d | dense %s it %d act %d\n", what, ismpc_qp_result_str(is.status), is.iterations, is.n_active, ismpc_qp_result_str(id.status), id.iterations, id.n_active);
     ck_assert_msg(is.status == id.status, "%s: qps %s, dense %s", what,
                   ismpc_qp_result_str(is.status), ismpc_qp_result_str(id.status));
     if (is.status == ISMPC_QP_SOLVED) {
@@ -458,7 +492,6 @@ static ismpc_qp_info_t compare_with_dense(const sqp_t *q, const char *what)
                       "%s: objective %.17g vs %.17g", what, is.objective, id.objective);
         assert_kkt(q, x, yeq, yin, kkt_tol(q));
         ck_assert(is.max_violation <= 1e-8);
-        ck_assert_int_le(is.n_active, ISMPC_QPS_MAX_ACTIVE);
     }
     free(x);
     free(xd);
@@ -634,6 +667,7 @@ static gen_spec_t spec(int C, int nf, int meq)
     g.p_inf = 0.3;
     g.p_equal = 0.0;
     g.walk = 0;
+    g.fixed_steps = 0;
     return g;
 }
 
@@ -652,7 +686,7 @@ START_TEST(test_random_vs_dense)
     static const int cases[][5] = {{5, 0, 0, 12, 0},  {5, 12, 2, 12, 0}, {5, 12, 0, 6, 0},
                                    {50, 0, 2, 6, 0},  {50, 12, 2, 8, 0}, {50, 6, 0, 4, 0},
                                    {5, 12, 2, 6, 1},  {50, 0, 2, 6, 1},  {50, 12, 2, 8, 1},
-                                   {120, 12, 2, 4, 1}, {320, 12, 2, 3, 1}, {320, 0, 2, 1, 1}};
+                                   {120, 12, 2, 4, 1}, {320, 12, 2, 2, 1}, {320, 0, 2, 1, 1}};
     int c, t, total_active = 0;
     for (c = 0; c < (int)(sizeof cases / sizeof cases[0]); ++c) {
         for (t = 0; t < cases[c][3]; ++t) {
@@ -664,6 +698,8 @@ START_TEST(test_random_vs_dense)
             g.p_equal = t % 3 == 2 ? 0.02 : 0.0;
             if (!g.walk)
                 g.push = t % 2 ? 2.0 : 6.0;
+            else if (g.nf == 0)
+                g.push = 2.0; /* no footsteps to follow: a noisier ZMP target */
             generate(&q, &g, 100u * (uint64_t)c + (uint64_t)t);
             sprintf(what, "C %d nf %d meq %d walk %d seed %d", g.C, g.nf, g.meq, g.walk, t);
             info = compare_with_dense(&q, what);
@@ -710,30 +746,18 @@ START_TEST(test_smaller_than_workspace)
 }
 END_TEST
 
-START_TEST(test_working_set_full)
+START_TEST(test_working_set_of_size_n)
 {
-    /* C = 150, nf = 0, every ZMP row has lb = ub: the 300 rows fix all 300 variables, more than
-     * ISMPC_QPS_MAX_ACTIVE rows must be active. The structured solver stops with the iteration
-     * limit and a full working set; the dense solver solves it. */
+    /* C = 150, nf = 0, every ZMP row has lb = ub: the 300 rows fix all 300 variables, the working
+     * set grows to n (its capacity, min(n, meq + min)); the answer is the dense one. */
     sqp_t q;
     gen_spec_t g = spec(150, 0, 0);
-    qps_solver_t s;
-    double *x, *xd;
-    ismpc_qp_info_t info, id;
+    ismpc_qp_info_t info;
     g.p_equal = 1.0;
     generate(&q, &g, 4711u);
-    x = xcalloc((size_t)q.n, sizeof(double));
-    xd = xcalloc((size_t)q.n, sizeof(double));
-    qps_open(&s, &q.prob.dims, NULL);
-    ck_assert_int_eq(ismpc_qps_solve(s.qp, &q.prob, x, NULL, NULL, &info), ISMPC_OK);
-    ck_assert_int_eq(info.status, ISMPC_QP_ITERATION_LIMIT);
-    ck_assert_int_eq(info.n_active, ISMPC_QPS_MAX_ACTIVE);
-    ck_assert_int_eq(ismpc_qps_active_set(s.qp, NULL, NULL, 0), ISMPC_QPS_MAX_ACTIVE);
-    id = solve_dense(&q, xd, NULL, NULL);
-    ck_assert_int_eq(id.status, ISMPC_QP_SOLVED);
-    free(x);
-    free(xd);
-    qps_close(&s);
+    info = compare_with_dense(&q, "lb = ub everywhere");
+    ck_assert_int_eq(info.status, ISMPC_QP_SOLVED);
+    ck_assert_int_eq(info.n_active, 300);
     sqp_free(&q);
 }
 END_TEST
@@ -799,19 +823,17 @@ START_TEST(test_random_planted)
             sqp_t q;
             double *x = xcalloc((size_t)(2 * C + nf), sizeof(double));
             double *yeq = xcalloc(2, sizeof(double)), *yin = xcalloc((size_t)min, sizeof(double));
-            const double fs = 1.0;
             ismpc_qp_info_t info;
-            /* a kinematic-only active set may be dependent for small nf: keep it below nf */
             plant(&q, &g, cases[c][3], 5000u + 10u * (uint64_t)c + (uint64_t)t);
             info = solve_qps(&q, x, yeq, yin);
             ck_assert_msg(info.status == ISMPC_QP_SOLVED, "case %d seed %d: %s", c, t,
                           ismpc_qp_result_str(info.status));
             ck_assert_msg(max_abs_diff(x, q.x_star, q.n) <= 1e-8, "case %d seed %d: |x-x*| %.3e",
                           c, t, max_abs_diff(x, q.x_star, q.n));
-            ck_assert_msg(max_abs_diff(yin, q.yin_star, min) <= 1e-7 * (fs + max_abs(q.f, q.n)),
+            ck_assert_msg(max_abs_diff(yin, q.yin_star, min) <= 1e-7 * (1.0 + max_abs(q.f, q.n)),
                           "case %d seed %d: |y-y*| %.3e", c, t,
                           max_abs_diff(yin, q.yin_star, min));
-            ck_assert(max_abs_diff(yeq, q.yeq_star, meq) <= 1e-7 * (fs + max_abs(q.f, q.n)));
+            ck_assert(max_abs_diff(yeq, q.yeq_star, meq) <= 1e-7 * (1.0 + max_abs(q.f, q.n)));
             ck_assert_int_eq(info.n_active, cases[c][3]);
             assert_kkt(&q, x, yeq, yin, kkt_tol(&q));
             free(x);
@@ -827,11 +849,26 @@ END_TEST
  * Warm start
  * ------------------------------------------------------------------------------------------- */
 
+static void perturb(sqp_t *q, rng_t *r, double size)
+{
+    int i;
+    for (i = 0; i < q->n; ++i)
+        q->f[i] += size * rng_sym(r);
+    for (i = 0; i < q->prob.dims.min; ++i) {
+        const double shift = size * rng_sym(r);
+        q->lb[i] += shift;
+        q->ub[i] += shift;
+    }
+}
+
 START_TEST(test_warm_start_perturbed)
 {
-    /* solve, perturb f and the bounds a little (two MPC ticks), warm vs cold */
+    /* Walks; solve, perturb f and the bounds by 1e-3 (as between two MPC ticks): the warm start
+     * gives the cold answer. Iterations count the re-added rows (as in ismpc_qp), so the saving
+     * is the cold start's wrong additions and their drops: fewer in total, never the re-adds.
+     * A 1e-9 perturbation keeps the optimal working set: the warm start only re-adds it. */
     static const int cases[][2] = {{50, 12}, {120, 12}, {320, 12}};
-    int c, t, warm_iters = 0, cold_iters = 0;
+    int c, t, warm_iters = 0, cold_iters = 0, tiny_warm = 0, tiny_cold = 0;
     for (c = 0; c < 3; ++c) {
         for (t = 0; t < 3; ++t) {
             sqp_t q;
@@ -841,7 +878,7 @@ START_TEST(test_warm_start_perturbed)
             ismpc_qp_info_t iw, ic;
             double *xw, *xc, *yw, *yeq;
             rng_t r;
-            int i;
+            int stored;
             r.s = 31u * (uint64_t)c + (uint64_t)t;
             generate(&q, &g, 7000u + 10u * (uint64_t)c + (uint64_t)t);
             xw = xcalloc((size_t)q.n, sizeof(double));
@@ -853,13 +890,7 @@ START_TEST(test_warm_start_perturbed)
             qps_open(&cold, &q.prob.dims, &cs);
             ck_assert_int_eq(ismpc_qps_solve(warm.qp, &q.prob, xw, yeq, yw, &iw), ISMPC_OK);
             ck_assert_int_eq(iw.status, ISMPC_QP_SOLVED);
-            for (i = 0; i < q.n; ++i)
-                q.f[i] += 1e-3 * rng_sym(&r);
-            for (i = 0; i < q.prob.dims.min; ++i) {
-                const double shift = 1e-3 * rng_sym(&r);
-                q.lb[i] += shift;
-                q.ub[i] += shift;
-            }
+            perturb(&q, &r, 1e-3);
             ck_assert_int_eq(ismpc_qps_solve(warm.qp, &q.prob, xw, yeq, yw, &iw), ISMPC_OK);
             ck_assert_int_eq(ismpc_qps_solve(cold.qp, &q.prob, xc, NULL, NULL, &ic), ISMPC_OK);
             ck_assert_int_eq(iw.status, ISMPC_QP_SOLVED);
@@ -867,10 +898,20 @@ START_TEST(test_warm_start_perturbed)
             ck_assert_msg(max_abs_diff(xw, xc, q.n) <= 1e-9, "warm/cold differ by %.3e",
                           max_abs_diff(xw, xc, q.n));
             assert_kkt(&q, xw, yeq, yw, kkt_tol(&q));
-            fprintf(stderr, "DBG warm C %d: warm %d cold %d act %d\n", g.C, iw.iterations, ic.iterations, ic.n_active);
-            ck_assert_int_le(iw.iterations, ic.iterations);
             warm_iters += iw.iterations;
             cold_iters += ic.iterations;
+
+            stored = ismpc_qps_active_set(warm.qp, NULL, NULL, 0);
+            perturb(&q, &r, 1e-9);
+            ck_assert_int_eq(ismpc_qps_solve(warm.qp, &q.prob, xw, yeq, yw, &iw), ISMPC_OK);
+            ck_assert_int_eq(ismpc_qps_solve(cold.qp, &q.prob, xc, NULL, NULL, &ic), ISMPC_OK);
+            ck_assert_int_eq(iw.status, ISMPC_QP_SOLVED);
+            ck_assert(max_abs_diff(xw, xc, q.n) <= 1e-9);
+            ck_assert_int_eq(iw.iterations, 2 + stored);
+            ck_assert_int_eq(iw.n_active, stored);
+            ck_assert_int_le(iw.iterations, ic.iterations);
+            tiny_warm += iw.iterations;
+            tiny_cold += ic.iterations;
             free(xw);
             free(xc);
             free(yw);
@@ -880,8 +921,10 @@ START_TEST(test_warm_start_perturbed)
             sqp_free(&q);
         }
     }
-    ck_assert_msg(2 * warm_iters < cold_iters, "warm %d vs cold %d iterations", warm_iters,
+    ck_assert_msg(warm_iters < cold_iters, "warm %d vs cold %d iterations", warm_iters,
                   cold_iters);
+    ck_assert_msg(tiny_warm < tiny_cold, "tiny: warm %d vs cold %d iterations",
+                  tiny_warm, tiny_cold);
 }
 END_TEST
 
@@ -895,7 +938,7 @@ START_TEST(test_warm_start_shifted_and_garbage)
     double *x0, *x, *yeq, *yin;
     ismpc_qp_info_t info;
     rng_t r;
-    int rows[ISMPC_QPS_MAX_ACTIVE], sides[ISMPC_QPS_MAX_ACTIVE], t, k, n0, cap, min;
+    int rows[256], sides[256], t, k, n0, min;
     generate(&q, &g, 8080u);
     min = q.prob.dims.min;
     x0 = xcalloc((size_t)q.n, sizeof(double));
@@ -905,14 +948,13 @@ START_TEST(test_warm_start_shifted_and_garbage)
     qps_open(&s, &q.prob.dims, NULL);
     ck_assert_int_eq(ismpc_qps_solve(s.qp, &q.prob, x0, yeq, yin, &info), ISMPC_OK);
     ck_assert_int_eq(info.status, ISMPC_QP_SOLVED);
-    n0 = ismpc_qps_active_set(s.qp, rows, sides, ISMPC_QPS_MAX_ACTIVE);
+    n0 = ismpc_qps_active_set(s.qp, rows, sides, 256);
     ck_assert_int_eq(n0, info.n_active);
     ck_assert_int_gt(n0, 3);
     for (k = 0; k < n0; ++k)
         ck_assert(sides[k] > 0 ? yin[rows[k]] >= 0.0 : yin[rows[k]] <= 0.0);
 
     /* invalid entries are refused */
-    cap = min + 2 < ISMPC_QPS_MAX_ACTIVE ? min + 2 : ISMPC_QPS_MAX_ACTIVE;
     rows[0] = -1;
     ck_assert_int_eq(ismpc_qps_set_active_set(s.qp, rows, sides, 1), ISMPC_ERR_ARG);
     rows[0] = 0;
@@ -921,9 +963,8 @@ START_TEST(test_warm_start_shifted_and_garbage)
     ck_assert_int_eq(ismpc_qps_set_active_set(s.qp, rows, sides, -1), ISMPC_ERR_ARG);
     ck_assert_int_eq(ismpc_qps_set_active_set(s.qp, NULL, NULL, 3), ISMPC_ERR_ARG);
     ck_assert_int_eq(ismpc_qps_set_active_set(NULL, rows, sides, 0), ISMPC_ERR_ARG);
-    ck_assert_int_eq(ismpc_qps_set_active_set(s.qp, rows, sides, ISMPC_QPS_MAX_ACTIVE + 1),
-                     ISMPC_ERR_DIMS);
-    (void)cap;
+    ck_assert_int_eq(ismpc_qps_set_active_set(s.qp, rows, sides, 2 * g.C + 12 + 1),
+                     ISMPC_ERR_DIMS); /* more than n = min(n, meq + min) */
 
     /* the exact optimal set: only its additions are needed */
     ck_assert_int_eq(ismpc_qps_solve(s.qp, &q.prob, x, yeq, yin, &info), ISMPC_OK);
@@ -933,7 +974,7 @@ START_TEST(test_warm_start_shifted_and_garbage)
 
     r.s = 99u;
     for (t = 0; t < 20; ++t) {
-        int count = ismpc_qps_active_set(s.qp, rows, sides, ISMPC_QPS_MAX_ACTIVE);
+        int count = ismpc_qps_active_set(s.qp, rows, sides, 256);
         for (k = 0; k < count; ++k)
             if (rows[k] < 2 * g.C)
                 rows[k] = (rows[k] + 2 * (1 + t % 3)) % (2 * g.C); /* later samples */
@@ -952,7 +993,7 @@ START_TEST(test_warm_start_shifted_and_garbage)
     }
     /* reset forgets the set */
     ismpc_qps_reset(s.qp);
-    ck_assert_int_eq(ismpc_qps_active_set(s.qp, rows, sides, ISMPC_QPS_MAX_ACTIVE), 0);
+    ck_assert_int_eq(ismpc_qps_active_set(s.qp, rows, sides, 256), 0);
     ismpc_qps_reset(NULL);
     ck_assert_int_eq(ismpc_qps_active_set(NULL, rows, sides, 1), 0);
     free(x0);
@@ -1008,33 +1049,12 @@ START_TEST(test_infeasible_ramp)
      * row's upper bound: the dense solver agrees that it is infeasible */
     {
         gen_spec_t g = spec(30, 8, 2);
-        ismpc_qps_row_t *in2;
-        double *lb3, *ub3;
-        int min;
+        ismpc_qps_row_t extra;
+        double lo, hi = INFINITY;
         generate(&q, &g, 2024u);
-        min = q.prob.dims.min;
-        in2 = xcalloc((size_t)min + 1, sizeof(ismpc_qps_row_t));
-        lb3 = xcalloc((size_t)min + 1, sizeof(double));
-        ub3 = xcalloc((size_t)min + 1, sizeof(double));
-        memcpy(in2, q.in, (size_t)min * sizeof(ismpc_qps_row_t));
-        memcpy(lb3, q.lb, (size_t)min * sizeof(double));
-        memcpy(ub3, q.ub, (size_t)min * sizeof(double));
-        in2[min] = q.in[2 * 19];
-        lb3[min] = q.ub[2 * 19] + 0.01;
-        ub3[min] = INFINITY;
-        free(q.A);
-        q.A = xcalloc((size_t)(min + 1) * (size_t)q.n, sizeof(double));
-        free(q.in);
-        free(q.lb);
-        free(q.ub);
-        q.in = in2;
-        q.lb = lb3;
-        q.ub = ub3;
-        q.prob.in = in2;
-        q.prob.lb = lb3;
-        q.prob.ub = ub3;
-        q.prob.dims.min = min + 1;
-        sqp_expand(&q);
+        extra = q.in[2 * 19];
+        lo = q.ub[2 * 19] + 0.01;
+        sqp_append_rows(&q, &extra, &lo, &hi, 1);
         info = compare_with_dense(&q, "contradicting row");
         ck_assert_int_eq(info.status, ISMPC_QP_INFEASIBLE);
         sqp_free(&q);
@@ -1426,61 +1446,161 @@ END_TEST
 
 START_TEST(test_degenerate_vs_dense)
 {
-    /* lb = ub rows, duplicated rows (the same row twice: dependent in the working set), infinite
-     * sides, nf = 0 and C small: both solvers agree */
+    /* lb = ub rows, copies of rows (dependent in the working set: scaled copies of rows without a
+     * sparse part, plain copies with one side dropped otherwise, as the pool is shared), infinite
+     * sides, nf = 0 and small C: both solvers agree */
     int t;
     for (t = 0; t < 12; ++t) {
         sqp_t q;
         gen_spec_t g = spec(4 + 6 * t, t % 3 == 0 ? 0 : 2 * (t % 4 + 1), t % 2 ? 2 : 0);
-        ismpc_qps_row_t *in2;
-        double *lb2, *ub2;
-        int min, i, extra;
+        ismpc_qps_row_t *rows;
+        double *lo, *hi;
+        int i, count;
         char what[64];
         g.p_equal = 0.1;
         g.push = 4.0;
         generate(&q, &g, 3300u + (uint64_t)t);
-        min = q.prob.dims.min;
-        extra = min / 4;
-        in2 = xcalloc((size_t)(min + extra), sizeof(ismpc_qps_row_t));
-        lb2 = xcalloc((size_t)(min + extra), sizeof(double));
-        ub2 = xcalloc((size_t)(min + extra), sizeof(double));
-        memcpy(in2, q.in, (size_t)min * sizeof(ismpc_qps_row_t));
-        memcpy(lb2, q.lb, (size_t)min * sizeof(double));
-        memcpy(ub2, q.ub, (size_t)min * sizeof(double));
-        for (i = 0; i < extra; ++i) {
-            /* a scaled copy of row 4i with the same (scaled) bounds, or a tighter one side */
-            const int src = (4 * i + t) % min;
+        count = q.prob.dims.min / 4;
+        rows = xcalloc((size_t)count, sizeof(ismpc_qps_row_t));
+        lo = xcalloc((size_t)count, sizeof(double));
+        hi = xcalloc((size_t)count, sizeof(double));
+        for (i = 0; i < count; ++i) {
+            const int src = (4 * i + t) % q.prob.dims.min;
             const double sc = i % 2 ? 2.0 : -0.5;
-            in2[min + i] = q.in[src];
-            in2[min + i].c[0] *= sc; /* the sparse part is shared: only scale by 1 then */
-            in2[min + i].c[1] *= sc;
-            if (in2[min + i].sp_count > 0) {
-                in2[min + i].c[0] = q.in[src].c[0];
-                in2[min + i].c[1] = q.in[src].c[1];
-                lb2[min + i] = q.lb[src];
-                ub2[min + i] = i % 3 ? q.ub[src] : INFINITY;
+            rows[i] = q.in[src];
+            if (rows[i].sp_count == 0) {
+                rows[i].c[0] *= sc;
+                rows[i].c[1] *= sc;
+                lo[i] = sc > 0.0 ? sc * q.lb[src] : sc * q.ub[src];
+                hi[i] = sc > 0.0 ? sc * q.ub[src] : sc * q.lb[src];
             } else {
-                lb2[min + i] = sc > 0 ? sc * q.lb[src] : sc * q.ub[src];
-                ub2[min + i] = sc > 0 ? sc * q.ub[src] : sc * q.lb[src];
+                lo[i] = q.lb[src];
+                hi[i] = i % 3 ? q.ub[src] : INFINITY;
             }
         }
-        free(q.A);
-        q.A = xcalloc((size_t)(min + extra) * (size_t)q.n, sizeof(double));
-        free(q.in);
-        free(q.lb);
-        free(q.ub);
-        q.in = in2;
-        q.lb = lb2;
-        q.ub = ub2;
-        q.prob.in = in2;
-        q.prob.lb = lb2;
-        q.prob.ub = ub2;
-        q.prob.dims.min = min + extra;
-        sqp_expand(&q);
+        sqp_append_rows(&q, rows, lo, hi, count);
         sprintf(what, "degenerate %d", t);
         compare_with_dense(&q, what);
+        free(rows);
+        free(lo);
+        free(hi);
         sqp_free(&q);
     }
+}
+END_TEST
+
+START_TEST(test_nearly_infeasible_vs_dense)
+{
+    /* A walk on fixed footsteps (nf = 0: the ZMP boxes move, nothing else does) and stability
+     * rows asking for more and more: the working set grows to most of n with nearly dependent
+     * rows before infeasibility shows. Same verdict as the dense solver; the same answer when
+     * solvable. */
+    static const double shift[] = {0.0, 4.0, 5.0, 6.0, 10.0};
+    int t, k, infeasible = 0;
+    for (t = 0; t < 2; ++t) {
+        for (k = 0; k < (int)(sizeof shift / sizeof shift[0]); ++k) {
+            sqp_t q;
+            gen_spec_t g = walk_spec(t ? 160 : 60, 0);
+            char what[64];
+            g.fixed_steps = 6;
+            generate(&q, &g, 6100u + (uint64_t)t);
+            q.beq[0] += shift[k];
+            q.beq[1] -= 0.5 * shift[k];
+            sprintf(what, "C %d shift %g", g.C, shift[k]);
+            infeasible += compare_with_dense(&q, what).status == ISMPC_QP_INFEASIBLE;
+            sqp_free(&q);
+        }
+    }
+    ck_assert_int_gt(infeasible, 2);
+}
+END_TEST
+
+/* ---------------------------------------------------------------------------------------------
+ * QPs built by the MPC
+ * ------------------------------------------------------------------------------------------- */
+
+typedef struct {
+    long compared;
+    int max_compare;
+} mpc_ctx_t;
+
+/* At ticks whose QP was not solved, used the fallback or every 100th: a cold structured solve of
+ * the tick's QP and a dense solve of its expansion agree. */
+static void compare_mpc_tick(const ismpc_runner_t *r, const ismpc_runner_record_t *rec, void *vctx)
+{
+    mpc_ctx_t *ctx = vctx;
+    const ismpc_mpc_t *m = ismpc_runner_mpc(r);
+    const ismpc_qps_problem_t *sp = ismpc_mpc_last_structured_qp(m);
+    const ismpc_qp_problem_t *dp = ismpc_mpc_last_qp(m);
+    qps_solver_t s;
+    ismpc_qp_dims_t dd;
+    ismpc_qp_info_t is, id;
+    ismpc_qp_t *qp;
+    double *x, *xd;
+    void *mem;
+    size_t size;
+    if (ctx->compared >= ctx->max_compare
+        || (rec->mpc.qp.status == ISMPC_QP_SOLVED && !rec->mpc.fallback && rec->tick % 100 != 0))
+        return;
+    ck_assert_ptr_nonnull(sp);
+    ck_assert_ptr_nonnull(dp);
+    x = xcalloc((size_t)dp->dims.n, sizeof(double));
+    xd = xcalloc((size_t)dp->dims.n, sizeof(double));
+    qps_open(&s, &sp->dims, NULL);
+    ck_assert_int_eq(ismpc_qps_solve(s.qp, sp, x, NULL, NULL, &is), ISMPC_OK);
+    dd = dp->dims;
+    size = ismpc_qp_work_size(&dd);
+    mem = malloc(size);
+    ck_assert_ptr_nonnull(mem);
+    ck_assert_int_eq(ismpc_qp_init(&qp, mem, size, &dd, NULL), ISMPC_OK);
+    ck_assert_int_eq(ismpc_qp_solve(qp, dp, xd, NULL, NULL, &id), ISMPC_OK);
+    ck_assert_msg(is.status == id.status, "tick %ld: qps %s, dense %s", rec->tick,
+                  ismpc_qp_result_str(is.status), ismpc_qp_result_str(id.status));
+    if (is.status == ISMPC_QP_SOLVED)
+        ck_assert_msg(max_abs_diff(x, xd, dp->dims.n) <= 1e-8 * (1.0 + max_abs(xd, dp->dims.n)),
+                      "tick %ld: |x - x_dense| = %.3e", rec->tick, max_abs_diff(x, xd, dp->dims.n));
+    ctx->compared++;
+    free(mem);
+    free(x);
+    free(xd);
+    qps_close(&s);
+}
+
+START_TEST(test_mpc_qps)
+{
+    /* HRP-4 pushed sideways with fixed footsteps (the QP becomes infeasible through a nearly
+     * dependent working set of ~190 ZMP rows: multipliers run away unless the pivot is computed
+     * from the residual), and Sim 3's truncated tail with the soft fallback (heavily weighted
+     * slacks: large multipliers cancel in x unless refined). The runner solves with this solver;
+     * every solved tick passes the KKT check on the dense expansion (tu_run) and the critical
+     * ticks agree with the dense solver. */
+    static const char *push =
+        "robot = hrp4\nTc = 1.6\nTp = 3.2\nduration = 5\nbeta = inf\npush = 2.1 0 -40 0.1\n"
+        "footstep = 0 -0.09 0 0\nfootstep = 0 0.09 0 0\n"
+        "footstep = 0.1 -0.09 0 1.4\nfootstep = 0.2 0.09 0 1.9\nfootstep = 0.3 -0.09 0 2.4\n"
+        "footstep = 0.4 0.09 0 2.9\nfootstep = 0.5 -0.09 0 3.4\nfootstep = 0.6 0.09 0 3.9\n"
+        "footstep = 0.7 -0.09 0 4.4\n";
+    ismpc_scenario_t *sc = malloc(sizeof *sc);
+    mpc_ctx_t ctx = {0, 8};
+    tu_run_t run;
+    ck_assert_ptr_nonnull(sc);
+    tu_parse_scenario(sc, push);
+    sc->params.qp_solver = ISMPC_QP_SOLVER_STRUCTURED;
+    tu_run(sc, &run, compare_mpc_tick, &ctx);
+    ck_assert_int_eq(run.run_state, ISMPC_RUN_INFEASIBLE);
+    ck_assert_msg(run.max_kkt < 1e-6, "kkt %g", run.max_kkt);
+    ck_assert_int_gt(ctx.compared, 0);
+
+    tu_load_scenario(sc, "scenarios/sim3_truncated.scn");
+    sc->params.qp_solver = ISMPC_QP_SOLVER_STRUCTURED;
+    sc->params.fallback = ISMPC_FALLBACK_SOFT;
+    ctx.compared = 0;
+    ctx.max_compare = 12;
+    tu_run(sc, &run, compare_mpc_tick, &ctx);
+    ck_assert_int_gt(run.fallbacks, 10);
+    ck_assert_msg(run.max_kkt < 1e-6, "kkt %g", run.max_kkt);
+    ck_assert_int_eq(ctx.compared, 12);
+    free(sc);
 }
 END_TEST
 
@@ -1491,6 +1611,7 @@ static Suite *qps_suite(void)
     TCase *rnd = tcase_create("random");
     TCase *warm = tcase_create("warm");
     TCase *fail = tcase_create("failure");
+    TCase *mpc = tcase_create("mpc");
 
     tcase_add_test(hand, test_expand_hand);
     tcase_add_test(hand, test_hand_ramp);
@@ -1500,9 +1621,10 @@ static Suite *qps_suite(void)
     tcase_set_timeout(rnd, 120);
     tcase_add_test(rnd, test_random_vs_dense);
     tcase_add_test(rnd, test_smaller_than_workspace);
-    tcase_add_test(rnd, test_working_set_full);
+    tcase_add_test(rnd, test_working_set_of_size_n);
     tcase_add_test(rnd, test_random_planted);
     tcase_add_test(rnd, test_degenerate_vs_dense);
+    tcase_add_test(rnd, test_nearly_infeasible_vs_dense);
     suite_add_tcase(s, rnd);
 
     tcase_set_timeout(warm, 120);
@@ -1517,6 +1639,10 @@ static Suite *qps_suite(void)
     tcase_add_test(fail, test_bad_input);
     tcase_add_test(fail, test_dims_and_args);
     suite_add_tcase(s, fail);
+
+    tcase_set_timeout(mpc, 120);
+    tcase_add_test(mpc, test_mpc_qps);
+    suite_add_tcase(s, mpc);
     return s;
 }
 

@@ -310,8 +310,8 @@ static void run_tick(ismpcd_t *d, const ismpc_robot_state_t *st)
             raise_fault(d, ISMPC_STATUS_T_FAULT_QP_INFEASIBLE);
         }
         if (!solved) {
-            raise_fault(d, out.mpc.hard_status == ISMPC_QP_INFEASIBLE ? ISMPC_STATUS_T_FAULT_QP_INFEASIBLE
-                                                                      : ISMPC_STATUS_T_FAULT_QP_FAILED);
+            if (out.mpc.hard_status == ISMPC_QP_INFEASIBLE)
+                raise_fault(d, ISMPC_STATUS_T_FAULT_QP_INFEASIBLE);
             raise_fault(d, ISMPC_STATUS_T_FAULT_QP_FAILED);
             if (d->exit_on_fault)
                 d->failed = 1;
