@@ -92,6 +92,7 @@ if(ISMPC_TESTS)
   target_link_libraries(test_ismpcd_input ismpcd_core ismpc_toolsupport PkgConfig::CHECK)
   target_compile_definitions(test_ismpcd_input PRIVATE ISMPC_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests")
   add_test(NAME ismpcd_input COMMAND test_ismpcd_input)
+  include(tests/daemons.cmake)
   # The command-line tools on shipped fixtures and on bad input.
   add_test(NAME tools_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_tools.sh
            $<TARGET_FILE:ismpc-plan> $<TARGET_FILE:ismpc-qpsolve> ${CMAKE_CURRENT_SOURCE_DIR}/tests)

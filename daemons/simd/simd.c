@@ -11,6 +11,10 @@
  * drains LCM, applies the latest plan if a new one came (else the plant holds its last
  * reference: counted in status.fallbacks, "ticks without a fresh plan"), steps, publishes.
  *
+ * At exit (unless -q) one summary line on stderr and, in lockstep, the answer latency: wall time
+ * from publishing a state to receiving the plan that answers it, p50 / p99 / max over the last
+ * SIMD_TIMING_RING answers (a fixed ring, like the step times).
+ *
  * Handlers only decode and record; the loop acts. Nothing allocates in the loop except the
  * decoding of the sporadic messages with strings (sim_command_t, the handshake's status_t).
  * Messages are encoded into buffers sized at init and sent with lcm_publish().
@@ -97,6 +101,8 @@ typedef struct {
     int in_timeout;       /* lockstep: waiting past the timeout */
     double timeout_since; /* s, monotonic: when the unanswered state was first published */
     simd_timing_t timing;
+    simd_timing_t answer_latency; /* lockstep: us from publishing a state to its plan's arrival */
+    double state_pub_time;        /* s, monotonic: the last publication of a state */
     int64_t status_robot_us;
     double status_wall;
 } simd_t;
@@ -181,6 +187,7 @@ static void publish_state(simd_t *s)
     n = ismpc_robot_state_t_encode(s->state_buf, 0, s->state_buf_len, &s->state);
     if (n > 0)
         lcm_publish(s->lcm, s->ch_state, s->state_buf, (unsigned int)n);
+    s->state_pub_time = simd_monotonic_s(); /* after the send: the latency is the answer's */
 }
 
 static void publish_status(simd_t *s)
@@ -263,6 +270,7 @@ static void on_plan(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
             return;
         }
         s->awaiting = -1;
+        simd_timing_add(&s->answer_latency, 1e6 * (simd_monotonic_s() - s->state_pub_time));
     }
     s->plan = s->plan_rx;
     s->plan_fresh = 1;
@@ -763,6 +771,16 @@ static void print_summary(const simd_t *s)
             p50, p99, max, (long long)s->msgs_rx, (long long)s->msgs_dropped, (long long)s->strays,
             (long long)s->stale_ticks, (long long)s->deadline_misses,
             (long long)s->fault_count[ISMPC_STATUS_T_FAULT_LOCKSTEP_TIMEOUT]);
+    if (s->opt.lockstep && s->answer_latency.count > 0) {
+        /* from the last publication of each answered state (a republished one: the last copy) */
+        simd_timing_summary((simd_timing_t *)&s->answer_latency, &p50, &p99, &max);
+        if (s->ticks > s->answer_latency.count)
+            fprintf(stderr, "simd: lockstep answer latency over the last %d of %lld ticks: ",
+                    s->answer_latency.count, (long long)s->ticks);
+        else
+            fprintf(stderr, "simd: lockstep answer latency over %d ticks: ", s->answer_latency.count);
+        fprintf(stderr, "p50 %.0f us, p99 %.0f us, max %.0f us\n", p50, p99, max);
+    }
 }
 
 static void cleanup(simd_t *s)

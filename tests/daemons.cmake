@@ -1,0 +1,73 @@
+# Daemon tests: ismpcd, simd and the LCM tools talking over LCM (tests/daemons/, included from
+# the ISMPC_TESTS block of CMakeLists.txt).
+#
+# Each test is a shell driver run by tools/netns-run, i.e. in a private network namespace whose
+# only interface is lo (never the host network), with its own ISMPC_LCM_PORT so that tests can
+# run in parallel. netns-run exits 77 when user namespaces are unavailable: ctest reports SKIP.
+# The binaries come in as arguments, so the same drivers run on the release and the sanitizer
+# build; `make test` sets ISMPC_SANITIZED=1 for the latter and the drivers scale their waits.
+# Artefacts (log.lcm, each process's stdout/stderr, the checker's report) stay in
+# <build>/daemon-tests/<test>/. All tests carry the label `daemons` (ctest -L daemons).
+#
+# The two real-time timing tests (20 s each) are RUN_SERIAL: any other load on this 2-core
+# machine would show up as deadline misses.
+
+if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay)
+  set(dt_src ${CMAKE_CURRENT_SOURCE_DIR}/tests/daemons)
+  set(dt_out ${CMAKE_CURRENT_BINARY_DIR}/daemon-tests)
+  set(dt_python ${CMAKE_CURRENT_SOURCE_DIR}/.venv/bin/python)
+  set(dt_common
+    --ismpcd $<TARGET_FILE:ismpcd> --simd $<TARGET_FILE:simd> --cmd $<TARGET_FILE:ismpc-cmd>
+    --replay $<TARGET_FILE:ismpc-replay> --python ${dt_python} --types ${ISMPC_LCMGEN}/python
+    --src ${CMAKE_CURRENT_SOURCE_DIR})
+  # ctest's own bound on a test (s); the drivers' waits are x20 in the sanitizer build, so is this
+  set(dt_timeout_scale 1)
+  if(ISMPC_SANITIZE)
+    set(dt_timeout_scale 20)
+  endif()
+
+  # ismpc_daemon_test(NAME PORT TIMEOUT_S SCRIPT ARGS...)
+  function(ismpc_daemon_test name port timeout script)
+    math(EXPR t "${timeout} * ${dt_timeout_scale}")
+    add_test(NAME ${name}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/netns-run ${dt_src}/${script}
+                     --out ${dt_out}/${name} ${dt_common} ${ARGN})
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "ISMPC_LCM_PORT=${port}"
+                         SKIP_RETURN_CODE 77 TIMEOUT ${t} LABELS daemons)
+  endfunction()
+
+  # 1. lockstep walks; their logs are fixtures of the replay and plot tests
+  ismpc_daemon_test(daemon_walk_lockstep_nao 7731 120 test_walk.sh
+                    --robot nao --scenario ${CMAKE_CURRENT_SOURCE_DIR}/tests/scenarios/nao_forward.scn
+                    --duration 8)
+  set_tests_properties(daemon_walk_lockstep_nao PROPERTIES FIXTURES_SETUP daemon_nao_log)
+  ismpc_daemon_test(daemon_walk_lockstep_hrp4 7732 120 test_walk.sh
+                    --robot hrp4 --scenario ${dt_src}/hrp4_short.scn --duration 6)
+
+  # 2. the NAO walk's log replayed into a fresh ismpcd, plans compared bit for bit
+  ismpc_daemon_test(daemon_replay 7733 120 test_replay.sh
+                    --log ${dt_out}/daemon_walk_lockstep_nao/log.lcm --robot nao)
+  set_tests_properties(daemon_replay PROPERTIES FIXTURES_REQUIRED daemon_nao_log)
+
+  # the plot tool on the same log (no LCM traffic: reads the file only, no namespace needed)
+  add_test(NAME daemon_plot
+           COMMAND ${dt_src}/test_plot_log.sh --out ${dt_out}/daemon_plot
+                   --plot ${CMAKE_BINARY_DIR}/ismpc-plot --log ${dt_out}/daemon_walk_lockstep_nao/log.lcm)
+  math(EXPR t "120 * ${dt_timeout_scale}")
+  set_tests_properties(daemon_plot PROPERTIES FIXTURES_REQUIRED daemon_nao_log TIMEOUT ${t}
+                       SKIP_RETURN_CODE 77 LABELS daemons)
+
+  # 3. bad input: commands (with simd walking), states (the driver plays the robot), a stale
+  #    command (real-time simd, so that the timeout is a wall-clock matter)
+  ismpc_daemon_test(daemon_bad_commands 7734 120 test_bad_commands.sh)
+  ismpc_daemon_test(daemon_bad_states 7735 120 test_bad_states.sh)
+  ismpc_daemon_test(daemon_stale_command 7736 120 test_stale_command.sh)
+
+  # 4. ismpcd killed mid-walk and restarted; simd waits and republishes
+  ismpc_daemon_test(daemon_restart 7737 120 test_restart.sh)
+
+  # 5. real time, 20 s each, alone on the machine
+  ismpc_daemon_test(daemon_timing_nao 7738 120 test_timing.sh --robot nao --seconds 20)
+  ismpc_daemon_test(daemon_timing_hrp4 7739 120 test_timing.sh --robot hrp4 --seconds 20)
+  set_tests_properties(daemon_timing_nao daemon_timing_hrp4 PROPERTIES RUN_SERIAL ON)
+endif()
