@@ -31,15 +31,18 @@ asan: deps
 
 test: build asan
 	@echo "== tests (release build)"
-	@cd $(RELEASE) && ctest --output-on-failure -j $(JOBS)
+	@cd $(RELEASE) && ctest --output-on-failure -j $(JOBS) -LE bench
 	@echo "== tests (AddressSanitizer + UBSan build)"
-	@# scenario cases tagged "long" (HRP-4 walks with footstep variables) run in the release build only
-	@cd $(ASAN) && ISMPC_SANITIZED=1 CK_EXCLUDE_TAGS=long ctest --output-on-failure -j $(JOBS)
+	@cd $(ASAN) && ISMPC_SANITIZED=1 ctest --output-on-failure -j $(JOBS) -LE bench
 	@echo "== plot tool"
 	@tests/test_plot.sh .venv/bin/python tools/ismpc_plot_plan.py
 
 bench: build
 	@$(RELEASE)/ismpc-bench
+	@echo; echo "== LCM: lockstep answer latency (state published -> plan received, simd's clock)"
+	@tests/daemons/bench_latency.sh $(RELEASE)
+	@echo; echo "== real time: HRP-4 at 200 Hz for 20 s (deadline 5 ms per tick)"
+	@cd $(RELEASE) && ctest -R daemon_timing_hrp4 -V 2>&1 | grep -E 'ok |FAIL|info ' || true
 
 demo: build
 	@mkdir -p $(DEMO)

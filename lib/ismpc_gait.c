@@ -17,8 +17,9 @@ struct ismpc_gait {
     int paused;
     int step_in_place;                  /* keep stepping with a zero command */
     int pause_started;                  /* the pause profile below is set up */
-    ismpc_velocity_segment_t pause_vel[2]; /* while paused: the current command until the step in
-                                              progress ends, zero after */
+    ismpc_velocity_segment_t pause_vel[ISMPC_SCENARIO_MAX_VEL + 1]; /* while paused: the profile
+                                              until the step in progress ends, zero after */
+    int n_pause_vel;
     int mode;
     ismpc_footstep_t hist[2];  /* the footstep before the support foot, and the support foot */
     ismpc_footplan_t plan;     /* last tick's plan (adapted positions) */
@@ -186,27 +187,29 @@ static const ismpc_velocity_segment_t *segments(const ismpc_gait_t *g)
 
 static int n_segments(const ismpc_gait_t *g)
 {
-    return g->paused ? 2 : g->n_vel;
+    return g->paused ? g->n_pause_vel : g->n_vel;
 }
 
 /* Entering a pause: keep the current command until the step in progress ends (its footstep
  * lands as planned), zero from then on, so that the next step is the in-place last one. */
 static void begin_pause(ismpc_gait_t *g, double t)
 {
-    double v[3], t_stop = t;
-    ismpc_footsteps_velocity(g->vel, g->n_vel, t, v);
+    double t_stop = t;
+    int i, n = 0;
     if (g->mode == ISMPC_GAIT_WALKING && g->plan.count > 2)
         t_stop = (double)g->plan.step[2].ss_tick * g->p.delta;
     else if (g->mode == ISMPC_GAIT_STARTING)
         t_stop = (double)g->hist[1].ss_tick * g->p.delta;
-    g->pause_vel[0].t = -1e300;
-    g->pause_vel[0].vx = v[0];
-    g->pause_vel[0].vy = v[1];
-    g->pause_vel[0].omega = v[2];
     /* half a tick early, so that the step starting exactly at t_stop sees the zero command */
     t_stop -= 0.5 * g->p.delta;
-    g->pause_vel[1].t = t_stop > t ? t_stop : t;
-    g->pause_vel[1].vx = g->pause_vel[1].vy = g->pause_vel[1].omega = 0.0;
+    if (t_stop < t)
+        t_stop = t;
+    /* the profile's history up to t_stop (steps under way keep their command), zero after */
+    for (i = 0; i < g->n_vel && g->vel[i].t < t_stop; i++)
+        g->pause_vel[n++] = g->vel[i];
+    g->pause_vel[n].t = t_stop;
+    g->pause_vel[n].vx = g->pause_vel[n].vy = g->pause_vel[n].omega = 0.0;
+    g->n_pause_vel = n + 1;
     g->pause_started = 1;
 }
 
@@ -399,6 +402,12 @@ void ismpc_gait_template(const ismpc_gait_t *g, double pose[3])
     pose[0] = g->template_pose[0];
     pose[1] = g->template_pose[1];
     pose[2] = g->template_pose[2];
+}
+
+void ismpc_gait_set_clock(ismpc_gait_t *g, ismpc_clock_us_fn clock, void *ctx)
+{
+    if (g)
+        ismpc_mpc_set_clock(g->mpc, clock, ctx);
 }
 
 const ismpc_mpc_t *ismpc_gait_mpc(const ismpc_gait_t *g)

@@ -97,6 +97,10 @@ ISMPC_EXPORT ismpc_status ismpc_gait_set_velocity(ismpc_gait_t *g, const ismpc_v
  * preview): the segments that start before seg[0].t are kept, so that steps already under way
  * keep the command they started with, and those after it are replaced. Use this for commands
  * arriving while walking; ismpc_gait_set_velocity() replaces the whole profile, past included.
+ * To stop, prefer ismpc_gait_set_paused(): a zero command that takes effect a few ticks before a
+ * lift-off makes the step about to start the last one (in place, with the longer rule-(1)
+ * duration), and from a walking speed that can leave the QP infeasible; the pause keeps the
+ * command until the step in progress has landed.
  * @param seg [count] segments, 1 <= count <= ISMPC_SCENARIO_MAX_VEL, start times increasing; copied
  * @return ISMPC_ERR_ARG for NULL, count out of range or start times not increasing;
  *         ISMPC_ERR_NUMERIC for NaN/inf
@@ -135,6 +139,9 @@ ISMPC_EXPORT const ismpc_footplan_t *ismpc_gait_plan(const ismpc_gait_t *g);
 
 /** Template robot pose (2) at the last tick: x m, y m, theta rad (unwrapped). */
 ISMPC_EXPORT void ismpc_gait_template(const ismpc_gait_t *g, double pose[3]);
+
+/** Time the QP solves with @p clock (the result's mpc.qp_us; NULL: no timing). */
+ISMPC_EXPORT void ismpc_gait_set_clock(ismpc_gait_t *g, ismpc_clock_us_fn clock, void *ctx);
 
 /** @return the MPC workspace (QP dumps, feasibility analysis). */
 ISMPC_EXPORT const ismpc_mpc_t *ismpc_gait_mpc(const ismpc_gait_t *g);

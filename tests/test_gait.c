@@ -316,6 +316,49 @@ START_TEST(nao_commands_while_walking)
 }
 END_TEST
 
+/* A stop at any phase of the gait: NAO walking at 0.1 m/s is paused at each tick over more than
+ * a step (lift-offs included), with and without the stop announced ahead in the profile; the step
+ * in progress lands, one last step follows, every QP is solved with the hard stability
+ * constraint, and the robot ends standing. */
+START_TEST(nao_pause_at_any_phase)
+{
+    ismpc_params_t p;
+    ismpc_gait_start_t start;
+    ismpc_gait_output_t out;
+    ismpc_mpc_state_t s, next;
+    void *mem;
+    ismpc_gait_t *g;
+    long k, k0;
+    ck_assert_int_eq(ismpc_params_preset(&p, "nao"), ISMPC_OK);
+    p.beta = 1e4;
+    memset(&start, 0, sizeof start);
+    start.left[1] = 0.5 * p.ell;
+    start.right[1] = -0.5 * p.ell;
+    mem = malloc(ismpc_gait_work_size(&p));
+    for (k0 = 250; k0 < 250 + lround(1.2 * p.Ts_bar / p.delta); k0++) {
+        /* odd k0: the stop is also announced in the profile ahead (a preview), as ismpc-cmd
+         * sends it, and the pause comes when it is due */
+        ismpc_velocity_segment_t profile[2] = {{0.0, 0.1, 0.0, 0.0}, {0.0, 0.0, 0.0, 0.0}};
+        profile[1].t = k0 * p.delta;
+        ck_assert_int_eq(ismpc_gait_init(&g, mem, ismpc_gait_work_size(&p), &p, &start, NULL, 0), ISMPC_OK);
+        ck_assert_int_eq(ismpc_gait_update_velocity(g, profile, k0 % 2 ? 2 : 1), ISMPC_OK);
+        memset(&s, 0, sizeof s);
+        for (k = 0; k < k0 + 300; k++) {
+            if (k == k0)
+                ck_assert_int_eq(ismpc_gait_set_paused(g, 1), ISMPC_OK);
+            ck_assert_int_eq(ismpc_gait_tick(g, k, &s, NULL, &next, NULL, &out), ISMPC_OK);
+            ck_assert_msg(out.mpc.qp.status == ISMPC_QP_SOLVED, "paused at tick %ld: QP %s at tick %ld",
+                          k0, ismpc_qp_result_str(out.mpc.qp.status), k);
+            s = next;
+        }
+        ck_assert_msg(out.mode == ISMPC_GAIT_STANDING, "paused at tick %ld: not standing 3 s later", k0);
+        ck_assert_msg(hypot(s.x[1], s.y[1]) < 1e-3, "paused at tick %ld: CoM at %g m/s", k0,
+                      hypot(s.x[1], s.y[1]));
+    }
+    free(mem);
+}
+END_TEST
+
 /* HRP-4 at 0.1 then 0.3 m/s (Figs. 15-16): longer and quicker steps, then a stop. */
 START_TEST(hrp4_speedup_lengthens_and_quickens_steps)
 {
@@ -428,6 +471,7 @@ int main(void)
     tcase_add_test(tc, nao_pause_stops_and_resumes);
     tcase_add_test(tc, nao_steps_in_place_on_request);
     tcase_add_test(tc, nao_commands_while_walking);
+    tcase_add_test(tc, nao_pause_at_any_phase);
     tcase_add_loop_test(tc, nao_walks, 0, (int)(sizeof NAO_CASES / sizeof NAO_CASES[0]));
     tcase_add_test(tl, hrp4_speedup_lengthens_and_quickens_steps);
     tcase_add_loop_test(tl, hrp4_walks, 0, (int)(sizeof HRP4_CASES / sizeof HRP4_CASES[0]));

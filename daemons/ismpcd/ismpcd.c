@@ -108,6 +108,12 @@ static double mono_us(void)
     return (double)ts.tv_sec * 1e6 + (double)ts.tv_nsec * 1e-3;
 }
 
+static double clock_us(void *ctx)
+{
+    (void)ctx;
+    return mono_us();
+}
+
 static int64_t wall_utime(void)
 {
     struct timespec ts;
@@ -187,18 +193,35 @@ static void set_state(ismpcd_t *d, int state)
 
 /* ---- the gait generator ------------------------------------------------------------------- */
 
+static int seg_moves(const ismpc_velocity_segment_t *s)
+{
+    return s->vx != 0.0 || s->vy != 0.0 || s->omega != 0.0;
+}
+
 /* Hand an accepted command to the generator; its segments start at robot time `now`. */
 static void apply_command(ismpcd_t *d, const ismpcd_command_t *c, double now)
 {
     ismpc_velocity_segment_t seg[ISMPCD_MAX_SEGMENTS];
     const double t_gait = now - d->t0;
-    int i;
+    int i, moves = 0;
+    for (i = 0; i < c->n_seg; i++)
+        moves |= seg_moves(&c->seg[i]);
+    if (c->mode == ISMPC_GAIT_COMMAND_T_MODE_PAUSE || c->mode == ISMPC_GAIT_COMMAND_T_MODE_STOP ||
+        (c->mode == ISMPC_GAIT_COMMAND_T_MODE_WALK && !moves)) {
+        /* Every stop goes through the gait's pause, with the velocity profile left as it is: the
+         * step in progress lands as planned with the command it started with, and the next one
+         * is the last. A zero command arriving just before a lift-off would make that step the
+         * last one, longer, and can leave the QP infeasible (ismpc_gait_update_velocity()). */
+        ismpc_gait_set_step_in_place(d->gait, 0);
+        ismpc_gait_set_paused(d->gait, 1);
+        return;
+    }
     for (i = 0; i < c->n_seg; i++) {
         seg[i] = c->seg[i];
         seg[i].t = t_gait + c->seg[i].t;
     }
     ismpc_gait_update_velocity(d->gait, seg, c->n_seg); /* steps under way keep their command */
-    ismpc_gait_set_paused(d->gait, c->mode == ISMPC_GAIT_COMMAND_T_MODE_PAUSE);
+    ismpc_gait_set_paused(d->gait, 0);
     ismpc_gait_set_step_in_place(d->gait, c->mode == ISMPC_GAIT_COMMAND_T_MODE_STEP_IN_PLACE);
 }
 
@@ -228,6 +251,7 @@ static int start_gait(ismpcd_t *d, const ismpc_robot_state_t *st)
         fprintf(stderr, "ismpcd: cannot start the gait generator: %s\n", err);
         return -1;
     }
+    ismpc_gait_set_clock(d->gait, clock_us, NULL);
     memset(&d->model, 0, sizeof d->model);
     d->model.x[0] = start.com[0];
     d->model.y[0] = start.com[1];
@@ -261,10 +285,9 @@ static void check_stale(ismpcd_t *d, double now)
         return;
     {
         /* stop in place through the normal gait */
-        ismpc_velocity_segment_t zero = {0.0, 0.0, 0.0, 0.0};
-        zero.t = now - d->t0;
-        ismpc_gait_update_velocity(d->gait, &zero, 1);
+        /* a stop through the gait's pause (see apply_command()) */
         ismpc_gait_set_step_in_place(d->gait, 0);
+        ismpc_gait_set_paused(d->gait, 1);
         d->stale = 1;
         raise_fault(d, ISMPC_STATUS_T_FAULT_CMD_STALE);
     }
@@ -362,7 +385,7 @@ static void on_command(const lcm_recv_buf_t *rbuf, const char *channel, void *us
     int fault;
     (void)channel;
     d->msgs_rx++;
-    if (ismpc_gait_command_t_decode(rbuf->data, 0, (int)rbuf->data_size, &m) < 0) {
+    if (ismpc_gait_command_t_decode(rbuf->data, 0, (int)rbuf->data_size, &m) != (int)rbuf->data_size) {
         d->msgs_dropped++;
         raise_fault(d, ISMPC_STATUS_T_FAULT_DECODE);
         return;
@@ -393,7 +416,7 @@ static void on_state(const lcm_recv_buf_t *rbuf, const char *channel, void *user
     int fault;
     (void)channel;
     d->msgs_rx++;
-    if (ismpc_robot_state_t_decode(rbuf->data, 0, (int)rbuf->data_size, &m) < 0) {
+    if (ismpc_robot_state_t_decode(rbuf->data, 0, (int)rbuf->data_size, &m) != (int)rbuf->data_size) {
         d->msgs_dropped++;
         raise_fault(d, ISMPC_STATUS_T_FAULT_DECODE);
         return;

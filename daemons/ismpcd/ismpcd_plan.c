@@ -104,11 +104,20 @@ void ismpcd_fill_plan(const ismpcd_tick_t *t, ismpc_plan_t *m)
                                                        : ISMPC_ROBOT_STATE_T_SUPPORT_RIGHT;
         m->swing_foot = foot_code(sw.swing_foot);
     } else {
-        /* both feet down: the support foot and the one before it */
-        for (j = 0; j < 2 && j < fp->count; j++) {
-            double pos[3], vel[3], yaw, rate;
-            foot_down(pos, vel, &yaw, &rate, fp->step[j].x, fp->step[j].y, fp->step[j].theta);
-            set_foot(m, fp->step[j].foot, pos, vel, yaw, rate);
+        /* both feet down at t_{k+1}: for each foot its last footstep down by then (a footstep
+         * landing at t_{k+1} counts, so the landing foot does not jump back for a tick) */
+        int side;
+        for (side = ISMPC_FOOT_LEFT; side <= ISMPC_FOOT_RIGHT; side++) {
+            int last = -1;
+            for (j = 0; j < fp->count; j++)
+                if (fp->step[j].foot == side && fp->step[j].land_tick <= t->tick + 1)
+                    last = j;
+            if (last >= 0) {
+                double pos[3], vel[3], yaw, rate;
+                foot_down(pos, vel, &yaw, &rate, fp->step[last].x, fp->step[last].y,
+                          fp->step[last].theta);
+                set_foot(m, side, pos, vel, yaw, rate);
+            }
         }
         m->support = ISMPC_ROBOT_STATE_T_SUPPORT_DOUBLE;
         m->swing_foot = ISMPC_PLAN_T_FOOT_NONE;
