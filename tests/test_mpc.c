@@ -351,6 +351,72 @@ START_TEST(warm_start_gives_the_cold_answer)
 }
 END_TEST
 
+/* The structured path against the dense one on every QP of two gait runs (NAO forward-backward,
+ * HRP-4 speeding up): each QP the structured solver answered is expanded and solved by the dense
+ * solver; same verdict, x within 1e-8, objective within 1e-8 relative, KKT residual of the
+ * structured answer on the dense problem within 1e-8. */
+static void paths_agree(const char *file, double duration)
+{
+    static ismpc_scenario_t sc;
+    ismpc_runner_settings_t rs;
+    ismpc_runner_t *r;
+    ismpc_qp_t *dense;
+    ismpc_qp_dims_t dims;
+    ismpc_qp_settings_t qs = ismpc_qp_settings_default();
+    void *mem, *dmem;
+    double *x;
+    long ticks = 0;
+    double max_dx = 0.0, max_dobj = 0.0, max_kkt = 0.0;
+    tu_load_scenario(&sc, file);
+    sc.duration = duration;
+    ck_assert_int_eq(sc.params.qp_solver, ISMPC_QP_SOLVER_STRUCTURED); /* the default */
+    memset(&rs, 0, sizeof rs);
+    mem = malloc(ismpc_runner_work_size(&sc));
+    ck_assert_int_eq(ismpc_runner_init(&r, mem, ismpc_runner_work_size(&sc), &sc, &rs, NULL, 0), ISMPC_OK);
+    dims.n = 2 * ismpc_params_control_ticks(&sc.params) + 2 * sc.params.max_footsteps + 2;
+    dims.meq = 2;
+    dims.min = dims.n;
+    dmem = malloc(ismpc_qp_work_size(&dims));
+    x = malloc((size_t)dims.n * sizeof *x);
+    ck_assert_int_eq(ismpc_qp_init(&dense, dmem, ismpc_qp_work_size(&dims), &dims, &qs), ISMPC_OK);
+    while (ismpc_runner_state(r) == ISMPC_RUN_RUNNING) {
+        ismpc_runner_record_t rec;
+        const ismpc_qp_problem_t *qp;
+        const double *xs, *ye, *yi;
+        ismpc_qp_info_t info;
+        ismpc_qp_kkt_t kkt;
+        int i;
+        ismpc_runner_step(r, &rec);
+        qp = ismpc_mpc_last_qp(ismpc_runner_mpc(r));
+        ck_assert_ptr_nonnull(qp);
+        ck_assert_int_eq(ismpc_qp_solve(dense, qp, x, NULL, NULL, &info), ISMPC_OK);
+        ck_assert_msg(info.status == rec.mpc.qp.status, "%s tick %ld: dense %s, structured %s", file,
+                      rec.tick, ismpc_qp_result_str(info.status), ismpc_qp_result_str(rec.mpc.qp.status));
+        ck_assert_int_eq(info.status, ISMPC_QP_SOLVED);
+        ck_assert_int_eq(ismpc_mpc_last_solution(ismpc_runner_mpc(r), &xs, &ye, &yi), ISMPC_OK);
+        for (i = 0; i < qp->dims.n; i++)
+            max_dx = fmax(max_dx, fabs(xs[i] - x[i]));
+        max_dobj = fmax(max_dobj, fabs(info.objective - rec.mpc.qp.objective) / fmax(1.0, fabs(info.objective)));
+        ck_assert_int_eq(ismpc_qp_kkt_residual(qp, xs, ye, yi, &kkt), ISMPC_OK);
+        max_kkt = fmax(max_kkt, kkt.max);
+        ticks++;
+    }
+    ck_assert_int_eq(ismpc_runner_state(r), ISMPC_RUN_DONE);
+    ck_assert_msg(max_dx <= 1e-8 && max_dobj <= 1e-8 && max_kkt <= 1e-8,
+                  "%s over %ld QPs: max |dx| %g, max rel. d(objective) %g, max KKT %g", file, ticks,
+                  max_dx, max_dobj, max_kkt);
+    free(x);
+    free(dmem);
+    free(mem);
+}
+
+START_TEST(structured_and_dense_paths_agree)
+{
+    paths_agree("scenarios/nao_forward_backward.scn", 6.0);
+    paths_agree("scenarios/hrp4_speedup.scn", 4.0);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("mpc");
@@ -364,6 +430,7 @@ int main(void)
     tcase_add_test(tc, iteration_cap_stops_the_run);
     tcase_add_test(tc, soft_fallback_keeps_planning_and_says_so);
     tcase_add_test(tc, warm_start_gives_the_cold_answer);
+    tcase_add_test(tc, structured_and_dense_paths_agree);
     suite_add_tcase(s, tc);
     return tu_run_suite(s);
 }
