@@ -70,7 +70,7 @@ target_compile_definitions(ismpc-bench PRIVATE ISMPC_SOURCE_DIR="${CMAKE_CURRENT
 # LCM types, daemons and the LCM tools ---------------------------------------------------------
 include(lcmtypes/lcmtypes.cmake)
 foreach(part daemons/ismpcd.cmake daemons/simd.cmake tools/lcmtools.cmake)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part} AND NOT part IN_LIST ISMPC_SKIP_PARTS)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part})
     include(${part})
   endif()
 endforeach()

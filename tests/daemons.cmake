@@ -9,8 +9,8 @@
 # Artefacts (log.lcm, each process's stdout/stderr, the checker's report) stay in
 # <build>/daemon-tests/<test>/. All tests carry the label `daemons` (ctest -L daemons).
 #
-# The two real-time timing tests (20 s each) are RUN_SERIAL: any other load on this 2-core
-# machine would show up as deadline misses.
+# Every daemon test is RUN_SERIAL: lcm-logger 1.3.1 loses messages when starved, and the timing
+# tests would see other load as deadline misses.
 
 if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay)
   set(dt_src ${CMAKE_CURRENT_SOURCE_DIR}/tests/daemons)
@@ -32,8 +32,12 @@ if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay)
     add_test(NAME ${name}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/netns-run ${dt_src}/${script}
                      --out ${dt_out}/${name} ${dt_common} ${ARGN})
+    # RUN_SERIAL: lcm-logger 1.3.1 drops messages when its process is starved for a few tens of
+    # ms (LCM's per-subscription queue holds 30 messages; a lockstep walk publishes ~1600 per
+    # second), which the checks would report as missing states. Alone on the machine (and with
+    # the daemons at nice 10, see lib.sh) it keeps up.
     set_tests_properties(${name} PROPERTIES ENVIRONMENT "ISMPC_LCM_PORT=${port}"
-                         SKIP_RETURN_CODE 77 TIMEOUT ${t} LABELS daemons)
+                         SKIP_RETURN_CODE 77 TIMEOUT ${t} LABELS daemons RUN_SERIAL ON)
   endfunction()
 
   # 1. lockstep walks; their logs are fixtures of the replay and plot tests
