@@ -192,18 +192,24 @@ static int n_segments(const ismpc_gait_t *g)
 
 /* Entering a pause: keep the current command until the step in progress ends (its footstep
  * lands as planned), zero from then on, so that the next step is the in-place last one. */
+double ismpc_gait_step_boundary(const ismpc_gait_t *g, double t)
+{
+    double t_next = t;
+    if (!g)
+        return t;
+    if (g->mode == ISMPC_GAIT_WALKING && g->plan.count > 2)
+        t_next = (double)g->plan.step[2].ss_tick * g->p.delta;
+    else if (g->mode == ISMPC_GAIT_STARTING)
+        t_next = (double)g->hist[1].ss_tick * g->p.delta;
+    /* half a tick early, so that the step starting exactly there sees the new command */
+    t_next -= 0.5 * g->p.delta;
+    return t_next > t ? t_next : t;
+}
+
 static void begin_pause(ismpc_gait_t *g, double t)
 {
-    double t_stop = t;
+    const double t_stop = ismpc_gait_step_boundary(g, t);
     int i, n = 0;
-    if (g->mode == ISMPC_GAIT_WALKING && g->plan.count > 2)
-        t_stop = (double)g->plan.step[2].ss_tick * g->p.delta;
-    else if (g->mode == ISMPC_GAIT_STARTING)
-        t_stop = (double)g->hist[1].ss_tick * g->p.delta;
-    /* half a tick early, so that the step starting exactly at t_stop sees the zero command */
-    t_stop -= 0.5 * g->p.delta;
-    if (t_stop < t)
-        t_stop = t;
     /* the profile's history up to t_stop (steps under way keep their command), zero after */
     for (i = 0; i < g->n_vel && g->vel[i].t < t_stop; i++)
         g->pause_vel[n++] = g->vel[i];

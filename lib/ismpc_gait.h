@@ -109,6 +109,14 @@ ISMPC_EXPORT ismpc_status ismpc_gait_update_velocity(ismpc_gait_t *g, const ismp
                                                      int count);
 
 /**
+ * The earliest time from @p t (s) at which a zero command can take effect without touching the
+ * step in progress: the start of the step after it (half a tick early), or @p t itself when
+ * standing. ismpc_gait_set_paused() stops from there; a step-in-place request should start its
+ * zero command there too.
+ */
+ISMPC_EXPORT double ismpc_gait_step_boundary(const ismpc_gait_t *g, double t);
+
+/**
  * Pause (1) or resume (0). While paused the command is taken as zero: the robot stops as for a
  * zero command (last step beside the support foot, then standing) and the template robot waits;
  * on resume the velocity profile applies again from the current time, through a new start.

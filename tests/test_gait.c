@@ -319,7 +319,8 @@ END_TEST
 /* A stop at any phase of the gait: NAO walking at 0.1 m/s is paused at each tick over more than
  * a step (lift-offs included), with and without the stop announced ahead in the profile; the step
  * in progress lands, one last step follows, every QP is solved with the hard stability
- * constraint, and the robot ends standing. */
+ * constraint, and the robot ends standing. The same scan for stepping in place, whose zero
+ * command starts at ismpc_gait_step_boundary(). */
 START_TEST(nao_pause_at_any_phase)
 {
     ismpc_params_t p;
@@ -354,6 +355,26 @@ START_TEST(nao_pause_at_any_phase)
         ck_assert_msg(out.mode == ISMPC_GAIT_STANDING, "paused at tick %ld: not standing 3 s later", k0);
         ck_assert_msg(hypot(s.x[1], s.y[1]) < 1e-3, "paused at tick %ld: CoM at %g m/s", k0,
                       hypot(s.x[1], s.y[1]));
+    }
+    /* step in place, its zero command from the next step boundary on (as ismpcd does) */
+    for (k0 = 250; k0 < 250 + lround(1.2 * p.Ts_bar / p.delta); k0++) {
+        ismpc_velocity_segment_t walk = {0.0, 0.1, 0.0, 0.0}, zero = {0.0, 0.0, 0.0, 0.0};
+        ck_assert_int_eq(ismpc_gait_init(&g, mem, ismpc_gait_work_size(&p), &p, &start, NULL, 0), ISMPC_OK);
+        ck_assert_int_eq(ismpc_gait_update_velocity(g, &walk, 1), ISMPC_OK);
+        memset(&s, 0, sizeof s);
+        for (k = 0; k < k0 + 300; k++) {
+            if (k == k0) {
+                zero.t = ismpc_gait_step_boundary(g, k * p.delta);
+                ck_assert(zero.t >= k * p.delta);
+                ck_assert_int_eq(ismpc_gait_update_velocity(g, &zero, 1), ISMPC_OK);
+                ck_assert_int_eq(ismpc_gait_set_step_in_place(g, 1), ISMPC_OK);
+            }
+            ck_assert_int_eq(ismpc_gait_tick(g, k, &s, NULL, &next, NULL, &out), ISMPC_OK);
+            ck_assert_msg(out.mpc.qp.status == ISMPC_QP_SOLVED, "step in place from tick %ld: QP %s at tick %ld",
+                          k0, ismpc_qp_result_str(out.mpc.qp.status), k);
+            s = next;
+        }
+        ck_assert_msg(out.mode == ISMPC_GAIT_WALKING, "step in place from tick %ld: not stepping 3 s later", k0);
     }
     free(mem);
 }

@@ -220,6 +220,10 @@ static void apply_command(ismpcd_t *d, const ismpcd_command_t *c, double now)
         seg[i] = c->seg[i];
         seg[i].t = t_gait + c->seg[i].t;
     }
+    if (c->mode == ISMPC_GAIT_COMMAND_T_MODE_STEP_IN_PLACE) {
+        /* the zero command from the next step on, for the same reason as a stop's */
+        seg[0].t = ismpc_gait_step_boundary(d->gait, t_gait);
+    }
     ismpc_gait_update_velocity(d->gait, seg, c->n_seg); /* steps under way keep their command */
     ismpc_gait_set_paused(d->gait, 0);
     ismpc_gait_set_step_in_place(d->gait, c->mode == ISMPC_GAIT_COMMAND_T_MODE_STEP_IN_PLACE);
