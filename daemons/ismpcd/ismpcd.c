@@ -456,7 +456,7 @@ static void usage(FILE *f)
             "      --cmd-timeout SEC    stop when no command came for SEC of robot time (default 1;\n"
             "                           0 disables)\n"
             "      --stats-interval SEC status period, wall clock (default 1)\n"
-            "      --duration SEC       exit after SEC of robot time (default: run until signalled)\n"
+            "      --duration SEC       exit after SEC / delta ticks (default: run until signalled)\n"
             "      --exit-on-fault      exit (code 3) when a QP cannot be solved\n"
             "      --mlock              lock memory (mlockall); a failure is a warning\n"
             "      --rt-priority N      SCHED_FIFO priority N; a failure is a warning\n"
@@ -649,10 +649,11 @@ static int setup(ismpcd_t *d)
 
 /* ---- loops -------------------------------------------------------------------------------- */
 
+/* --duration D: D / delta ticks, in both modes (lockstep: the states 0 .. K-1 that a simd with
+ * the same --duration publishes). */
 static int duration_reached(const ismpcd_t *d)
 {
-    return d->duration >= 0.0 && d->gait && d->ticks > 0 &&
-           (double)d->robot_utime * 1e-6 - d->t0 >= d->duration - 0.5 * d->p.delta;
+    return d->duration >= 0.0 && d->ticks >= lround(d->duration / d->p.delta);
 }
 
 static void run_lockstep(ismpcd_t *d)
