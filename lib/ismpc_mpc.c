@@ -329,6 +329,14 @@ ismpc_status ismpc_mpc_init(ismpc_mpc_t **mpc, void *mem, size_t mem_size, const
     if (st != ISMPC_OK)
         return st;
     build_stability_model(w);
+    {
+        /* the row profiles of the structured form do not change from tick to tick */
+        int i;
+        for (i = 0; i < w->C; i++) {
+            w->profile[i] = 1.0;
+            w->profile[w->C + i] = w->stab_a[i];
+        }
+    }
     if (p->controller == ISMPC_CONTROLLER_STANDARD)
         build_jerk_model(w);
     w->n_saved = 0;
@@ -492,9 +500,6 @@ static ismpc_status build_qp(ismpc_mpc_t *w, long tick, const ismpc_mpc_state_t 
         w->f[2 * C + fidx] = -2.0 * w->p.beta * fs->x;
         w->f[2 * C + w->n_free + fidx] = -2.0 * w->p.beta * fs->y;
     }
-    for (i = 0; i < C; i++)
-        w->profile[i] = 1.0;
-
     /* ZMP constraints (6), samples i = 1..C, in the region's own frame:
      * z(i) = z0 + delta * sum_{l<i} zdot_l, centre = w0 p_j0 + w1 p_j1 */
     for (i = 1; i <= C; i++) {
@@ -577,8 +582,6 @@ static ismpc_status build_qp(ismpc_mpc_t *w, long tick, const ismpc_mpc_state_t 
     /* stability constraint (18) / (25), one row per axis */
     w->tail_has_free = 0;
     if (w->p.controller == ISMPC_CONTROLLER_ISMPC) {
-        for (i = 0; i < C; i++)
-            w->profile[C + i] = w->stab_a[i];
         for (axis = 0; axis < 2; axis++) {
             const double *st = axis == 0 ? s->x : s->y;
             const double xu = ismpc_lip_dcm(w->lip.eta, st[0], st[1]);
