@@ -181,6 +181,21 @@ START_TEST(nao_pause_stops_and_resumes)
 }
 END_TEST
 
+/* NAO with footstep adaptation, standing with the feet ell apart about the origin; @return the
+ * generator memory (free() it). */
+static void *nao_standing(ismpc_params_t *p, ismpc_gait_start_t *start)
+{
+    void *mem;
+    ck_assert_int_eq(ismpc_params_preset(p, "nao"), ISMPC_OK);
+    p->beta = 1e4;
+    memset(start, 0, sizeof *start);
+    start->left[1] = 0.5 * p->ell;
+    start->right[1] = -0.5 * p->ell;
+    mem = malloc(ismpc_gait_work_size(p));
+    ck_assert_ptr_nonnull(mem);
+    return mem;
+}
+
 /* Step in place: with a zero command the robot starts, keeps stepping where it stands, and
  * stops through the gait when the flag is cleared. */
 START_TEST(nao_steps_in_place_on_request)
@@ -195,12 +210,7 @@ START_TEST(nao_steps_in_place_on_request)
     ismpc_gait_t *g;
     long k;
     int j, n, touchdowns = 0, mode_after = -1;
-    ck_assert_int_eq(ismpc_params_preset(&p, "nao"), ISMPC_OK);
-    p.beta = 1e4;
-    memset(&start, 0, sizeof start);
-    start.left[1] = 0.5 * p.ell;
-    start.right[1] = -0.5 * p.ell;
-    mem = malloc(ismpc_gait_work_size(&p));
+    mem = nao_standing(&p, &start);
     ck_assert_int_eq(ismpc_gait_init(&g, mem, ismpc_gait_work_size(&p), &p, &start, NULL, 0), ISMPC_OK);
     ck_assert_int_eq(ismpc_gait_set_velocity(g, &zero, 1), ISMPC_OK);
     ck_assert_int_eq(ismpc_gait_set_step_in_place(g, 1), ISMPC_OK);
@@ -242,12 +252,7 @@ static int walk_with_updates(double repeat, double stop_at, ismpc_footstep_t *st
     ismpc_gait_t *g;
     long k;
     int n, j;
-    ck_assert_int_eq(ismpc_params_preset(&p, "nao"), ISMPC_OK);
-    p.beta = 1e4;
-    memset(&start, 0, sizeof start);
-    start.left[1] = 0.5 * p.ell;
-    start.right[1] = -0.5 * p.ell;
-    mem = malloc(ismpc_gait_work_size(&p));
+    mem = nao_standing(&p, &start);
     ck_assert_int_eq(ismpc_gait_init(&g, mem, ismpc_gait_work_size(&p), &p, &start, NULL, 0), ISMPC_OK);
     ck_assert_int_eq(ismpc_gait_update_velocity(g, &cmd, 1), ISMPC_OK);
     memset(&s, 0, sizeof s);
@@ -330,12 +335,7 @@ START_TEST(nao_pause_at_any_phase)
     void *mem;
     ismpc_gait_t *g;
     long k, k0;
-    ck_assert_int_eq(ismpc_params_preset(&p, "nao"), ISMPC_OK);
-    p.beta = 1e4;
-    memset(&start, 0, sizeof start);
-    start.left[1] = 0.5 * p.ell;
-    start.right[1] = -0.5 * p.ell;
-    mem = malloc(ismpc_gait_work_size(&p));
+    mem = nao_standing(&p, &start);
     for (k0 = 250; k0 < 250 + lround(1.2 * p.Ts_bar / p.delta); k0++) {
         /* odd k0: the stop is also announced in the profile ahead (a preview), as ismpc-cmd
          * sends it, and the pause comes when it is due */

@@ -36,6 +36,7 @@
 #include <lcm/lcm.h>
 
 #include "ismpc.h"
+#include "ismpc_channels.h"
 #include "ismpc_gait_command_t.h"
 #include "ismpc_robot_state_t.h"
 #include "ismpc_stats.h"
@@ -637,23 +638,9 @@ enum {
     OPT_HEARTBEAT, OPT_WAIT_TIMEOUT, OPT_STDIN, OPT_PREFIX, OPT_COUNT
 };
 
-/* A prefix becomes part of channel names and of a subscription regex: plain characters only. */
-static int valid_prefix(const char *p)
-{
-    size_t i, n = strlen(p);
-    if (n + strlen("GAIT_CMD") >= CHANNEL_LEN)
-        return 0;
-    for (i = 0; i < n; i++) {
-        const char c = p[i];
-        if (!((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
-              c == '_' || c == '-' || c == '/'))
-            return 0;
-    }
-    return 1;
-}
-
 static int parse_args(int argc, char **argv, options_t *o)
 {
+    char why[128];
     static const struct option longopts[] = {
         {"vx", required_argument, NULL, OPT_VX},
         {"vy", required_argument, NULL, OPT_VY},
@@ -722,10 +709,8 @@ static int parse_args(int argc, char **argv, options_t *o)
             break;
         case OPT_STDIN: break;
         case OPT_PREFIX:
-            if (!valid_prefix(optarg)) {
-                fprintf(stderr, PROG ": --channel-prefix '%s': use letters, digits, '_', '-', '/' "
-                                "and at most %d characters\n", optarg,
-                        (int)(CHANNEL_LEN - 1 - strlen("GAIT_CMD")));
+            if (ismpc_channel_prefix_check(optarg, "GAIT_CMD", why, sizeof why) != 0) {
+                fprintf(stderr, PROG ": --channel-prefix '%s': %s\n", optarg, why);
                 return -1;
             }
             o->prefix = optarg;

@@ -35,6 +35,7 @@
 #include <lcm/lcm.h>
 
 #include "ismpc_gait_command_t.h"
+#include "ismpc_channels.h"
 #include "ismpc_plan_t.h"
 #include "ismpc_robot_state_t.h"
 #include "ismpc_status_t.h"
@@ -692,22 +693,9 @@ static int replay(const options_t *o, recording_t *rec, lcm_t *lcm, live_t *lv, 
 
 enum { OPT_ISMPCD = 1000, OPT_ROBOT, OPT_CONFIG, OPT_PREFIX, OPT_TIMEOUT };
 
-static int valid_prefix(const char *p)
-{
-    size_t i, n = strlen(p);
-    if (n + strlen("STATUS_ISMPCD") >= CHANNEL_LEN)
-        return 0;
-    for (i = 0; i < n; i++) {
-        const char c = p[i];
-        if (!((c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') ||
-              c == '_' || c == '-' || c == '/'))
-            return 0;
-    }
-    return 1;
-}
-
 static int parse_args(int argc, char **argv, options_t *o)
 {
+    char why[128];
     static const struct option longopts[] = {
         {"ismpcd", required_argument, NULL, OPT_ISMPCD},
         {"robot", required_argument, NULL, OPT_ROBOT},
@@ -744,10 +732,8 @@ static int parse_args(int argc, char **argv, options_t *o)
             break;
         case OPT_CONFIG: o->config = optarg; break;
         case OPT_PREFIX:
-            if (!valid_prefix(optarg)) {
-                fprintf(stderr, PROG ": --channel-prefix '%s': use letters, digits, '_', '-', '/' "
-                                "and at most %d characters\n", optarg,
-                        (int)(CHANNEL_LEN - 1 - strlen("STATUS_ISMPCD")));
+            if (ismpc_channel_prefix_check(optarg, "STATUS_ISMPCD", why, sizeof why) != 0) {
+                fprintf(stderr, PROG ": --channel-prefix '%s': %s\n", optarg, why);
                 return -1;
             }
             o->prefix = optarg;

@@ -32,6 +32,7 @@
 #include <unistd.h>
 
 #include "ismpc.h"
+#include "ismpc_channels.h"
 #include "ismpc_gait_command_t.h"
 #include "ismpc_plan_t.h"
 #include "ismpc_robot_state_t.h"
@@ -540,10 +541,12 @@ static int parse_options(ismpcd_t *d, int argc, char **argv)
         fprintf(stderr, "ismpcd: --robot: '%s' is not a robot (nao | hrp4)\n", d->robot);
         return -1;
     }
-    if (strlen(d->prefix) + strlen("STATUS_ISMPCD") > 63) {
-        fprintf(stderr, "ismpcd: --channel-prefix: '%s' makes channel names longer than 63 characters\n",
-                d->prefix);
-        return -1;
+    {
+        char why[128];
+        if (ismpc_channel_prefix_check(d->prefix, "STATUS_ISMPCD", why, sizeof why) != 0) {
+            fprintf(stderr, "ismpcd: --channel-prefix '%s': %s\n", d->prefix, why);
+            return -1;
+        }
     }
     return 0;
 }

@@ -7,14 +7,12 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ismpc_channels.h"
+
 #ifndef SIMD_VERSION
 #define SIMD_VERSION "unknown"
 #endif
 
-/* channel names are the prefix + at most this many characters ("STATUS_ISMPCD") */
-#define LONGEST_CHANNEL_SUFFIX 13
-/* LCM_MAX_CHANNEL_NAME_LENGTH in lcm 1.3.1 */
-#define MAX_CHANNEL 63
 /* text files larger than this are not scenarios */
 #define MAX_FILE_BYTES (1 << 20)
 
@@ -98,20 +96,10 @@ static int parse_int(const char *opt, const char *text, long lo, long hi, int *o
 
 static int check_prefix(const char *prefix)
 {
-    const char *c;
-    if (strlen(prefix) > MAX_CHANNEL - LONGEST_CHANNEL_SUFFIX) {
-        fprintf(stderr, "simd: --channel-prefix '%s': longer than %d characters (channel names "
-                        "are at most %d)\n", prefix, MAX_CHANNEL - LONGEST_CHANNEL_SUFFIX, MAX_CHANNEL);
+    char why[128];
+    if (ismpc_channel_prefix_check(prefix, "STATUS_ISMPCD", why, sizeof why) != 0) {
+        fprintf(stderr, "simd: --channel-prefix '%s': %s\n", prefix, why);
         return -1;
-    }
-    /* LCM subscribes by regular expression: no metacharacters */
-    for (c = prefix; *c; c++) {
-        if (!((*c >= 'A' && *c <= 'Z') || (*c >= 'a' && *c <= 'z') || (*c >= '0' && *c <= '9') ||
-              *c == '_' || *c == '-' || *c == '/')) {
-            fprintf(stderr, "simd: --channel-prefix '%s': character '%c' not allowed (letters, "
-                            "digits, '_', '-', '/')\n", prefix, *c);
-            return -1;
-        }
     }
     return 0;
 }
