@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.18)
-project(ismpc VERSION 0.1.0 LANGUAGES C)
+project(ismpc VERSION 0.1.0 LANGUAGES C CXX)
 
 # Build options -------------------------------------------------------------------------------
 option(ISMPC_WERROR "Treat warnings as errors (CI)" OFF)
@@ -9,11 +9,17 @@ option(ISMPC_TESTS "Build the Check unit tests" ON)
 set(CMAKE_C_STANDARD 99)
 set(CMAKE_C_STANDARD_REQUIRED ON)
 set(CMAKE_C_EXTENSIONS OFF)
+# C++17 only inside simd's physics and the kinematic controller (ODE, urdfdom, Eigen); lib/ and
+# ismpcd stay C99.
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
 
-set(ISMPC_WARNINGS -Wall -Wextra -pedantic -Wshadow -Wstrict-prototypes -Wmissing-prototypes)
+set(ISMPC_WARNINGS -Wall -Wextra -pedantic -Wshadow
+    $<$<COMPILE_LANGUAGE:C>:-Wstrict-prototypes> $<$<COMPILE_LANGUAGE:C>:-Wmissing-prototypes>)
 if(ISMPC_WERROR)
   list(APPEND ISMPC_WARNINGS -Werror)
 endif()
@@ -69,7 +75,7 @@ target_compile_definitions(ismpc-bench PRIVATE ISMPC_SOURCE_DIR="${CMAKE_CURRENT
 
 # LCM types, daemons and the LCM tools ---------------------------------------------------------
 include(lcmtypes/lcmtypes.cmake)
-foreach(part daemons/ismpcd.cmake daemons/simd.cmake tools/lcmtools.cmake)
+foreach(part daemons/ismpcd.cmake daemons/kinctl.cmake daemons/simd.cmake tools/lcmtools.cmake)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part})
     include(${part})
   endif()
@@ -93,6 +99,11 @@ if(ISMPC_TESTS)
   target_compile_definitions(test_ismpcd_input PRIVATE ISMPC_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests")
   add_test(NAME ismpcd_input COMMAND test_ismpcd_input)
   include(tests/daemons.cmake)
+  foreach(part tests/models.cmake tests/kinctl.cmake tests/sim.cmake)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part})
+      include(${part})
+    endif()
+  endforeach()
   # The command-line tools on shipped fixtures and on bad input.
   add_test(NAME tools_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_tools.sh
            $<TARGET_FILE:ismpc-plan> $<TARGET_FILE:ismpc-qpsolve> ${CMAKE_CURRENT_SOURCE_DIR}/tests)
