@@ -119,9 +119,11 @@ class Checks:
         self.name = name
         self.failed = []
         self.count = 0
+        self.results = []  # every check as a dict (what, ok, measured, bound), for JSON reports
 
     def check(self, what, ok, measured, bound):
         self.count += 1
+        self.results.append({"what": what, "ok": bool(ok), "measured": str(measured), "bound": str(bound)})
         print(f"  {'ok  ' if ok else 'FAIL'} {what}: measured {measured}; bound {bound}", flush=True)
         if not ok:
             self.failed.append(what)

@@ -107,7 +107,8 @@ child_pid() {
     cat "/proc/$p/task/$p/children" 2>/dev/null | awk '{ print $1 }'
 }
 
-# finish NAME EXPECTED_RC...: wait for NAME; fail unless it exited with one of EXPECTED_RC
+# finish NAME EXPECTED_RC...: wait for NAME; fail unless it exited with one of EXPECTED_RC.
+# The exit status stays in RC_NAME (for a checker that reports it).
 finish() {
     local name=$1 pid rc e limit
     shift
@@ -117,6 +118,7 @@ finish() {
     wait "$pid"
     rc=$?
     eval "PID_$name="
+    eval "RC_$name=$rc"
     for e in "$@"; do
         [ "$rc" = "$e" ] && return 0
     done

@@ -1,0 +1,76 @@
+# Closed-loop scenario tests (tests/sim/, included from the ISMPC_TESTS block of CMakeLists.txt):
+# ismpcd --lockstep + simd --lockstep --plant ${sim_plant} + ismpc-cmd --scenario, recorded by
+# lcm-logger and checked by tests/sim/check_closed_loop.py (no fall, CoM tracking, ZMP in the
+# support polygon, feet landing on the planned footsteps, where the robot ends; see
+# tests/sim/README.md). One test per scenario, sim_<scenario>, and one push test per robot,
+# sim_push_<robot>. Label `sim` (ctest -L sim). Artefacts in <build>/sim-tests/<test>/.
+#
+# As the daemon tests (tests/daemons.cmake): each driver runs in tools/netns-run (a private
+# network namespace, exit 77 = skip), with its own ISMPC_LCM_PORT (7760 + n), RUN_SERIAL
+# (lcm-logger 1.3.1 loses messages when starved), ISMPC_SANITIZED=1 scales the drivers' waits
+# and dt_timeout_scale this file's timeouts by 20.
+#
+# The plant: set ISMPC_SIM_PLANT (cache) to `lip` to run the same tests on the LIP plant (the
+# MPC's own model: the checks then hold to rounding, see check_closed_loop.py's BOUNDS).
+
+if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay)
+  set(ISMPC_SIM_PLANT ode CACHE STRING "simd plant of the closed-loop tests (tests/sim.cmake): ode | lip")
+  set(sim_plant ${ISMPC_SIM_PLANT})
+  set(sim_src ${CMAKE_CURRENT_SOURCE_DIR}/tests/sim)
+  set(sim_scn ${CMAKE_CURRENT_SOURCE_DIR}/tests/scenarios)
+  set(sim_out ${CMAKE_CURRENT_BINARY_DIR}/sim-tests)
+  set(sim_python ${CMAKE_CURRENT_SOURCE_DIR}/.venv/bin/python)
+  set(sim_common
+    --ismpcd $<TARGET_FILE:ismpcd> --simd $<TARGET_FILE:simd> --cmd $<TARGET_FILE:ismpc-cmd>
+    --replay $<TARGET_FILE:ismpc-replay> --python ${sim_python} --types ${ISMPC_LCMGEN}/python
+    --src ${CMAKE_CURRENT_SOURCE_DIR})
+  set(sim_timeout_scale 1)
+  if(ISMPC_SANITIZE)
+    set(sim_timeout_scale 20)
+  endif()
+
+  # ismpc_sim_test(NAME PORT TIMEOUT_S COMMAND ARGS...): COMMAND run by netns-run
+  function(ismpc_sim_test name port timeout)
+    math(EXPR t "${timeout} * ${sim_timeout_scale}")
+    add_test(NAME ${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/netns-run ${ARGN})
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "ISMPC_LCM_PORT=${port}"
+                         SKIP_RETURN_CODE 77 TIMEOUT ${t} LABELS sim RUN_SERIAL ON)
+  endfunction()
+
+  # one test per scenario; the timeout: 60 s plus 20 s per second of robot time (the LIP runs
+  # at ~10 x real time for HRP-4, ~40 x for NAO; the ODE plant is slower)
+  set(sim_port 7760)
+  foreach(scenario nao_circle nao_diagonal nao_forward nao_forward_backward nao_l nao_pause nao_rotate
+                   hrp4_circle hrp4_cusp hrp4_diagonal hrp4_forward_backward hrp4_l hrp4_rotate
+                   hrp4_speedup)
+    string(REGEX MATCH "^[a-z0-9]+" robot ${scenario})
+    file(STRINGS ${sim_scn}/${scenario}.scn dur REGEX "^[ \t]*duration[ \t]*=")
+    string(REGEX REPLACE "^[ \t]*duration[ \t]*=[ \t]*([0-9.]+).*" "\\1" dur "${dur}")
+    string(REGEX REPLACE "\\..*" "" dur "${dur}")
+    math(EXPR timeout "60 + 20 * ${dur}")
+    ismpc_sim_test(sim_${scenario} ${sim_port} ${timeout}
+                   ${sim_src}/run_closed_loop.sh --out ${sim_out}/sim_${scenario} ${sim_common}
+                   --robot ${robot} --scenario ${sim_scn}/${scenario}.scn --plant ${sim_plant}
+                   --config ${CMAKE_CURRENT_SOURCE_DIR}/models/${robot}/gait.conf)
+    math(EXPR sim_port "${sim_port} + 1")
+  endforeach()
+
+  # push tests: tests/sim/push_recovery.py --test runs its short forward walk unpushed (for the
+  # push time: mid single support, left foot swinging, after three steps), then pushed; the pushed
+  # run is checked like the scenarios, plus "recovered". The forces: about half the largest the
+  # push search (push_recovery.py, `make bench`) found survived with footstep adaptation on,
+  # lateral (+y, toward the swing foot). LIP plant: NAO 2 N survived, 3 N fell; HRP-4 15-20 N
+  # survived, 20-25 N fell (the first gait command lands on state 0 or 1, a race between ismpc-cmd
+  # and ismpcd, which moves the limit by a search step).
+  # TODO(ode): re-run the search on the ODE plant (make bench) and set these from its table.
+  set(sim_push_direction y)
+  set(sim_push_force_nao 1)
+  set(sim_push_force_hrp4 10)
+  foreach(robot nao hrp4)
+    ismpc_sim_test(sim_push_${robot} ${sim_port} 300
+                   ${sim_python} ${sim_src}/push_recovery.py --build ${CMAKE_CURRENT_BINARY_DIR}
+                   --out ${sim_out}/sim_push_${robot} --plant ${sim_plant} --test ${robot}
+                   --direction ${sim_push_direction} --force ${sim_push_force_${robot}})
+    math(EXPR sim_port "${sim_port} + 1")
+  endforeach()
+endif()

@@ -1,0 +1,528 @@
+#!/usr/bin/env python3
+"""Checks of a closed-loop run (run_closed_loop.sh): ismpcd + simd in lockstep on a scenario.
+
+Every measured value is printed against its bound, and everything measured goes to a JSON file
+(--result) for the HTML report. What is checked:
+
+- protocol and health (tests/daemons/lcmtest.py): every state answered by one plan, in order; no
+  decode error; no fault; every QP solved;
+- no fall: no state with FLAG_FALLEN, simd exited 0, the whole --duration ran;
+- CoM tracking: the plan of tick k holds its references at t_{k+1} (lcmtypes/ismpc_plan_t.lcm), so
+  the state of tick k+1 is compared with the com_pos of the plan answering state k; horizontal
+  (x-y distance) and vertical (z) errors, RMS and max. Ticks during which a push acted
+  (FLAG_PUSHED in state k+1) are left out: the plan cannot know of the push; they are reported;
+- measured ZMP in the support polygon: the sole rectangle(s) of the feet in contact, at their
+  measured poses (position, yaw), the convex hull of both in double support; the fraction of the
+  ticks with a foot in contact that have the ZMP inside (ticks without contact are counted apart);
+- landing: every planned footstep that touched down (a new support footstep in the plans): the
+  planned pose in the last plan before its touchdown time against the measured sole pose
+  LAND_SETTLE after touchdown; position and yaw errors, max and RMS;
+- the end: the final CoM against the CoM reference the plans give for it, and against where the
+  scenario's commands take the robot (the approach of tests/daemons/check_walk.py, generalised to
+  turning and sideways walking: the template robot, eq. (2), integrated with each body-frame
+  velocity component capped to what the steps can do: rule (1) gives the step duration T_s, and
+  the kinematic region (7) caps a step at d_ax / 2 forward, d_ay / 2 sideways, the orientation QP
+  at theta_max; the robot stands for T_init_ds after every start from standing and never makes
+  that up); the CoM at rest and the last plan standing;
+- pushes (`push` lines of the scenario): the push acted for its duration (FLAG_PUSHED ticks), in
+  which support phase, and recovery: no fall, every QP solved, and at least RECOVERY_STEPS
+  footsteps landed after the push.
+
+The bounds are the BOUNDS table below, per plant, with ROBOT_BOUNDS overriding per (plant, robot):
+edit them there.
+"""
+
+import argparse
+import json
+import math
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "daemons"))
+import lcmtest  # noqa: E402
+
+# ---- robots -------------------------------------------------------------------------------------
+# Sole rectangles (m, length along the foot's x, width along its y, centred on the sole centre the
+# state reports): NAO H25 V5 foot 0.160 x 0.088 (Aldebaran's documentation of the NAO's feet),
+# HRP-4 0.224 x 0.130 (Kaneko et al., HRP-4, IROS 2011). Gait parameters the expected walk needs:
+# the presets of lib/ismpc_params.c, overridden by --config (the same file ismpcd and simd read).
+ROBOTS = {
+    "nao": {"sole": (0.160, 0.088),
+            "params": {"d_ax": 0.1, "d_ay": 0.05, "ell": 0.1, "Ts_bar": 0.5, "theta_max": math.pi / 8,
+                       "alpha": 0.1, "v_bar": 0.15, "T_init_ds": 1.0, "T_ds": 0.1}},
+    "hrp4": {"sole": (0.224, 0.130),
+             "params": {"d_ax": 0.3, "d_ay": 0.07, "ell": 0.18, "Ts_bar": 0.8, "theta_max": math.pi / 8,
+                        "alpha": 0.1, "v_bar": 0.15, "T_init_ds": 1.0, "T_ds": 0.1}},
+}
+
+# ---- bounds -------------------------------------------------------------------------------------
+BOUNDS = {
+    # The LIP plant is the MPC's own model, solved exactly, with kinematic feet that reach their
+    # references: every error is rounding (1e-9 leaves six orders of magnitude of margin on 1e-15
+    # relative rounding at metre scale and still catches any real bug).
+    "lip": {
+        "com_xy_rms": 1e-9, "com_xy_max": 1e-9,     # m
+        "com_z_rms": 1e-9, "com_z_max": 1e-9,       # m
+        "zmp_inside_min": 1.0,                      # fraction of ticks with contact
+        "land_pos_rms": 1e-9, "land_pos_max": 1e-9,  # m
+        "land_yaw_max": 1e-9,                       # rad
+        "final_com_vs_plan": 1e-9,                  # m
+        "rest_speed": 0.01,                         # m/s, "at rest" at the end (as check_walk)
+    },
+    # The ODE plant: a multibody robot tracking the plan with its own joint control and contacts.
+    # First guesses, to be tightened once it runs (the brief's starting values).
+    "ode": {
+        "com_xy_rms": 0.02, "com_xy_max": 0.05,
+        "com_z_rms": 0.02, "com_z_max": 0.05,
+        "zmp_inside_min": 0.90,
+        "land_pos_rms": 0.02, "land_pos_max": 0.03,
+        "land_yaw_max": 0.10,                       # rad, ~6 degrees
+        "final_com_vs_plan": 0.05,
+        "rest_speed": 0.05,
+    },
+}
+ROBOT_BOUNDS = {  # (plant, robot) -> overrides of BOUNDS[plant]
+}
+# Where the scenario's commands take the robot (m, rad), any plant: the generator ends with a last
+# step beside the support foot, so where the CoM comes to rest is quantised by a step, and the
+# capped-template model above is a model (the footstep QPs trade the caps against each other when
+# turning); check_walk.py takes 0.1 m for forward NAO walks. A lost or doubled command segment
+# moves the end by a segment's worth (> 0.3 m) or turns it by > 0.5 rad.
+# On long curved walks the model drifts from what the generator does, which re-anchors the
+# template at the support foot at every replanning: hrp4_cusp (3.5 m of path, half circles forward
+# and backward) ends 0.42 m from it on the LIP, its heading within 0.01 rad; so the bound grows
+# with the length of the expected path, END_TOL_PER_M per metre walked.
+END_TOL = {"nao": 0.10, "hrp4": 0.20}
+END_TOL_PER_M = 0.15
+END_YAW_TOL = 0.15  # rad, a little over a third of theta_max: one step's turn
+ZMP_EDGE_EPS = 1e-9   # m, a ZMP this close to an edge counts as inside (rounding)
+LAND_SETTLE = 0.05    # s after touchdown the sole is measured: half the double support T_ds
+RECOVERY_STEPS = 2    # footsteps landed after a push that count as "walked on"
+
+
+def yaw_of(q):
+    w, x, y, z = q
+    return math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
+
+
+def wrap(a):
+    return (a + math.pi) % (2.0 * math.pi) - math.pi
+
+
+# ---- scenario and config ----------------------------------------------------------------------
+
+def read_key_values(path):
+    with open(path) as f:
+        for line in f:
+            line = line.split("#", 1)[0].strip()
+            if "=" in line:
+                key, val = (x.strip() for x in line.split("=", 1))
+                yield key, val
+
+
+def read_scenario(path):
+    sc = {"vel": [], "pause": [], "push": [], "params": {}, "duration": None}
+    for key, val in read_key_values(path):
+        if key in ("vel", "pause", "push"):
+            sc[key].append([float(x) for x in val.split()])
+        elif key == "duration":
+            sc["duration"] = float(val)
+        elif key != "robot":
+            sc["params"][key] = val
+    return sc
+
+
+def gait_params(robot, scenario, config):
+    p = dict(ROBOTS[robot]["params"])
+    overrides = dict(scenario["params"])
+    if config:
+        overrides.update(dict(read_key_values(config)))
+    for k, v in overrides.items():
+        if k in p:
+            p[k] = float(v)
+    return p
+
+
+# ---- the expected walk (see the module docstring) -------------------------------------------------
+
+def arc(pose, v, h):
+    """Exact solution of (2) over h s at constant body-frame velocity v = (vx, vy, omega)."""
+    phi = v[2] * h
+    if abs(phi) < 1e-9:
+        s_, c_ = 1.0, 0.0
+    else:
+        s_, c_ = math.sin(phi) / phi, (1.0 - math.cos(phi)) / phi
+    bx, by = h * (s_ * v[0] - c_ * v[1]), h * (c_ * v[0] + s_ * v[1])
+    c, s = math.cos(pose[2]), math.sin(pose[2])
+    return [pose[0] + c * bx - s * by, pose[1] + s * bx + c * by, pose[2] + phi]
+
+
+def commanded(sc, t):
+    """The scenario's command at t: zero before the first segment and inside a pause."""
+    if any(a <= t < b for a, b in sc["pause"]):
+        return (0.0, 0.0, 0.0)
+    v = (0.0, 0.0, 0.0)
+    for seg in sc["vel"]:
+        if seg[0] <= t:
+            v = tuple(seg[1:4])
+    return v
+
+
+def capped(v, p):
+    """The velocity the steps can follow: caps of (7) and theta_max per step of duration (1)."""
+    ts = p["Ts_bar"] * (p["alpha"] + p["v_bar"]) / (p["alpha"] + math.hypot(v[0], v[1]))
+    caps = (0.5 * p["d_ax"] / ts, 0.5 * p["d_ay"] / ts, p["theta_max"] / ts)
+    return tuple(math.copysign(min(abs(x), c), x) for x, c in zip(v, caps))
+
+
+def expected_walk(sc, p, t_end):
+    """(template pose, expected pose, expected path length) at t_end, from (0, 0, 0)."""
+    edges = sorted({0.0, t_end} | {s[0] for s in sc["vel"]} | {x for pz in sc["pause"] for x in pz})
+    edges = [e for e in edges if 0.0 <= e <= t_end]
+    template, walk, path = [0.0, 0.0, 0.0], [0.0, 0.0, 0.0], 0.0
+    standing_until = None  # the robot stands until this time after a start from standing
+    moving = False
+    for a, b in zip(edges, edges[1:]):
+        v = commanded(sc, a)
+        template = arc(template, v, b - a)
+        if any(v):
+            if not moving:
+                standing_until = a + p["T_init_ds"]
+                moving = True
+            start = max(a, standing_until)
+            if start < b:
+                vc = capped(v, p)
+                walk = arc(walk, vc, b - start)
+                path += math.hypot(vc[0], vc[1]) * (b - start)
+        else:
+            moving = False
+    return template, walk, path
+
+
+# ---- geometry -----------------------------------------------------------------------------------
+
+def sole_corners(pos, yaw, sole):
+    hl, hw = 0.5 * sole[0], 0.5 * sole[1]
+    c, s = math.cos(yaw), math.sin(yaw)
+    return [(pos[0] + c * dx - s * dy, pos[1] + s * dx + c * dy)
+            for dx, dy in ((hl, hw), (-hl, hw), (-hl, -hw), (hl, -hw))]
+
+
+def convex_hull(points):
+    """Andrew's monotone chain; counter-clockwise, no repeated point."""
+    pts = sorted(set(points))
+    if len(pts) <= 2:
+        return pts
+
+    def cross(o, a, b):
+        return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+
+    lower, upper = [], []
+    for q in pts:
+        while len(lower) >= 2 and cross(lower[-2], lower[-1], q) <= 0:
+            lower.pop()
+        lower.append(q)
+    for q in reversed(pts):
+        while len(upper) >= 2 and cross(upper[-2], upper[-1], q) <= 0:
+            upper.pop()
+        upper.append(q)
+    return lower[:-1] + upper[:-1]
+
+
+def inside_depth(poly, pt):
+    """Signed distance of pt into the convex CCW polygon: > 0 inside (exact), < 0 outside (the
+    largest violation of an edge's half-plane, a lower bound of the distance)."""
+    depth = math.inf
+    for i, a in enumerate(poly):
+        b = poly[(i + 1) % len(poly)]
+        ex, ey = b[0] - a[0], b[1] - a[1]
+        n = math.hypot(ex, ey)
+        depth = min(depth, (ex * (pt[1] - a[1]) - ey * (pt[0] - a[0])) / n)
+    return depth
+
+
+def stats(values):
+    a = np.asarray(values, dtype=float)
+    if a.size == 0:
+        return {"n": 0, "rms": float("nan"), "max": float("nan")}
+    return {"n": int(a.size), "rms": float(np.sqrt(np.mean(a * a))), "max": float(np.max(np.abs(a)))}
+
+
+# ---- the measurements -----------------------------------------------------------------------------
+
+class Run:
+    """The log's states and plans, paired by seq, with the state fields decoded once."""
+
+    def __init__(self, log, robot):
+        S = lcmtest._ismpc.robot_state_t
+        self.states = {s.seq: s for s in log.states()}
+        self.plans = {p.state_seq: p for p in log.plans()}
+        self.seqs = sorted(self.states)
+        self.t = {q: self.states[q].utime * 1e-6 for q in self.seqs}
+        # lcm-gen's Python decodes boolean arrays as one-shot iterators: read them once here
+        self.contact = {q: [bool(x) for x in self.states[q].contact] for q in self.seqs}
+        self.pushed = {q: bool(self.states[q].flags & S.FLAG_PUSHED) for q in self.seqs}
+        self.sole = ROBOTS[robot]["sole"]
+
+    def state_at(self, t):
+        for q in self.seqs:
+            if self.t[q] >= t - 1e-9:
+                return self.states[q]
+        return None
+
+
+def com_tracking(run):
+    xy, z, xy_pushed = [], [], []
+    for q in run.seqs:
+        p, s = run.plans.get(q), run.states.get(q + 1)
+        if p is None or s is None:
+            continue
+        d = [s.com_pos[i] - p.com_pos[i] for i in range(3)]
+        if run.pushed[q + 1]:
+            xy_pushed.append(math.hypot(d[0], d[1]))
+        else:
+            xy.append(math.hypot(d[0], d[1]))
+            z.append(d[2])
+    return stats(xy), stats(z), stats(xy_pushed)
+
+
+def zmp_in_support(run):
+    inside = outside = no_contact = 0
+    worst, worst_t = math.inf, None
+    for q in run.seqs:
+        s, c = run.states[q], run.contact[q]
+        corners = []
+        if c[0]:
+            corners += sole_corners(s.lfoot_pos, yaw_of(s.lfoot_quat), run.sole)
+        if c[1]:
+            corners += sole_corners(s.rfoot_pos, yaw_of(s.rfoot_quat), run.sole)
+        if not corners:
+            no_contact += 1
+            continue
+        d = inside_depth(convex_hull(corners), (s.zmp[0], s.zmp[1]))
+        if d >= -ZMP_EDGE_EPS:
+            inside += 1
+        else:
+            outside += 1
+        if d < worst:
+            worst, worst_t = d, run.t[q]
+    n = inside + outside
+    return {"ticks_with_contact": n, "inside": inside, "outside": outside, "no_contact": no_contact,
+            "fraction_inside": inside / n if n else float("nan"),
+            "min_depth": worst if n else float("nan"), "min_depth_t": worst_t}
+
+
+def landings(run, t_last):
+    """Touchdowns: a plan whose support footstep (step[0]) differs from the previous plan's. The
+    planned pose: the last earlier plan holding that footstep ahead (same foot and touchdown
+    time); the measured: the sole LAND_SETTLE after touchdown."""
+    out, prev, ahead = [], None, {}
+    for q in run.seqs:
+        p = run.plans.get(q)
+        if p is None or p.num_steps < 1:
+            continue
+        t_plan = p.utime * 1e-6
+        key0 = (p.step_foot[0], round(p.step_t_land[0], 4))
+        if prev is not None and key0 != prev and key0 in ahead:
+            foot, t_land = key0
+            x, y, th = ahead[key0]
+            s = run.state_at(t_land + LAND_SETTLE)
+            if s is not None and t_land + LAND_SETTLE <= t_last + 1e-9:
+                pos, quat = (s.lfoot_pos, s.lfoot_quat) if foot == 1 else (s.rfoot_pos, s.rfoot_quat)
+                out.append({"foot": "left" if foot == 1 else "right", "t_land": t_land,
+                            "planned": [x, y, th], "measured": [pos[0], pos[1], yaw_of(quat)],
+                            "pos_err": math.hypot(pos[0] - x, pos[1] - y),
+                            "yaw_err": abs(wrap(yaw_of(quat) - th))})
+        prev = key0
+        for j in range(1, p.num_steps):
+            if p.step_t_land[j] > t_plan + 1e-9:
+                ahead[(p.step_foot[j], round(p.step_t_land[j], 4))] = (p.step_x[j], p.step_y[j],
+                                                                       p.step_theta[j])
+    return out
+
+
+def push_phases(run, pushes):
+    """Per push: the FLAG_PUSHED ticks in its window and the planned support when it starts."""
+    P = lcmtest._ismpc.plan_t
+    names = {0: "none", 1: "double", 2: "left", 3: "right"}
+    out = []
+    for t0, fx, fy, dt in pushes:
+        ticks = sum(1 for q in run.seqs if run.pushed[q] and t0 - 1e-9 <= run.t[q] <= t0 + dt + 0.02)
+        s = run.state_at(t0)
+        p = run.plans.get(s.seq) if s is not None else None
+        phase = names.get(p.support, p.support) if p is not None else "not reached"
+        swing = {P.FOOT_LEFT: "left", P.FOOT_RIGHT: "right"}.get(p.swing_foot, "none") if p else "none"
+        out.append({"t": t0, "force": [fx, fy], "duration": dt, "impulse": math.hypot(fx, fy) * dt,
+                    "pushed_ticks": ticks, "support": phase, "swing_foot": swing})
+    return out
+
+
+# ---- main -----------------------------------------------------------------------------------------
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--types", required=True)
+    ap.add_argument("--log", required=True)
+    ap.add_argument("--robot", required=True, choices=sorted(ROBOTS))
+    ap.add_argument("--plant", required=True, choices=sorted(BOUNDS))
+    ap.add_argument("--scenario", required=True, help="the scenario as run (with the pushes)")
+    ap.add_argument("--config", help="parameter overrides given to the daemons")
+    ap.add_argument("--duration", type=float, required=True, help="s, simd's --duration")
+    ap.add_argument("--simd-rc", default="", help="simd's exit status")
+    ap.add_argument("--wall", type=float, help="s wall the lockstep run took (reported)")
+    ap.add_argument("--result", help="JSON file for every metric and check")
+    ap.add_argument("--name", help="the run's name in the JSON file (default: the scenario's file name)")
+    args = ap.parse_args()
+    ismpc = lcmtest.load_types(args.types)
+    P = ismpc.plan_t
+    B = dict(BOUNDS[args.plant], **ROBOT_BOUNDS.get((args.plant, args.robot), {}))
+    c = lcmtest.Checks(f"check_closed_loop ({args.robot}, {args.plant})")
+    sc = read_scenario(args.scenario)
+    gp = gait_params(args.robot, sc, args.config)
+    name = args.name or os.path.splitext(os.path.basename(args.scenario))[0]
+    result = {"name": name, "robot": args.robot, "plant": args.plant, "scenario": args.scenario,
+              "config": args.config,
+              "duration": args.duration, "wall_s": args.wall, "simd_rc": args.simd_rc, "bounds": B,
+              "metrics": {}}
+    m = result["metrics"]
+
+    def finish():
+        rc = c.done()
+        result["checks"] = c.results
+        result["passed"] = rc == 0
+        if args.result:
+            with open(args.result, "w") as f:
+                json.dump(result, f, indent=1, default=float)
+        return rc
+
+    log = lcmtest.Log(args.log)
+    if not c.check("the log holds states and plans", log.states() and log.plans(),
+                   f"{len(log.states())} states, {len(log.plans())} plans", "> 0 each"):
+        result["survived"] = False
+        return finish()
+    run = Run(log, args.robot)
+    period = (run.t[run.seqs[1]] - run.t[run.seqs[0]]) if len(run.seqs) > 1 else float("nan")
+    t_last = run.t[run.seqs[-1]]
+
+    # protocol, health, fall
+    n = lcmtest.check_lockstep(c, log)
+    ticks = round(args.duration / period)
+    lcmtest.check_decodes(c, log)
+    fallen = [run.t[q] for q in run.seqs if run.states[q].flags & ismpc.robot_state_t.FLAG_FALLEN]
+    qp_bad = sum(1 for p in log.plans() if p.qp_status != P.QP_SOLVED)
+    qp_fallback = sum(1 for p in log.plans() if p.fallback)
+    # survival from simd itself (its exit status, its own tick count, its fall fault), so that a
+    # message lcm-logger lost cannot turn a walk into a fall; the log's completeness is checked
+    # by check_lockstep above
+    sim = log.last_status("simd")
+    sim_ticks = sim.ticks if sim is not None else n
+    sim_fell = sim is not None and sim.fault_count[ismpc.status_t.FAULT_FALL] > 0
+    survived = not fallen and not sim_fell and args.simd_rc == "0" and sim_ticks == ticks
+    result["survived"] = survived
+    m.update({"ticks": n, "simd_ticks": sim_ticks, "period": period,
+              "fallen_at": fallen[0] if fallen else None, "qp_not_solved": qp_bad,
+              "qp_fallback": qp_fallback})
+    lcmtest.check_never_fallen(c, log)
+    c.check("simd exited 0 (no fall, no fault)", args.simd_rc == "0", args.simd_rc or "?", "0")
+    c.check("simd ran its whole --duration (its status' ticks)", sim_ticks == ticks, f"{sim_ticks} ticks",
+            f"== {ticks}")
+    lcmtest.check_qp_solved(c, log)
+    lcmtest.check_final_faults(c, log.last_status("ismpcd"), "ismpcd")
+    lcmtest.check_final_faults(c, log.last_status("simd"), "simd")
+
+    # CoM tracking
+    xy, z, xy_pushed = com_tracking(run)
+    m["com_xy"], m["com_z"], m["com_xy_pushed_ticks"] = xy, z, xy_pushed
+    c.check("CoM tracking x-y, RMS (state k+1 vs plan k)", xy["rms"] <= B["com_xy_rms"],
+            f"{xy['rms']:.3g} m over {xy['n']} ticks", f"<= {B['com_xy_rms']:g} m")
+    c.check("CoM tracking x-y, max", xy["max"] <= B["com_xy_max"], f"{xy['max']:.3g} m",
+            f"<= {B['com_xy_max']:g} m")
+    c.check("CoM tracking z, RMS", z["rms"] <= B["com_z_rms"], f"{z['rms']:.3g} m", f"<= {B['com_z_rms']:g} m")
+    c.check("CoM tracking z, max", z["max"] <= B["com_z_max"], f"{z['max']:.3g} m", f"<= {B['com_z_max']:g} m")
+    if xy_pushed["n"]:
+        c.info(f"CoM x-y error over the {xy_pushed['n']} pushed ticks (not bounded): RMS "
+               f"{xy_pushed['rms']:.3g} m, max {xy_pushed['max']:.3g} m")
+
+    # ZMP in the support polygon
+    zs = zmp_in_support(run)
+    m["zmp"] = zs
+    c.check("measured ZMP inside the support polygon (fraction of ticks with contact)",
+            zs["ticks_with_contact"] > 0 and zs["fraction_inside"] >= B["zmp_inside_min"],
+            f"{100 * zs['fraction_inside']:.2f} % ({zs['inside']} of {zs['ticks_with_contact']}; "
+            f"least depth {zs['min_depth']:+.4f} m (< 0: outside) at t = {float('nan') if zs['min_depth_t'] is None else zs['min_depth_t']:.3f} s)",
+            f">= {100 * B['zmp_inside_min']:g} %")
+    c.info(f"ticks with no foot in contact (not in the fraction): {zs['no_contact']}")
+
+    # landing
+    lands = landings(run, t_last)
+    pos_s, yaw_s = stats([x["pos_err"] for x in lands]), stats([x["yaw_err"] for x in lands])
+    m["landing"] = {"steps": len(lands), "pos": pos_s, "yaw": yaw_s, "each": lands}
+    if c.check("footsteps landed (planned footsteps that touched down)", len(lands) > 0, len(lands), "> 0"):
+        c.check("landing position error, RMS", pos_s["rms"] <= B["land_pos_rms"], f"{pos_s['rms']:.3g} m",
+                f"<= {B['land_pos_rms']:g} m")
+        c.check("landing position error, max", pos_s["max"] <= B["land_pos_max"], f"{pos_s['max']:.3g} m",
+                f"<= {B['land_pos_max']:g} m")
+        c.check("landing yaw error, max", yaw_s["max"] <= B["land_yaw_max"],
+                f"{yaw_s['max']:.3g} rad (RMS {yaw_s['rms']:.3g})", f"<= {B['land_yaw_max']:g} rad")
+
+    # the end
+    end, first = run.states[run.seqs[-1]], run.states[run.seqs[0]]
+    plan_end = run.plans.get(run.seqs[-1] - 1)
+    if plan_end is not None:
+        d = math.hypot(end.com_pos[0] - plan_end.com_pos[0], end.com_pos[1] - plan_end.com_pos[1])
+        m["final_com_vs_plan"] = d
+        c.check("final CoM against its plan reference (x-y)", d <= B["final_com_vs_plan"], f"{d:.3g} m",
+                f"<= {B['final_com_vs_plan']:g} m")
+    template, walk, path = expected_walk(sc, gp, t_last + period)
+    end_tol = max(END_TOL[args.robot], END_TOL_PER_M * path)
+    dx, dy = end.com_pos[0] - first.com_pos[0], end.com_pos[1] - first.com_pos[1]
+    yaw_end = yaw_of(end.lfoot_quat) + 0.5 * wrap(yaw_of(end.rfoot_quat) - yaw_of(end.lfoot_quat))
+    off = math.hypot(dx - walk[0], dy - walk[1])
+    off_yaw = wrap(yaw_end - walk[2])
+    m["end"] = {"displacement": [dx, dy], "yaw": yaw_end, "template": template, "expected": walk,
+                "path": path, "off": off, "off_yaw": off_yaw, "tol": end_tol}
+    c.info(f"template robot's commanded displacement ({template[0]:.3f}, {template[1]:.3f}) m, "
+           f"yaw {template[2]:.3f} rad; expected walk (caps of (1), (7), theta_max; "
+           f"{gp['T_init_ds']:g} s start-up) ({walk[0]:.3f}, {walk[1]:.3f}) m, yaw {walk[2]:.3f} rad")
+    c.check("final CoM displacement against the expected walk", off <= end_tol,
+            f"({dx:.4f}, {dy:.4f}) m, off by {off:.4f} m",
+            f"<= max({END_TOL[args.robot]:g} m, {END_TOL_PER_M:g} x {path:.2f} m of path) = {end_tol:.3f} m")
+    c.check("final heading (mean sole yaw) against the expected walk", abs(off_yaw) <= END_YAW_TOL,
+            f"{yaw_end:.4f} rad, off by {off_yaw:+.4f}", f"|off| <= {END_YAW_TOL:g} rad")
+    speed = math.hypot(end.com_vel[0], end.com_vel[1])
+    m["final_speed"] = speed
+    c.check("CoM at rest at the end", speed < B["rest_speed"], f"{speed:.5f} m/s", f"< {B['rest_speed']:g} m/s")
+    last = log.plans()[-1]
+    c.check("the last plan stands", last.gait_mode == P.GAIT_STANDING, last.gait_mode,
+            f"== GAIT_STANDING ({P.GAIT_STANDING})")
+
+    # pushes and recovery
+    pushes = push_phases(run, sc["push"])
+    result["pushes"] = pushes
+    for ph in pushes:
+        want = round(ph["duration"] / period)
+        tag = f"push at {ph['t']:g} s ({ph['force'][0]:g}, {ph['force'][1]:g}) N for {ph['duration']:g} s"
+        c.info(f"{tag}: impulse {ph['impulse']:.3g} N s, planned support {ph['support']}, "
+               f"swing foot {ph['swing_foot']}")
+        c.check(f"{tag}: acted (FLAG_PUSHED ticks)", abs(ph["pushed_ticks"] - want) <= 1, ph["pushed_ticks"],
+                f"{want} +- 1")
+        after = sum(1 for x in lands if x["t_land"] > ph["t"] + ph["duration"])
+        ph["steps_after"] = after
+        c.check(f"{tag}: recovered (walked on, no fall, hard QPs solved)",
+                survived and qp_bad + qp_fallback == 0 and after >= RECOVERY_STEPS,
+                f"{after} footsteps landed after it, {'no fall' if survived else 'FELL or stopped'}, "
+                f"{qp_bad} QPs not solved, {qp_fallback} on the soft fallback",
+                f">= {RECOVERY_STEPS} steps, no fall, 0, 0")
+
+    tick = np.array([p.tick_us for p in log.plans()])
+    m["tick_us"] = {"p50": float(np.percentile(tick, 50)), "p99": float(np.percentile(tick, 99)),
+                    "max": float(tick.max())}
+    c.info(f"ismpcd tick_us: p50 {m['tick_us']['p50']:.0f}, p99 {m['tick_us']['p99']:.0f}, "
+           f"max {m['tick_us']['max']:.0f} us; run took {args.wall} s wall")
+    return finish()
+
+
+if __name__ == "__main__":
+    sys.exit(main())
