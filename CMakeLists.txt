@@ -75,7 +75,8 @@ target_compile_definitions(ismpc-bench PRIVATE ISMPC_SOURCE_DIR="${CMAKE_CURRENT
 
 # LCM types, daemons and the LCM tools ---------------------------------------------------------
 include(lcmtypes/lcmtypes.cmake)
-foreach(part daemons/ismpcd.cmake daemons/kinctl.cmake daemons/simd.cmake tools/lcmtools.cmake)
+foreach(part daemons/ismpcd.cmake daemons/kinctl.cmake daemons/simd.cmake tools/lcmtools.cmake
+             tools/render.cmake)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part})
     include(${part})
   endif()
@@ -99,7 +100,7 @@ if(ISMPC_TESTS)
   target_compile_definitions(test_ismpcd_input PRIVATE ISMPC_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests")
   add_test(NAME ismpcd_input COMMAND test_ismpcd_input)
   include(tests/daemons.cmake)
-  foreach(part tests/models.cmake tests/kinctl.cmake tests/sim.cmake)
+  foreach(part tests/models.cmake tests/kinctl.cmake tests/sim.cmake tests/render.cmake)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part})
       include(${part})
     endif()

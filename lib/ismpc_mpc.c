@@ -763,13 +763,14 @@ ismpc_status ismpc_mpc_solve(ismpc_mpc_t *w, long tick, const ismpc_mpc_state_t 
     res->hard_status = res->qp.status;
     if (res->qp.status == ISMPC_QP_INFEASIBLE && w->p.fallback == ISMPC_FALLBACK_SOFT &&
         w->prob.dims.meq > 0) {
-        if (w->structured) {
+        /* warm start the soft problem from the previous tick's working set too: its inequality
+         * rows are the hard problem's, and in a run of fallback ticks (a push, a fall) the set of
+         * the last soft solve is close to this one; a cold start costs hundreds of iterations */
+        if (w->structured)
             soften_stability_structured(w);
-            ismpc_qps_reset(w->qps);
-        } else {
+        else
             soften_stability_dense(w);
-            ismpc_qp_reset(w->qp);
-        }
+        restore_working_set(w);
         st = run_solver(w, res);
         res->n_variables = w->prob.dims.n;
         res->fallback = 1;
