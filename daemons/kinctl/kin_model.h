@@ -13,6 +13,10 @@
  * Frames: every URDF link's own frame (merged or not) is a named frame on its body, so that
  * "l_sole" or "torso" can be asked for after merging.
  *
+ * Geometry: box, cylinder and sphere shapes are kept (collision ones first, then visual ones, link
+ * by link); meshes are skipped, and a link whose <collision> shapes are all meshes is
+ * KIN_ERR_MODEL (a physics plant would silently lose its contacts).
+ *
  * Conventions: SI units, world z up; poses as a position and a 3x3 rotation matrix, row-major
  * (R[3*i + j]); quaternions w, x, y, z (urdfdom's are x, y, z, w: converted on load); joint
  * values q in the model's joint order. Nothing prints, exits or keeps globals; kin_model_load()
@@ -105,8 +109,13 @@ typedef struct kin_model kin_model_t;
 
 /**
  * Load and merge @p urdf_path.
- * @param[out] model  the model (kin_model_free() it)
+ * urdfdom's console messages are captured into @p err instead of printed: console_bridge's
+ * process-wide output handler is swapped during the parse, so do not load from two threads at
+ * once.
+ * @param[out] model  the model (kin_model_free() it); NULL on error
  * @param[out] err    what is wrong, naming the file and the link or joint (may be NULL)
+ * @return KIN_ERR_FILE (missing, not XML, not URDF urdfdom accepts), KIN_ERR_MODEL (see
+ *         kin_status), KIN_ERR_ARG (NULL path or @p model), KIN_ERR_MEMORY.
  */
 kin_status kin_model_load(const char *urdf_path, kin_model_t **model, char *err, size_t errlen);
 
@@ -130,7 +139,8 @@ double kin_model_total_mass(const kin_model_t *m);
 
 /**
  * Forward kinematics: every body's world pose for the root (floating base) at @p base and joint
- * values @p q [num_joints].
+ * values @p q [num_joints]. Mimic joints take their value from @p q like the others: keeping
+ * them at multiplier * q[mimic] + offset is the caller's job (kin_posture_load() and kinctl do).
  * @param[out] poses  [num_bodies]
  */
 void kin_fk(const kin_model_t *m, const kin_pose_t *base, const double *q, kin_pose_t *poses);
@@ -155,9 +165,12 @@ void kin_com_jacobian(const kin_model_t *m, const kin_pose_t *poses, double *J);
 /**
  * A posture file (models/<robot>/posture.conf): 'JointName = value' lines, value in degrees
  * (prismatic: metres), '#' comments; joints not listed are 0.
- * @param[out] q    [num_joints] rad
+ * Mimic joints follow their master (a listed one must agree with it).
+ * @param[out] q    [num_joints] rad; untouched on error
  * @param[out] err  file:line and what is wrong (unknown joint, not a number, outside the
  *                  joint's limits, listed twice)
+ * @return KIN_ERR_FILE for a file that cannot be read or is wrong, KIN_ERR_ARG for NULL
+ *         arguments.
  */
 kin_status kin_posture_load(const kin_model_t *m, const char *path, double *q, char *err,
                             size_t errlen);
