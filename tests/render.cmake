@@ -1,0 +1,35 @@
+# ismpc-render's tests (tests/render/), when the tool is built (tools/render.cmake):
+#   render      the renderer on known poses (Check): the pose from a state, pictures not blank
+#               with the robot where its shapes project, a reference picture within a tolerance,
+#               determinism, the PNG writer's failure paths, NAO and HRP-4 when their models exist
+#   render_cli  the tool on logs written by render_make_log: snapshots, composites, the same PNG
+#               twice, and bad input (missing channels, model, output path): exit 2, no files
+# Both pin the software rasteriser (llvmpipe, one thread) so that pictures are reproducible.
+if(ISMPC_HAVE_RENDER)
+  set(render_test_env "GALLIUM_DRIVER=llvmpipe;LP_NUM_THREADS=1")
+  if(ISMPC_SANITIZE)
+    # OSMesa's own per-context leak (see the file); everything else is still reported
+    list(APPEND render_test_env
+         "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tests/render/lsan.supp")
+  endif()
+
+  add_executable(test_render tests/render/test_render.c)
+  target_link_libraries(test_render ismpc_render PkgConfig::CHECK)
+  target_compile_definitions(test_render PRIVATE _POSIX_C_SOURCE=200809L
+                             RENDER_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests/render"
+                             ISMPC_MODELS="${CMAKE_CURRENT_SOURCE_DIR}/models")
+  set_target_properties(test_render PROPERTIES LINKER_LANGUAGE CXX)
+  add_test(NAME render COMMAND test_render)
+  set_tests_properties(render PROPERTIES ENVIRONMENT "${render_test_env}" TIMEOUT 300
+                       LABELS render)
+
+  add_executable(render_make_log tests/render/make_log.c)
+  target_link_libraries(render_make_log ismpc_kinctl ismpc_lcmtypes m)
+  set_target_properties(render_make_log PROPERTIES LINKER_LANGUAGE CXX)
+  add_test(NAME render_cli
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/render/test_render_cli.sh
+                   $<TARGET_FILE:ismpc-render> $<TARGET_FILE:render_make_log>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/tests/render)
+  set_tests_properties(render_cli PROPERTIES ENVIRONMENT "${render_test_env}" TIMEOUT 300
+                       LABELS render)
+endif()

@@ -1,0 +1,903 @@
+/*
+ * ismpc-render: off-screen pictures of the robot from an LCM log: snapshots at given robot
+ * times, or a stroboscopic composite of the whole walk (the robot drawn at regular intervals in
+ * one image, earlier poses lighter, as in the paper's Figs. 15, 17, 20 and 21).
+ *
+ * The log is read once: robot states (<prefix>STATE: the torso frame's pose and the joint values
+ * give every body's pose through the URDF model; the CoM and the measured ZMP give the paths on
+ * the ground) and plans (<prefix>PLAN: the footsteps). A picture at time T shows the robot at the
+ * state nearest T, the footsteps stepped on so far (each plan's support foot) and those the plan
+ * at T still has ahead (lighter), and the CoM and ZMP paths up to T.
+ *
+ * Several pictures are written all or none: each goes to a temporary file next to its
+ * destination, and the files are renamed only once every picture has been drawn.
+ *
+ * Exit: 0 written; 1 usage; 2 errors (unreadable log or model, a log without the needed
+ * channels, a time outside the log, an unwritable output path, no GL context).
+ */
+#include <errno.h>
+#include <getopt.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <lcm/eventlog.h>
+
+#include "ismpc_channels.h"
+#include "ismpc_plan_t.h"
+#include "ismpc_robot_state_t.h"
+#include "kin_model.h"
+#include "render/png_write.h"
+#include "render/render.h"
+#include "render/scene.h"
+
+#define PROG "ismpc-render"
+#define CHANNEL_LEN 64          /* LCM_MAX_CHANNEL_NAME_LENGTH 63 + NUL */
+#define MAX_TIMES 256           /* --at */
+#define MAX_STROBE 200          /* poses in one composite */
+#define MAX_FOOTSTEPS 4096
+#define MAX_SEEN_CHANNELS 8     /* listed when the needed ones are missing */
+#define TIME_SLACK 1e-3         /* s, a time this close outside the log still takes its end */
+#define STROBE_MIN_FADE 0.0     /* the last pose of a composite */
+#define STROBE_MAX_FADE 0.65    /* the first one */
+#define ERR_LEN 512
+#define SNAPSHOT_MARGIN 1.25    /* the robot takes up 1 / 1.25 of a snapshot */
+#define STROBE_MARGIN 1.08
+
+#ifndef ISMPC_SOURCE_DIR
+#define ISMPC_SOURCE_DIR "."
+#endif
+
+typedef struct {
+    const char *log_path;
+    const char *urdf_path;
+    const char *robot;
+    const char *out;
+    const char *prefix;
+    const char *torso_frame;
+    const char *lsole_frame, *rsole_frame;
+    double at[MAX_TIMES];
+    int n_at;
+    int strobe_count;        /* 0: none */
+    double strobe_interval;  /* s, 0: none */
+    double from, to;         /* s, strobe window; NAN: the log's ends */
+    scene_view_t view;
+    int width, height;
+    int supersample;
+    int collision;
+    int need_plan;
+    int verbose;
+} options_t;
+
+/* What the pictures need of a state and of a plan. */
+typedef struct {
+    double t;  /* s */
+    double torso_pos[3], torso_quat[4];
+    double com[3], zmp[3];
+    int num_joints;
+    double q[KIN_MAX_JOINTS];
+} state_rec_t;
+
+typedef struct {
+    double t;  /* s */
+    int n_steps;
+    int foot[16];
+    double x[16], y[16], theta[16];
+} plan_rec_t;
+
+typedef struct {
+    state_rec_t *states;
+    size_t n_states, cap_states;
+    plan_rec_t *plans;
+    size_t n_plans, cap_plans;
+} recording_t;
+
+/* One picture: a time (snapshot) or a window (composite), and where it goes. */
+typedef struct {
+    int strobe;
+    double t;              /* snapshot time; composite: end of the window */
+    char path[RENDER_PNG_PATH_MAX];
+    char staged[RENDER_PNG_PATH_MAX];
+} picture_t;
+
+static void usage(FILE *out)
+{
+    fprintf(out,
+            "usage: ismpc-render --log LOG [--urdf FILE | --robot nao|hrp4] --out DIR|FILE.png\n"
+            "                    (--at T[,T...] | --strobe N | --strobe-interval S) [options]\n"
+            "Draws the robot of an LCM log off-screen (OSMesa) into PNG files.\n"
+            "  --log LOG             the log: robot states on <prefix>STATE, plans on <prefix>PLAN\n"
+            "  --urdf FILE           robot model (default: models/<robot>/<robot>.urdf)\n"
+            "  --robot R             nao or hrp4, picks the default model (default nao)\n"
+            "  --out DIR|FILE.png    an existing directory (t<T>.png per snapshot, strobe.png),\n"
+            "                        or one .png file when a single picture is asked for\n"
+            "  --at T[,T...]         snapshots at these robot times (s; the nearest state)\n"
+            "  --strobe N            composite of N poses evenly spread over the walk\n"
+            "  --strobe-interval S   composite of a pose every S seconds\n"
+            "  --from T0, --to T1    the composite's window (default: the whole log)\n"
+            "  --camera C            side, top or three-quarter (default three-quarter)\n"
+            "  --size WxH            image size in pixels (default 800x600)\n"
+            "  --supersample K       draw at K times the size and average down (1..4, default 2)\n"
+            "  --collision           draw the collision shapes instead of the visual ones\n"
+            "  --no-plan             a log without plans: no footsteps drawn\n"
+            "  --channel-prefix P    channel prefix in the log (default ISMPC_)\n"
+            "  --torso-frame NAME    model frame of robot_state_t.torso_pos/quat (default torso)\n"
+            "  --sole-frames L,R     sole frames sizing the footprints (default l_sole,r_sole)\n"
+            "  -v, --verbose         renderer and time per picture on stderr\n"
+            "  -h, --help            this text\n"
+            "Colours: footsteps blue (left) and red (right), lighter while still planned; CoM\n"
+            "path black, measured ZMP path green; earlier poses of a composite lighter.\n"
+            "Written files are listed on stdout. Exit: 0 written, 1 usage, 2 error (nothing\n"
+            "written: no partial files are left).\n");
+}
+
+static double mono_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static int grow(void **array, size_t *cap, size_t n, size_t elem)
+{
+    void *p;
+    size_t new_cap;
+    if (n < *cap)
+        return 0;
+    new_cap = *cap ? 2 * *cap : 1024;
+    p = realloc(*array, new_cap * elem);
+    if (!p)
+        return -1;
+    *array = p;
+    *cap = new_cap;
+    return 0;
+}
+
+/* ---- options -------------------------------------------------------------------------------- */
+
+static int parse_double(const char *s, double *out)
+{
+    char *end;
+    errno = 0;
+    *out = strtod(s, &end);
+    return (end == s || *end || errno || !isfinite(*out)) ? -1 : 0;
+}
+
+static int parse_times(const char *arg, options_t *o)
+{
+    char buf[4096], *tok, *save = NULL;
+    if (strlen(arg) >= sizeof buf)
+        return -1;
+    strcpy(buf, arg);
+    for (tok = strtok_r(buf, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
+        if (o->n_at >= MAX_TIMES || parse_double(tok, &o->at[o->n_at]) != 0)
+            return -1;
+        o->n_at++;
+    }
+    return o->n_at > 0 ? 0 : -1;
+}
+
+static int parse_size(const char *arg, int *w, int *h)
+{
+    char x;
+    long a, b;
+    char tail;
+    if (sscanf(arg, "%ld%c%ld%c", &a, &x, &b, &tail) != 3 || (x != 'x' && x != 'X'))
+        return -1;
+    if (a < 1 || b < 1 || a > RENDER_MAX_SIZE || b > RENDER_MAX_SIZE)
+        return -1;
+    *w = (int)a;
+    *h = (int)b;
+    return 0;
+}
+
+static int ends_with_png(const char *s)
+{
+    const size_t n = strlen(s);
+    return n > 4 && (!strcmp(s + n - 4, ".png") || !strcmp(s + n - 4, ".PNG"));
+}
+
+/* @return 0 parsed, 1 usage error (reported), 2 --help */
+static int parse_options(int argc, char **argv, options_t *o, char *urdf_buf, size_t urdf_len)
+{
+    enum { O_LOG = 256, O_URDF, O_ROBOT, O_OUT, O_AT, O_STROBE, O_STROBE_INTERVAL, O_FROM, O_TO,
+           O_CAMERA, O_SIZE, O_SUPERSAMPLE, O_COLLISION, O_NO_PLAN, O_PREFIX, O_TORSO, O_SOLES };
+    static const struct option longopts[] = {
+        {"log", required_argument, NULL, O_LOG},
+        {"urdf", required_argument, NULL, O_URDF},
+        {"robot", required_argument, NULL, O_ROBOT},
+        {"out", required_argument, NULL, O_OUT},
+        {"at", required_argument, NULL, O_AT},
+        {"strobe", required_argument, NULL, O_STROBE},
+        {"strobe-interval", required_argument, NULL, O_STROBE_INTERVAL},
+        {"from", required_argument, NULL, O_FROM},
+        {"to", required_argument, NULL, O_TO},
+        {"camera", required_argument, NULL, O_CAMERA},
+        {"size", required_argument, NULL, O_SIZE},
+        {"supersample", required_argument, NULL, O_SUPERSAMPLE},
+        {"collision", no_argument, NULL, O_COLLISION},
+        {"no-plan", no_argument, NULL, O_NO_PLAN},
+        {"channel-prefix", required_argument, NULL, O_PREFIX},
+        {"torso-frame", required_argument, NULL, O_TORSO},
+        {"sole-frames", required_argument, NULL, O_SOLES},
+        {"verbose", no_argument, NULL, 'v'},
+        {"help", no_argument, NULL, 'h'},
+        {NULL, 0, NULL, 0}};
+    static char soles[2 * KIN_NAME_LEN];
+    char why[128];
+    double v;
+    int c;
+    memset(o, 0, sizeof *o);
+    o->robot = "nao";
+    o->prefix = "ISMPC_";
+    o->torso_frame = "torso";
+    o->lsole_frame = "l_sole";
+    o->rsole_frame = "r_sole";
+    o->from = o->to = NAN;
+    o->view = SCENE_VIEW_THREE_QUARTER;
+    o->width = 800;
+    o->height = 600;
+    o->supersample = 2;
+    o->need_plan = 1;
+    while ((c = getopt_long(argc, argv, "vh", longopts, NULL)) != -1) {
+        switch (c) {
+        case O_LOG: o->log_path = optarg; break;
+        case O_URDF: o->urdf_path = optarg; break;
+        case O_ROBOT:
+            if (strcmp(optarg, "nao") && strcmp(optarg, "hrp4")) {
+                fprintf(stderr, PROG ": --robot '%s': nao or hrp4\n", optarg);
+                return 1;
+            }
+            o->robot = optarg;
+            break;
+        case O_OUT: o->out = optarg; break;
+        case O_AT:
+            if (parse_times(optarg, o) != 0) {
+                fprintf(stderr, PROG ": --at '%s': a comma-separated list of at most %d times "
+                                "in seconds\n", optarg, MAX_TIMES);
+                return 1;
+            }
+            break;
+        case O_STROBE:
+            if (parse_double(optarg, &v) != 0 || v != floor(v) || v < 1 || v > MAX_STROBE) {
+                fprintf(stderr, PROG ": --strobe '%s': a number of poses, 1..%d\n", optarg,
+                        MAX_STROBE);
+                return 1;
+            }
+            o->strobe_count = (int)v;
+            break;
+        case O_STROBE_INTERVAL:
+            if (parse_double(optarg, &v) != 0 || v <= 0) {
+                fprintf(stderr, PROG ": --strobe-interval '%s': seconds, > 0\n", optarg);
+                return 1;
+            }
+            o->strobe_interval = v;
+            break;
+        case O_FROM:
+        case O_TO:
+            if (parse_double(optarg, &v) != 0) {
+                fprintf(stderr, PROG ": --%s '%s': a time in seconds\n",
+                        c == O_FROM ? "from" : "to", optarg);
+                return 1;
+            }
+            *(c == O_FROM ? &o->from : &o->to) = v;
+            break;
+        case O_CAMERA:
+            if (scene_view_parse(optarg, &o->view) != 0) {
+                fprintf(stderr, PROG ": --camera '%s': side, top or three-quarter\n", optarg);
+                return 1;
+            }
+            break;
+        case O_SIZE:
+            if (parse_size(optarg, &o->width, &o->height) != 0) {
+                fprintf(stderr, PROG ": --size '%s': WxH, each 1..%d pixels\n", optarg,
+                        RENDER_MAX_SIZE);
+                return 1;
+            }
+            break;
+        case O_SUPERSAMPLE:
+            if (parse_double(optarg, &v) != 0 || v != floor(v) || v < 1 ||
+                v > RENDER_MAX_SUPERSAMPLE) {
+                fprintf(stderr, PROG ": --supersample '%s': 1..%d\n", optarg,
+                        RENDER_MAX_SUPERSAMPLE);
+                return 1;
+            }
+            o->supersample = (int)v;
+            break;
+        case O_COLLISION: o->collision = 1; break;
+        case O_NO_PLAN: o->need_plan = 0; break;
+        case O_PREFIX: o->prefix = optarg; break;
+        case O_TORSO: o->torso_frame = optarg; break;
+        case O_SOLES: {
+            char *comma;
+            if (strlen(optarg) >= sizeof soles || !(comma = strchr(optarg, ',')) ||
+                comma == optarg || !comma[1]) {
+                fprintf(stderr, PROG ": --sole-frames '%s': LEFT,RIGHT frame names\n", optarg);
+                return 1;
+            }
+            strcpy(soles, optarg);
+            soles[comma - optarg] = '\0';
+            o->lsole_frame = soles;
+            o->rsole_frame = soles + (comma - optarg) + 1;
+            break;
+        }
+        case 'v': o->verbose = 1; break;
+        case 'h': usage(stdout); return 2;
+        default: usage(stderr); return 1;
+        }
+    }
+    if (optind < argc) {
+        fprintf(stderr, PROG ": unexpected argument '%s'\n", argv[optind]);
+        return 1;
+    }
+    if (!o->log_path || !o->out) {
+        fprintf(stderr, PROG ": %s is required (see --help)\n", !o->log_path ? "--log" : "--out");
+        return 1;
+    }
+    if (o->n_at == 0 && !o->strobe_count && o->strobe_interval == 0) {
+        fprintf(stderr, PROG ": nothing to draw: give --at, --strobe or --strobe-interval\n");
+        return 1;
+    }
+    if (o->strobe_count && o->strobe_interval > 0) {
+        fprintf(stderr, PROG ": --strobe and --strobe-interval: one or the other\n");
+        return 1;
+    }
+    if (ismpc_channel_prefix_check(o->prefix, "STATE", why, sizeof why) != 0) {
+        fprintf(stderr, PROG ": --channel-prefix '%s': %s\n", o->prefix, why);
+        return 1;
+    }
+    if (!o->urdf_path) {
+        snprintf(urdf_buf, urdf_len, "%s/models/%s/%s.urdf", ISMPC_SOURCE_DIR, o->robot, o->robot);
+        o->urdf_path = urdf_buf;
+    }
+    return 0;
+}
+
+/* ---- the log -------------------------------------------------------------------------------- */
+
+static void note_channel(char seen[][CHANNEL_LEN], int *n_seen, const char *channel)
+{
+    int i;
+    for (i = 0; i < *n_seen; i++)
+        if (!strcmp(seen[i], channel))
+            return;
+    if (*n_seen < MAX_SEEN_CHANNELS)
+        snprintf(seen[(*n_seen)++], CHANNEL_LEN, "%s", channel);
+}
+
+static void report_missing(const options_t *o, const char *what, const char *channel,
+                           long events, char seen[][CHANNEL_LEN], int n_seen)
+{
+    int i, prefix_seen = 0;
+    if (events == 0) {
+        fprintf(stderr, PROG ": %s: no events: an empty file, or not an LCM log\n", o->log_path);
+        return;
+    }
+    fprintf(stderr, PROG ": %s: no %s on channel %s (%ld events read, channels:", o->log_path,
+            what, channel, events);
+    for (i = 0; i < n_seen; i++) {
+        fprintf(stderr, " %s", seen[i]);
+        prefix_seen |= !strncmp(seen[i], o->prefix, strlen(o->prefix));
+    }
+    fprintf(stderr, "%s)%s\n", n_seen == MAX_SEEN_CHANNELS ? " ..." : "",
+            prefix_seen ? "" : "; another --channel-prefix?");
+}
+
+static int cmp_state_time(const void *a, const void *b)
+{
+    const double x = ((const state_rec_t *)a)->t, y = ((const state_rec_t *)b)->t;
+    return x < y ? -1 : x > y;
+}
+
+static int cmp_plan_time(const void *a, const void *b)
+{
+    const double x = ((const plan_rec_t *)a)->t, y = ((const plan_rec_t *)b)->t;
+    return x < y ? -1 : x > y;
+}
+
+static int sorted_by_time_states(const recording_t *r)
+{
+    size_t i;
+    for (i = 1; i < r->n_states; i++)
+        if (r->states[i].t < r->states[i - 1].t)
+            return 0;
+    return 1;
+}
+
+static int read_log(const options_t *o, recording_t *r)
+{
+    char ch_state[CHANNEL_LEN], ch_plan[CHANNEL_LEN], seen[MAX_SEEN_CHANNELS][CHANNEL_LEN];
+    lcm_eventlog_t *log;
+    lcm_eventlog_event_t *ev;
+    long events = 0, undecodable = 0;
+    int n_seen = 0;
+    snprintf(ch_state, sizeof ch_state, "%sSTATE", o->prefix);
+    snprintf(ch_plan, sizeof ch_plan, "%sPLAN", o->prefix);
+    memset(r, 0, sizeof *r);
+    errno = 0;
+    log = lcm_eventlog_create(o->log_path, "r");
+    if (!log) {
+        fprintf(stderr, PROG ": %s: cannot open the log: %s\n", o->log_path,
+                errno ? strerror(errno) : "unknown error");
+        return -1;
+    }
+    while ((ev = lcm_eventlog_read_next_event(log)) != NULL) {
+        const int len = (int)ev->datalen;
+        int oom = 0;
+        events++;
+        note_channel(seen, &n_seen, ev->channel);
+        if (!strcmp(ev->channel, ch_state)) {
+            ismpc_robot_state_t s;
+            if (ismpc_robot_state_t_decode(ev->data, 0, len, &s) != len || s.num_joints < 0 ||
+                s.num_joints > KIN_MAX_JOINTS) {
+                undecodable++;
+            } else if (grow((void **)&r->states, &r->cap_states, r->n_states, sizeof *r->states)) {
+                oom = 1;
+            } else {
+                state_rec_t *d = &r->states[r->n_states++];
+                d->t = 1e-6 * (double)s.utime;
+                memcpy(d->torso_pos, s.torso_pos, sizeof d->torso_pos);
+                memcpy(d->torso_quat, s.torso_quat, sizeof d->torso_quat);
+                memcpy(d->com, s.com_pos, sizeof d->com);
+                memcpy(d->zmp, s.zmp, sizeof d->zmp);
+                d->num_joints = s.num_joints;
+                memcpy(d->q, s.q, sizeof d->q);
+            }
+        } else if (!strcmp(ev->channel, ch_plan)) {
+            ismpc_plan_t p;
+            if (ismpc_plan_t_decode(ev->data, 0, len, &p) != len || p.num_steps < 0 ||
+                p.num_steps > 16) {
+                undecodable++;
+            } else if (grow((void **)&r->plans, &r->cap_plans, r->n_plans, sizeof *r->plans)) {
+                oom = 1;
+            } else {
+                plan_rec_t *d = &r->plans[r->n_plans++];
+                int k;
+                d->t = 1e-6 * (double)p.utime;
+                d->n_steps = p.num_steps;
+                for (k = 0; k < p.num_steps; k++) {
+                    d->foot[k] = p.step_foot[k];
+                    d->x[k] = p.step_x[k];
+                    d->y[k] = p.step_y[k];
+                    d->theta[k] = p.step_theta[k];
+                }
+            }
+        }
+        lcm_eventlog_free_event(ev);
+        if (oom) {
+            fprintf(stderr, PROG ": %s: out of memory reading the log\n", o->log_path);
+            lcm_eventlog_destroy(log);
+            return -1;
+        }
+    }
+    lcm_eventlog_destroy(log);
+    if (undecodable > 0)
+        fprintf(stderr, PROG ": %s: %ld events on %s/%s could not be decoded, skipped\n",
+                o->log_path, undecodable, ch_state, ch_plan);
+    if (r->n_states == 0) {
+        report_missing(o, "robot states (ismpc_robot_state_t)", ch_state, events, seen, n_seen);
+        return -1;
+    }
+    if (r->n_plans == 0 && o->need_plan) {
+        report_missing(o, "plans (ismpc_plan_t; --no-plan draws without footsteps)", ch_plan,
+                       events, seen, n_seen);
+        return -1;
+    }
+    /* a log holds one run in time order; sort anyway, so that a lookup by time is a search */
+    if (!sorted_by_time_states(r))
+        fprintf(stderr, PROG ": %s: robot times go backwards (a simulator reset?): the states "
+                        "are taken in time order\n", o->log_path);
+    qsort(r->states, r->n_states, sizeof *r->states, cmp_state_time);
+    if (r->n_plans > 1)  /* qsort() wants a valid pointer even for none */
+        qsort(r->plans, r->n_plans, sizeof *r->plans, cmp_plan_time);
+    return 0;
+}
+
+/* The state nearest @p t; -1 if t is outside the log by more than TIME_SLACK. */
+static long state_at(const recording_t *r, double t)
+{
+    size_t lo = 0, hi = r->n_states;
+    if (t < r->states[0].t - TIME_SLACK || t > r->states[r->n_states - 1].t + TIME_SLACK)
+        return -1;
+    while (lo < hi) {  /* first state with time >= t */
+        const size_t mid = lo + (hi - lo) / 2;
+        if (r->states[mid].t < t)
+            lo = mid + 1;
+        else
+            hi = mid;
+    }
+    if (lo == r->n_states)
+        return (long)r->n_states - 1;
+    if (lo > 0 && t - r->states[lo - 1].t <= r->states[lo].t - t)
+        return (long)lo - 1;
+    return (long)lo;
+}
+
+/* ---- one picture ---------------------------------------------------------------------------- */
+
+typedef struct {
+    const kin_model_t *model;
+    int torso_frame;
+    double foot_size[2];
+    double grid_step;
+    /* scratch, sized once */
+    kin_pose_t *poses;          /* [MAX_STROBE * num_bodies] */
+    scene_pose_t robots[MAX_STROBE];
+    scene_footstep_t *steps;    /* [MAX_FOOTSTEPS] */
+    double *com, *zmp;          /* [3 * n_states] */
+} drawing_t;
+
+static int same_step(const scene_footstep_t *s, int foot, double x, double y, double theta)
+{
+    return s->foot == foot && fabs(s->x - x) < 1e-4 && fabs(s->y - y) < 1e-4 &&
+           fabs(s->theta - theta) < 1e-3;
+}
+
+/* Footsteps up to time @p t_end: every plan's support foot (stepped on), then the steps ahead in
+ * the last plan at or before t_end. @return how many. */
+static int collect_footsteps(const recording_t *r, double t_end, scene_footstep_t *steps)
+{
+    const plan_rec_t *last = NULL;
+    int n = 0, k, j;
+    size_t i;
+    for (i = 0; i < r->n_plans && r->plans[i].t <= t_end + TIME_SLACK; i++) {
+        const plan_rec_t *p = &r->plans[i];
+        int known = 0;
+        last = p;
+        if (p->n_steps < 1)
+            continue;
+        /* the support foot changes once per step: look back a few entries only */
+        for (j = n - 1; j >= 0 && j >= n - 4 && !known; j--)
+            known = same_step(&steps[j], p->foot[0], p->x[0], p->y[0], p->theta[0]);
+        if (!known && n < MAX_FOOTSTEPS) {
+            scene_footstep_t *s = &steps[n++];
+            s->foot = p->foot[0];
+            s->x = p->x[0];
+            s->y = p->y[0];
+            s->theta = p->theta[0];
+            s->planned = 0;
+        }
+    }
+    for (k = 1; last && k < last->n_steps && n < MAX_FOOTSTEPS; k++) {
+        scene_footstep_t *s = &steps[n++];
+        s->foot = last->foot[k];
+        s->x = last->x[k];
+        s->y = last->y[k];
+        s->theta = last->theta[k];
+        s->planned = 1;
+    }
+    return n;
+}
+
+static int pose_robot(const options_t *o, drawing_t *d, const state_rec_t *s, kin_pose_t *poses)
+{
+    const int nj = kin_model_num_joints(d->model);
+    if (s->num_joints != nj) {
+        fprintf(stderr, PROG ": %s: the state at t = %.3f s has %d joints, the model %s has %d "
+                        "(another robot's log?)\n", o->log_path, s->t, s->num_joints,
+                o->urdf_path, nj);
+        return -1;
+    }
+    if (scene_robot_poses(d->model, d->torso_frame, s->torso_pos, s->torso_quat, s->q, poses)) {
+        fprintf(stderr, PROG ": %s: the state at t = %.3f s has a non-finite torso pose or joint "
+                        "value\n", o->log_path, s->t);
+        return -1;
+    }
+    return 0;
+}
+
+/* Fill @p scene for picture @p pic and frame it. @return 0, -1 (reported). */
+static int build_scene(const options_t *o, const recording_t *r, drawing_t *d,
+                       const picture_t *pic, scene_t *scene, scene_camera_t *cam)
+{
+    const int nb = kin_model_num_bodies(d->model);
+    double t0, t1;
+    long first, last, k;
+    int n_robots = 0, i;
+    memset(scene, 0, sizeof *scene);
+    scene->model = d->model;
+    scene->collision_geoms = o->collision;
+    scene->foot_size[0] = d->foot_size[0];
+    scene->foot_size[1] = d->foot_size[1];
+    scene->grid_step = d->grid_step;
+    if (pic->strobe) {
+        double times[MAX_STROBE];
+        t0 = isnan(o->from) ? r->states[0].t : o->from;
+        t1 = isnan(o->to) ? r->states[r->n_states - 1].t : o->to;
+        if (state_at(r, t0) < 0 || state_at(r, t1) < 0 || t1 < t0) {
+            fprintf(stderr, PROG ": %s: composite window %.3f .. %.3f s outside the log's states "
+                            "(%.3f .. %.3f s)\n", o->log_path, t0, t1, r->states[0].t,
+                    r->states[r->n_states - 1].t);
+            return -1;
+        }
+        if (o->strobe_count) {
+            for (i = 0; i < o->strobe_count; i++)
+                times[n_robots++] = o->strobe_count == 1
+                                        ? t1 : t0 + (t1 - t0) * i / (o->strobe_count - 1);
+        } else {
+            for (i = 0; t0 + i * o->strobe_interval <= t1 + 1e-9; i++) {
+                if (n_robots == MAX_STROBE) {
+                    fprintf(stderr, PROG ": --strobe-interval %g: more than %d poses in %.3f .. "
+                                    "%.3f s\n", o->strobe_interval, MAX_STROBE, t0, t1);
+                    return -1;
+                }
+                times[n_robots++] = t0 + i * o->strobe_interval;
+            }
+        }
+        for (i = 0; i < n_robots; i++) {
+            kin_pose_t *poses = d->poses + (size_t)i * (size_t)nb;
+            if (pose_robot(o, d, &r->states[state_at(r, times[i])], poses) != 0)
+                return -1;
+            d->robots[i].poses = poses;
+            d->robots[i].fade = n_robots == 1 ? STROBE_MIN_FADE
+                                : STROBE_MAX_FADE + (STROBE_MIN_FADE - STROBE_MAX_FADE) * i /
+                                                        (n_robots - 1);
+        }
+    } else {
+        t1 = pic->t;
+        if (state_at(r, t1) < 0) {
+            fprintf(stderr, PROG ": %s: --at %g: outside the log's states (%.3f .. %.3f s)\n",
+                    o->log_path, t1, r->states[0].t, r->states[r->n_states - 1].t);
+            return -1;
+        }
+        t0 = r->states[0].t;
+        if (pose_robot(o, d, &r->states[state_at(r, t1)], d->poses) != 0)
+            return -1;
+        d->robots[0].poses = d->poses;
+        d->robots[0].fade = 0;
+        n_robots = 1;
+    }
+    scene->robots = d->robots;
+    scene->n_robots = n_robots;
+    scene->steps = d->steps;
+    scene->n_steps = collect_footsteps(r, t1, d->steps);
+    /* the paths over the window, up to the last pose's state */
+    first = state_at(r, t0);
+    last = state_at(r, t1);
+    for (k = first; k <= last; k++) {
+        memcpy(d->com + 3 * (k - first), r->states[k].com, 3 * sizeof(double));
+        memcpy(d->zmp + 3 * (k - first), r->states[k].zmp, 3 * sizeof(double));
+    }
+    scene->com_path = d->com;
+    scene->zmp_path = d->zmp;
+    scene->n_com = scene->n_zmp = (int)(last - first + 1);
+
+    /* a single robot gets some ground around it */
+    scene_camera_frame(scene, o->view, (double)o->width / (double)o->height,
+                       pic->strobe ? STROBE_MARGIN : SNAPSHOT_MARGIN, cam);
+    return 0;
+}
+
+/* ---- set-up --------------------------------------------------------------------------------- */
+
+/* Check that the pictures can be written before any work; fill in their paths. */
+static int plan_pictures(const options_t *o, picture_t **out, int *n_out)
+{
+    const int n = o->n_at + (o->strobe_count || o->strobe_interval > 0);
+    const int to_file = ends_with_png(o->out);
+    struct stat st;
+    picture_t *pics;
+    int i;
+    *out = NULL;
+    *n_out = 0;
+    if (to_file && n > 1) {
+        fprintf(stderr, PROG ": --out %s: one file, but %d pictures asked for: give a "
+                        "directory\n", o->out, n);
+        return -1;
+    }
+    if (to_file) {
+        char dir[RENDER_PNG_PATH_MAX];
+        const char *slash = strrchr(o->out, '/');
+        if (slash)
+            snprintf(dir, sizeof dir, "%.*s", (int)(slash - o->out) + (slash == o->out), o->out);
+        else
+            snprintf(dir, sizeof dir, ".");
+        errno = 0;
+        if (stat(dir, &st) != 0 || !S_ISDIR(st.st_mode) || access(dir, W_OK) != 0) {
+            fprintf(stderr, PROG ": --out %s: cannot write into %s: %s\n", o->out, dir,
+                    errno ? strerror(errno) : "not a directory");
+            return -1;
+        }
+        if (stat(o->out, &st) == 0 && S_ISDIR(st.st_mode)) {
+            fprintf(stderr, PROG ": --out %s: is a directory\n", o->out);
+            return -1;
+        }
+    } else {
+        errno = 0;
+        if (stat(o->out, &st) != 0 || !S_ISDIR(st.st_mode) || access(o->out, W_OK) != 0) {
+            fprintf(stderr, PROG ": --out %s: not a writable directory (%s); a single picture "
+                            "may also go to a FILE.png\n", o->out,
+                    errno ? strerror(errno) : "not a directory");
+            return -1;
+        }
+    }
+    pics = calloc((size_t)n, sizeof *pics);
+    if (!pics) {
+        fprintf(stderr, PROG ": out of memory\n");
+        return -1;
+    }
+    for (i = 0; i < n; i++) {
+        picture_t *p = &pics[i];
+        int len;
+        p->strobe = i >= o->n_at;
+        p->t = p->strobe ? 0 : o->at[i];
+        if (to_file)
+            len = snprintf(p->path, sizeof p->path, "%s", o->out);
+        else if (p->strobe)
+            len = snprintf(p->path, sizeof p->path, "%s/strobe.png", o->out);
+        else
+            len = snprintf(p->path, sizeof p->path, "%s/t%.3f.png", o->out, p->t);
+        if (len < 0 || len >= (int)sizeof p->path - 32) {
+            fprintf(stderr, PROG ": --out %s: path too long\n", o->out);
+            free(pics);
+            return -1;
+        }
+    }
+    *out = pics;
+    *n_out = n;
+    return 0;
+}
+
+static int load_model(const options_t *o, kin_model_t **model, drawing_t *d, size_t n_states)
+{
+    static const double fallback_foot[2] = {0.16, 0.08};
+    char err[ERR_LEN];
+    double lsize[2], rsize[2];
+    int lsole, rsole;
+    kin_status st;
+    FILE *f = fopen(o->urdf_path, "r");
+    if (!f) {
+        fprintf(stderr, PROG ": %s: cannot open the robot model: %s\n", o->urdf_path,
+                strerror(errno));
+        return -1;
+    }
+    fclose(f);
+    err[0] = '\0';
+    st = kin_model_load(o->urdf_path, model, err, sizeof err);
+    if (st != KIN_OK) {
+        fprintf(stderr, PROG ": %s: cannot load the robot model: %s\n", o->urdf_path,
+                err[0] ? err : kin_status_str(st));
+        return -1;
+    }
+    memset(d, 0, sizeof *d);
+    d->model = *model;
+    d->torso_frame = kin_model_find_frame(*model, o->torso_frame);
+    if (d->torso_frame < 0) {
+        fprintf(stderr, PROG ": %s: no frame '%s' in the model (--torso-frame)\n", o->urdf_path,
+                o->torso_frame);
+        return -1;
+    }
+    lsole = kin_model_find_frame(*model, o->lsole_frame);
+    rsole = kin_model_find_frame(*model, o->rsole_frame);
+    if ((lsole < 0 || rsole < 0) && o->verbose)
+        fprintf(stderr, PROG ": %s: no sole frame '%s': footprints of %gx%g m\n", o->urdf_path,
+                lsole < 0 ? o->lsole_frame : o->rsole_frame, fallback_foot[0], fallback_foot[1]);
+    scene_footprint_size(*model, lsole, fallback_foot, lsize);
+    scene_footprint_size(*model, rsole, fallback_foot, rsize);
+    d->foot_size[0] = 0.5 * (lsize[0] + rsize[0]);
+    d->foot_size[1] = 0.5 * (lsize[1] + rsize[1]);
+    d->poses = malloc((size_t)MAX_STROBE * (size_t)kin_model_num_bodies(*model) * sizeof *d->poses);
+    d->steps = malloc(MAX_FOOTSTEPS * sizeof *d->steps);
+    d->com = malloc(3 * n_states * sizeof *d->com);
+    d->zmp = malloc(3 * n_states * sizeof *d->zmp);
+    if (!d->poses || !d->steps || !d->com || !d->zmp) {
+        fprintf(stderr, PROG ": out of memory\n");
+        return -1;
+    }
+    return 0;
+}
+
+/* Grid spacing from the robot's size (its height in the first state). */
+static double grid_step_for(const options_t *o, const recording_t *r, drawing_t *d)
+{
+    scene_t probe;
+    scene_pose_t one;
+    double lo[3], hi[3];
+    memset(&probe, 0, sizeof probe);
+    if (scene_robot_poses(d->model, d->torso_frame, r->states[0].torso_pos,
+                          r->states[0].torso_quat, r->states[0].q, d->poses) != 0 ||
+        r->states[0].num_joints != kin_model_num_joints(d->model))
+        return 0.1;
+    one.poses = d->poses;
+    one.fade = 0;
+    probe.model = d->model;
+    probe.collision_geoms = o->collision;
+    probe.robots = &one;
+    probe.n_robots = 1;
+    scene_robot_bounds(&probe, lo, hi);
+    return hi[2] - lo[2] > 1.0 ? 0.25 : 0.1;
+}
+
+int main(int argc, char **argv)
+{
+    char urdf_buf[RENDER_PNG_PATH_MAX], err[ERR_LEN];
+    options_t o;
+    recording_t rec;
+    kin_model_t *model = NULL;
+    drawing_t d;
+    picture_t *pics = NULL;
+    render_surface_t *surface = NULL;
+    unsigned char *rgba = NULL;
+    int n_pics = 0, i, rc, status = 2;
+
+    rc = parse_options(argc, argv, &o, urdf_buf, sizeof urdf_buf);
+    if (rc)
+        return rc == 2 ? 0 : 1;
+    memset(&rec, 0, sizeof rec);
+    memset(&d, 0, sizeof d);
+    if (plan_pictures(&o, &pics, &n_pics) != 0 || read_log(&o, &rec) != 0 ||
+        load_model(&o, &model, &d, rec.n_states) != 0)
+        goto done;
+    d.grid_step = grid_step_for(&o, &rec, &d);
+    rgba = malloc((size_t)o.width * (size_t)o.height * 4);
+    if (!rgba) {
+        fprintf(stderr, PROG ": out of memory\n");
+        goto done;
+    }
+    if (render_begin(o.width, o.height, o.supersample, &surface, err, sizeof err) != 0) {
+        fprintf(stderr, PROG ": cannot create the GL context: %s\n", err);
+        goto done;
+    }
+    if (o.verbose)
+        fprintf(stderr, PROG ": renderer %s, %dx%d x%d\n", render_renderer(surface), o.width,
+                o.height, o.supersample);
+    for (i = 0; i < n_pics; i++) {
+        scene_t scene;
+        scene_camera_t cam;
+        int gw, gh;
+        const double start = mono_s();
+        double drawn;
+        if (build_scene(&o, &rec, &d, &pics[i], &scene, &cam) != 0)
+            goto done;
+        render_gl_size(surface, &gw, &gh);
+        scene_draw(&scene, &cam, gw, gh, render_supersample(surface));
+        if (render_read_rgba(surface, rgba, err, sizeof err) != 0) {
+            fprintf(stderr, PROG ": %s: %s\n", pics[i].path, err);
+            goto done;
+        }
+        drawn = mono_s();
+        if (render_png_stage(pics[i].path, o.width, o.height, rgba, pics[i].staged, err,
+                             sizeof err) != 0) {
+            fprintf(stderr, PROG ": %s\n", err);
+            goto done;
+        }
+        if (o.verbose)
+            fprintf(stderr, PROG ": %s: %d pose%s, %d footsteps, %.1f ms (drawing %.1f, PNG "
+                            "%.1f)\n", pics[i].path, scene.n_robots, scene.n_robots == 1 ? "" : "s",
+                    scene.n_steps, 1e3 * (mono_s() - start), 1e3 * (drawn - start),
+                    1e3 * (mono_s() - drawn));
+    }
+    /* every picture is drawn: only now do they take their names */
+    for (i = 0; i < n_pics; i++) {
+        if (render_png_commit(pics[i].staged, pics[i].path, err, sizeof err) != 0) {
+            fprintf(stderr, PROG ": %s\n", err);
+            pics[i].staged[0] = '\0';
+            for (rc = 0; rc < i; rc++)
+                unlink(pics[rc].path);
+            goto done;
+        }
+        pics[i].staged[0] = '\0';
+    }
+    for (i = 0; i < n_pics; i++)
+        printf("%s\n", pics[i].path);
+    status = 0;
+done:
+    for (i = 0; i < n_pics; i++)
+        render_png_discard(pics[i].staged);
+    render_end(surface);
+    free(rgba);
+    free(pics);
+    free(d.poses);
+    free(d.steps);
+    free(d.com);
+    free(d.zmp);
+    kin_model_free(model);
+    free(rec.states);
+    free(rec.plans);
+    return status;
+}
