@@ -391,7 +391,11 @@ ismpc_status ismpc_gait_tick(ismpc_gait_t *g, long tick, const ismpc_mpc_state_t
             plan->step[out->mpc.first_free + j].y = out->mpc.step_y[j];
         }
     }
-    st = ismpc_swing_from_plan(plan, tick, delta, NULL, &out->swing);
+    {
+        ismpc_swing_settings_t sw = ismpc_swing_settings_default();
+        sw.apex_height = g->p.swing_height;
+        st = ismpc_swing_from_plan(plan, tick, delta, &sw, &out->swing);
+    }
     out->mode = g->mode;
     return st;
 }

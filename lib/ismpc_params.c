@@ -39,6 +39,7 @@ static const field_t fields[] = {
     {"fallback", FIELD_ENUM, offsetof(ismpc_params_t, fallback), fallback_words},
     DBL(fallback_weight),
     {"qp_solver", FIELD_ENUM, offsetof(ismpc_params_t, qp_solver), solver_words},
+    DBL(swing_height),
 };
 #undef DBL
 
@@ -63,6 +64,7 @@ static void common_defaults(ismpc_params_t *p)
     p->fallback = ISMPC_FALLBACK_NONE;
     p->fallback_weight = 1e6;
     p->qp_solver = ISMPC_QP_SOLVER_STRUCTURED;
+    p->swing_height = 0.04; /* = ISMPC_SWING_DEFAULT_APEX_HEIGHT */
 }
 
 ismpc_status ismpc_params_preset(ismpc_params_t *p, const char *name)
@@ -95,6 +97,7 @@ ismpc_status ismpc_params_preset(ismpc_params_t *p, const char *name)
         p->ell = 0.1;
         p->Ts_bar = 0.5;
         p->Ls_bar = 0.075;
+        p->swing_height = 0.02;
     } else {
         return ISMPC_ERR_PARAM;
     }
@@ -269,6 +272,7 @@ ismpc_status ismpc_params_validate(const ismpc_params_t *p, char *err, size_t er
     RANGE(T_ds, 0.0, 0, 100.0, 0);
     RANGE(T_init_ds, 0.0, 1, 100.0, 0);
     RANGE(fallback_weight, 0.0, 1, 1e12, 0);
+    RANGE(swing_height, 0.0, 1, 1.0, 0);
     if (p->max_footsteps < 1 || p->max_footsteps > 64) {
         ismpc_internal_msg(err, errlen, "max_footsteps = %d is out of range: must be in [1, 64]",
                 p->max_footsteps);

@@ -96,6 +96,9 @@ typedef struct {
     ismpc_fallback_t fallback; /**< infeasible QP: none (default) or soft stability constraint */
     double fallback_weight;    /**< weight of the softened stability constraint, > 0 */
     ismpc_qp_solver_t qp_solver; /**< structured (default) or dense */
+    double swing_height;       /**< m, apex height of the swing foot above the ground at mid-swing,
+                                    in (0, 1] (default 0.04; NAO 0.02: its knee speed limits a
+                                    higher lift in a 0.5 s step) */
 } ismpc_params_t;
 
 /** Fill @p p with the preset @p name ("nao" or "hrp4"). @return ISMPC_ERR_PARAM if unknown. */

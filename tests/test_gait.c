@@ -59,7 +59,7 @@ static void run_walk(const char *file, ismpc_scenario_t *sc, gait_ctx_t *ctx)
                   run.max_com_minus_zmp[1]);
     ck_assert_msg(ctx->executed.count >= 6, "%s: only %d footsteps", file, ctx->executed.count);
     ck_assert_int_eq(ctx->touchdowns, ctx->executed.count - 2);
-    ck_assert_msg(ctx->swing_ticks > 0 && fabs(ctx->max_swing_z - ISMPC_SWING_DEFAULT_APEX_HEIGHT) < 1e-3,
+    ck_assert_msg(ctx->swing_ticks > 0 && fabs(ctx->max_swing_z - p->swing_height) < 1e-3,
                   "%s: swing apex %g m", file, ctx->max_swing_z);
     for (j = 2; j < ctx->executed.count; j++) {
         const ismpc_footstep_t *a = &ctx->executed.step[j - 1], *b = &ctx->executed.step[j];

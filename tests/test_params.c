@@ -59,6 +59,8 @@ START_TEST(test_set_parses_values_and_names_bad_ones)
     ck_assert_int_eq(p.tail_form, ISMPC_TAIL_FORM_VELOCITY);
     ck_assert_int_eq(ismpc_params_set(&p, "fallback", "soft", err, sizeof err), ISMPC_OK);
     ck_assert_int_eq(p.fallback, ISMPC_FALLBACK_SOFT);
+    ck_assert_int_eq(ismpc_params_set(&p, "swing_height", "0.015", err, sizeof err), ISMPC_OK);
+    ck_assert_double_eq(p.swing_height, 0.015);
     ck_assert_int_eq(ismpc_params_set(&p, "controller", "standard", err, sizeof err), ISMPC_OK);
     ck_assert_int_eq(p.controller, ISMPC_CONTROLLER_STANDARD);
 
@@ -94,6 +96,8 @@ START_TEST(test_validation_names_the_field)
     expect_invalid("Tp", "3.205", "Tp = 3.205 is not a multiple of delta");
     expect_invalid("h_c", "0", "h_c = 0 is out of range");
     expect_invalid("h_c", "-1", "h_c");
+    expect_invalid("swing_height", "0", "swing_height = 0 is out of range");
+    expect_invalid("swing_height", "1.5", "swing_height");
     expect_invalid("delta", "0", "delta");
     expect_invalid("d_zx", "0", "d_zx");
     expect_invalid("d_ay", "-0.1", "d_ay");

@@ -60,6 +60,7 @@ void ismpcd_fill_plan(const ismpcd_tick_t *t, ismpc_plan_t *m)
     const ismpc_gait_output_t *out = t->out;
     const double delta = t->p->delta;
     ismpc_swing_plan_ref_t sw;
+    ismpc_swing_settings_t swing_settings = ismpc_swing_settings_default();
     int j, n;
 
     m->gait_mode = (int8_t)out->mode;
@@ -89,7 +90,8 @@ void ismpcd_fill_plan(const ismpcd_tick_t *t, ismpc_plan_t *m)
     }
 
     /* feet at t_{k+1}, like the CoM reference */
-    if (ismpc_swing_from_plan(fp, t->tick + 1, delta, NULL, &sw) != ISMPC_OK)
+    swing_settings.apex_height = t->p->swing_height;
+    if (ismpc_swing_from_plan(fp, t->tick + 1, delta, &swing_settings, &sw) != ISMPC_OK)
         sw = out->swing;
     if (sw.swing_foot) {
         const double zero[3] = {0.0, 0.0, 0.0};
