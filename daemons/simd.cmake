@@ -1,12 +1,24 @@
-# simd: the simulated robot (C99; the ODE plant of the next stage will be C++17 behind the same
-# C plant interface, daemons/simd/simd_plant.h).
+# simd: the simulated robot. The daemon and the LIP plant are C99; the ODE plant is C++17 (ODE,
+# and the robot model and kinematic controller of daemons/kinctl.cmake) behind the same C plant
+# interface, daemons/simd/simd_plant.h, so the executable links as C++.
+pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+
 add_executable(simd
   daemons/simd/simd.c
   daemons/simd/simd_config.c
   daemons/simd/simd_timing.c
   daemons/simd/simd_plant.c
   daemons/simd/plant_lip.c
+  daemons/simd/plant_ode.cpp
+  daemons/simd/ode_setup.cpp
+  daemons/simd/ode_robot.cpp
+  daemons/simd/ode_contact.cpp
+  daemons/simd/ode_targets.cpp
 )
 target_include_directories(simd PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/daemons/simd)
-target_compile_definitions(simd PRIVATE _POSIX_C_SOURCE=200809L SIMD_VERSION="${PROJECT_VERSION}")
-target_link_libraries(simd ismpc ismpc_lcmtypes)
+# ISMPC_SOURCE_DIR: the default models (models/<robot>/) of the ODE plant
+target_compile_definitions(simd PRIVATE _POSIX_C_SOURCE=200809L SIMD_VERSION="${PROJECT_VERSION}"
+                           ISMPC_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+target_compile_features(simd PRIVATE cxx_std_17)
+set_target_properties(simd PROPERTIES LINKER_LANGUAGE CXX)
+target_link_libraries(simd ismpc ismpc_lcmtypes ismpc_kinctl PkgConfig::ODE)

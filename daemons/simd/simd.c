@@ -105,6 +105,7 @@ typedef struct {
     double state_pub_time;        /* s, monotonic: the last publication of a state */
     int64_t status_robot_us;
     double status_wall;
+    double run_wall_start; /* s, monotonic: the loop started stepping (after the handshake) */
 } simd_t;
 
 static volatile sig_atomic_t stop_signal = 0;
@@ -579,6 +580,7 @@ static int run_lockstep(simd_t *s)
     lcm_unsubscribe(s->lcm, s->sub_ctrl);
     s->sub_ctrl = NULL;
     set_run_state(s, ISMPC_STATUS_T_STATE_RUNNING);
+    s->run_wall_start = simd_monotonic_s();
 
     for (;;) {
         double deadline;
@@ -674,6 +676,7 @@ static int run_realtime(simd_t *s)
     int late = 0;
     clock_gettime(CLOCK_MONOTONIC, &next);
     set_run_state(s, ISMPC_STATUS_T_STATE_RUNNING);
+    s->run_wall_start = simd_monotonic_s();
     publish_state(s);
     for (;;) {
         int i, reset;
@@ -762,6 +765,7 @@ static int alloc_buffers(simd_t *s)
 
 static void print_summary(const simd_t *s)
 {
+    simd_plant_physics_t phys;
     double p50, p99, max;
     simd_timing_summary((simd_timing_t *)&s->timing, &p50, &p99, &max);
     fprintf(stderr, "simd: stopped at t = %.3f s after %lld ticks (%s); step p50 %.0f / p99 %.0f / "
@@ -781,6 +785,20 @@ static void print_summary(const simd_t *s)
             fprintf(stderr, "simd: lockstep answer latency over %d ticks: ", s->answer_latency.count);
         fprintf(stderr, "p50 %.0f us, p99 %.0f us, max %.0f us\n", p50, p99, max);
     }
+    if (s->run_wall_start > 0.0) {
+        /* simulated time of every tick stepped (resets included) over the wall time of the loop */
+        const double sim_s = (double)s->ticks * s->setup.plant.period;
+        const double wall_s = simd_monotonic_s() - s->run_wall_start;
+        fprintf(stderr, "simd: real-time factor %.2f (%.3f s simulated in %.3f s wall%s)\n",
+                wall_s > 0.0 ? sim_s / wall_s : 0.0, sim_s, wall_s,
+                s->opt.lockstep ? ", the controller in the loop" : "");
+    }
+    if (simd_plant_physics(s->ops, s->plant, &phys))
+        fprintf(stderr, "simd: physics step (%s) p50 %.0f / p99 %.0f / max %.0f us over %lld steps; "
+                        "%lld solver messages\n",
+                s->setup.plant.stepper == SIMD_STEPPER_QUICK ? "dWorldQuickStep" : "dWorldStep",
+                phys.step_p50_us, phys.step_p99_us, phys.step_max_us, phys.steps,
+                phys.solver_messages);
 }
 
 static void cleanup(simd_t *s)

@@ -39,8 +39,17 @@ void simd_usage(FILE *out)
             "      --channel-prefix STR   channel prefix (default ISMPC_)\n"
             "      --lockstep             wait for the plan answering each state (default: real time)\n"
             "      --period SEC           control period (default 0.01 nao, 0.005 hrp4)\n"
-            "      --dt SEC               physics substep (default 0.001)\n"
-            "      --zmp-lag SEC          first-order lag of the actual ZMP (default 0: none)\n"
+            "      --dt SEC               physics substep (default 0.001; ode: the period is cut into\n"
+            "                             ceil(period / dt) equal steps)\n"
+            "      --zmp-lag SEC          lip: first-order lag of the actual ZMP (default 0: none)\n"
+            "      --model FILE           ode: robot model, URDF (default models/<robot>/<robot>.urdf\n"
+            "                             of the source tree)\n"
+            "      --posture FILE         ode: nominal posture, 'Joint = degrees' lines (default\n"
+            "                             models/<robot>/posture.conf beside the default model)\n"
+            "      --stepper world|quick  ode: dWorldStep (default; exact contact forces) or\n"
+            "                             dWorldQuickStep (iterative, faster)\n"
+            "      --quick-iterations N   ode: dWorldQuickStep iterations (default 50)\n"
+            "      --servo-gain KP        ode: joint position servo gain, 1/s (default 200)\n"
             "      --duration SEC         robot time to stop at (default: the scenario's, else none)\n"
             "      --lockstep-timeout-ms N  lockstep: fault when no answer within N ms (default 10000)\n"
             "      --start-timeout-ms N   lockstep: wait N ms for ismpcd READY (default 30000)\n"
@@ -107,7 +116,8 @@ static int check_prefix(const char *prefix)
 enum {
     OPT_ROBOT = 256, OPT_PLANT, OPT_SCENARIO, OPT_CONFIG, OPT_PREFIX, OPT_LOCKSTEP, OPT_PERIOD,
     OPT_DT, OPT_ZMP_LAG, OPT_DURATION, OPT_LOCKSTEP_TIMEOUT, OPT_START_TIMEOUT, OPT_RT_FACTOR,
-    OPT_STATS_INTERVAL, OPT_EXIT_ON_FAULT, OPT_VERSION
+    OPT_STATS_INTERVAL, OPT_EXIT_ON_FAULT, OPT_VERSION, OPT_MODEL, OPT_POSTURE, OPT_STEPPER,
+    OPT_QUICK_ITERATIONS, OPT_SERVO_GAIN
 };
 
 int simd_parse_args(int argc, char **argv, simd_options_t *o)
@@ -123,6 +133,11 @@ int simd_parse_args(int argc, char **argv, simd_options_t *o)
         {"period", required_argument, NULL, OPT_PERIOD},
         {"dt", required_argument, NULL, OPT_DT},
         {"zmp-lag", required_argument, NULL, OPT_ZMP_LAG},
+        {"model", required_argument, NULL, OPT_MODEL},
+        {"posture", required_argument, NULL, OPT_POSTURE},
+        {"stepper", required_argument, NULL, OPT_STEPPER},
+        {"quick-iterations", required_argument, NULL, OPT_QUICK_ITERATIONS},
+        {"servo-gain", required_argument, NULL, OPT_SERVO_GAIN},
         {"duration", required_argument, NULL, OPT_DURATION},
         {"lockstep-timeout-ms", required_argument, NULL, OPT_LOCKSTEP_TIMEOUT},
         {"start-timeout-ms", required_argument, NULL, OPT_START_TIMEOUT},
@@ -145,6 +160,9 @@ int simd_parse_args(int argc, char **argv, simd_options_t *o)
     o->period = 0.0;
     o->dt = 0.001;
     o->zmp_lag = 0.0;
+    o->stepper = SIMD_STEPPER_WORLD;
+    o->quick_iterations = SIMD_PLANT_QUICK_ITERATIONS_DEFAULT;
+    o->servo_gain = SIMD_PLANT_SERVO_GAIN_DEFAULT;
     o->duration = -1.0;
     o->lockstep_timeout_ms = 10000;
     o->start_timeout_ms = 30000;
@@ -185,6 +203,24 @@ int simd_parse_args(int argc, char **argv, simd_options_t *o)
             break;
         case OPT_DT: bad = parse_double("dt", optarg, 0.0, 1, 1.0, &o->dt) != 0; break;
         case OPT_ZMP_LAG: bad = parse_double("zmp-lag", optarg, 0.0, 0, 10.0, &o->zmp_lag) != 0; break;
+        case OPT_MODEL: o->model_path = optarg; break;
+        case OPT_POSTURE: o->posture_path = optarg; break;
+        case OPT_STEPPER:
+            if (strcmp(optarg, "world") == 0) {
+                o->stepper = SIMD_STEPPER_WORLD;
+            } else if (strcmp(optarg, "quick") == 0) {
+                o->stepper = SIMD_STEPPER_QUICK;
+            } else {
+                fprintf(stderr, "simd: --stepper '%s': unknown stepper (world | quick)\n", optarg);
+                bad = 1;
+            }
+            break;
+        case OPT_QUICK_ITERATIONS:
+            bad = parse_int("quick-iterations", optarg, 1, 100000L, &o->quick_iterations) != 0;
+            break;
+        case OPT_SERVO_GAIN:
+            bad = parse_double("servo-gain", optarg, 0.0, 1, 1e6, &o->servo_gain) != 0;
+            break;
         case OPT_DURATION:
             bad = parse_double("duration", optarg, 0.0, 1, 1e7, &o->duration) != 0;
             break;
@@ -371,7 +407,11 @@ int simd_load_setup(const simd_options_t *o, const char *scenario_path, simd_set
     setup->duration = o->duration > 0.0 ? o->duration : (sc ? sc->duration : -1.0);
     free(sc);
 
-    po->model_path = NULL;
+    po->model_path = o->model_path;
+    po->posture_path = o->posture_path;
+    po->stepper = o->stepper;
+    po->quick_iterations = o->quick_iterations;
+    po->servo_gain = o->servo_gain;
     po->period = o->period > 0.0 ? o->period : (strcmp(po->params.robot, "hrp4") == 0 ? 0.005 : 0.01);
     po->dt = o->dt;
     po->zmp_lag = o->zmp_lag;

@@ -33,6 +33,11 @@ typedef struct {
     double period;             /**< s, control period; 0 until resolved from the robot */
     double dt;                 /**< s, physics substep */
     double zmp_lag;            /**< s */
+    const char *model_path;    /**< --model, NULL: the robot's default model (ODE plant) */
+    const char *posture_path;  /**< --posture, NULL: the robot's default posture (ODE plant) */
+    int stepper;               /**< SIMD_STEPPER_* (--stepper) */
+    int quick_iterations;      /**< --quick-iterations */
+    double servo_gain;         /**< 1/s, --servo-gain */
     double duration;           /**< s, robot time to stop at; < 0: scenario's or none */
     int lockstep_timeout_ms;   /**< ms */
     int start_timeout_ms;      /**< ms */

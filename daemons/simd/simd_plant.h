@@ -36,12 +36,31 @@ extern "C" {
 /** Most pushes a plant holds at once (pending or acting); finished ones free their slot. */
 #define SIMD_PLANT_MAX_PUSHES 32
 
+/** Physics steppers (the ODE plant). */
+enum {
+    SIMD_STEPPER_WORLD = 0, /**< dWorldStep: direct (big-matrix) solve, exact contact forces */
+    SIMD_STEPPER_QUICK = 1  /**< dWorldQuickStep: iterative, faster, less accurate */
+};
+
+/** Default servo gain of the ODE plant's joint position servos (1/s), see plant_ode.cpp. */
+#define SIMD_PLANT_SERVO_GAIN_DEFAULT 200.0
+/** Default dWorldQuickStep iterations. */
+#define SIMD_PLANT_QUICK_ITERATIONS_DEFAULT 50
+
 /** What a plant is created from. */
 typedef struct {
     ismpc_params_t params;     /**< validated robot parameters (preset + overrides): the LIP plant
-                                    uses h_c, g, mass; params.robot names the robot */
+                                    uses h_c, g, mass; params.robot names the robot; the ODE plant
+                                    uses h_c, g (its mass is the model's) */
     const char *model_path;    /**< robot model file (URDF) for a physics plant, NULL: the robot's
-                                    default model; the LIP plant ignores it */
+                                    default model (simd_plant_model_file(robot, "<robot>.urdf"));
+                                    the LIP plant ignores it. Only read during create(). */
+    const char *posture_path;  /**< posture file (kin_posture_load()), NULL: the robot's default
+                                    (models/<robot>/posture.conf); ODE plant only. Only read
+                                    during create(). */
+    int stepper;               /**< SIMD_STEPPER_*; ODE plant only */
+    int quick_iterations;      /**< dWorldQuickStep iterations, >= 1; ODE plant only */
+    double servo_gain;         /**< 1/s, Kp of the joint position servos, > 0; ODE plant only */
     double period;             /**< s, control period: one step(), > 0 */
     double dt;                 /**< s, physics substep, in (0, period] */
     double zmp_lag;            /**< s, first-order lag of the actual ZMP behind the commanded one,
@@ -110,6 +129,35 @@ typedef struct {
 
 /** The LIP plant (plant_lip.c). */
 extern const simd_plant_ops_t simd_plant_lip;
+
+/** The ODE plant (plant_ode.cpp): the robot's URDF model in ODE, joint servos on kinctl's
+ *  targets. */
+extern const simd_plant_ops_t simd_plant_ode;
+
+/** Physics statistics of a plant that has a physics engine. */
+typedef struct {
+    long long steps;        /**< physics steps since create() (resets included) */
+    double step_p50_us;     /**< us, wall time of one physics step (dWorldStep): median */
+    double step_p99_us;     /**< us, 99th percentile */
+    double step_max_us;     /**< us, longest */
+    long long solver_messages; /**< messages of the physics engine (ODE's "LCP internal error"
+                                    and the like), counted instead of printed */
+} simd_plant_physics_t;
+
+/**
+ * @param[out] out  the statistics of @p plant (an instance of @p ops)
+ * @return 1 if the plant has physics statistics (the ODE plant), 0 if not (out zeroed).
+ */
+int simd_plant_physics(const simd_plant_ops_t *ops, const void *plant, simd_plant_physics_t *out);
+
+/** The ODE plant's side of simd_plant_physics(). */
+void simd_plant_ode_physics(const void *plant, simd_plant_physics_t *out);
+
+/**
+ * The path of @p file in the robot's model directory: <source dir>/models/<robot>/<file>.
+ * @return @p buf, or NULL if it does not fit in @p len.
+ */
+const char *simd_plant_model_file(const char *robot, const char *file, char *buf, size_t len);
 
 /** @return the plant called @p name, NULL if there is none. */
 const simd_plant_ops_t *simd_plant_find(const char *name);
