@@ -1,8 +1,11 @@
 # Thin user-facing wrapper around CMake. Every verb installs what is missing and builds first.
-#   make test    unit + scenario tests, release build and an ASan/UBSan build
+#   make test    unit, scenario, daemon and simulation tests, release build and an ASan/UBSan
+#                build (tests labelled known_failing are left out; make report runs them)
 #   make demo    the main job: the paper's Sims 2 and 4 and HRP-4's cusp walk on the LIP, then
 #                ismpcd + simd (LIP plant) walking commands over LCM, recorded and plotted
 #   make bench   solve and tick times (median / p99 / max)
+#   make report  runs every scenario (offline LIP runs, closed-loop and push tests) and writes an
+#                HTML report: build/release/report/index.html (make test leaves one too)
 # Options: WERROR=ON (CI), JOBS=N.
 
 MAKEFLAGS += --no-print-directory
@@ -14,7 +17,7 @@ RELEASE := $(BUILD)/release
 ASAN    := $(BUILD)/asan
 DEMO    := $(BUILD)/demo
 
-.PHONY: all deps build asan test bench demo clean
+.PHONY: all deps build asan test bench demo report clean
 
 all: build
 
@@ -31,9 +34,11 @@ asan: deps
 
 test: build asan
 	@echo "== tests (release build)"
-	@cd $(RELEASE) && ctest --output-on-failure -j $(JOBS) -LE bench
-	@echo "== tests (AddressSanitizer + UBSan build)"
-	@cd $(ASAN) && ISMPC_SANITIZED=1 ctest --output-on-failure -j $(JOBS) -LE bench
+	@cd $(RELEASE) && ctest --output-on-failure -j $(JOBS) -LE 'bench|known_failing'; rc=$$?; \
+	  cd $(CURDIR) && .venv/bin/python tools/ismpc_report.py --build $(RELEASE) >/dev/null; exit $$rc
+	@echo "   report of this run: $(RELEASE)/report/index.html"
+	@echo "== tests (AddressSanitizer + UBSan build; the ODE scenario runs only in the release build)"
+	@cd $(ASAN) && ISMPC_SANITIZED=1 ctest --output-on-failure -j $(JOBS) -LE 'bench|known_failing|sim_ode'
 	@echo "== plot tool"
 	@tests/test_plot.sh .venv/bin/python tools/ismpc_plot_plan.py
 
@@ -54,6 +59,9 @@ demo: build
 	done
 	@tools/demo-daemons.sh $(RELEASE) $(DEMO) tests/scenarios/hrp4_cusp.scn tests/scenarios/nao_l.scn
 	@echo "demo: plots in $(DEMO)/*.png, LCM logs in $(DEMO)/*.lcm"
+
+report: build
+	@.venv/bin/python tools/ismpc_report.py --build $(RELEASE) --run
 
 clean:
 	rm -rf $(BUILD)

@@ -39,6 +39,10 @@
 #include "ismpc_status_t.h"
 #include "ismpcd_input.h"
 #include "ismpcd_plan.h"
+#include "ismpc_qp_file.h"
+
+/** Most QPs --dump-qp writes. */
+#define ISMPCD_MAX_DUMPS 20
 
 #define EXIT_USAGE 1
 #define EXIT_INIT 2
@@ -58,7 +62,8 @@ static void on_signal(int sig)
 
 typedef struct {
     /* options */
-    const char *lcm_url, *robot, *config, *prefix;
+    const char *lcm_url, *robot, *config, *prefix, *dump_dir;
+    int dumped; /* QPs written to dump_dir so far */
     int lockstep, open_loop, mlock, rt_priority, exit_on_fault, quiet;
     double cmd_timeout, stats_interval, duration;
 
@@ -298,6 +303,20 @@ static void check_stale(ismpcd_t *d, double now)
     }
 }
 
+/* --dump-qp: write the tick's QP (the expansion allocates and the file is written here, in the
+ * tick: a debugging aid only). */
+static void dump_qp(ismpcd_t *d)
+{
+    const ismpc_qp_problem_t *qp = ismpc_mpc_last_qp(ismpc_gait_mpc(d->gait));
+    char path[512], err[256];
+    if (!qp || d->dumped >= ISMPCD_MAX_DUMPS)
+        return;
+    snprintf(path, sizeof path, "%s/qp_%06ld.qp", d->dump_dir, (long)d->tick);
+    if (ismpc_qp_file_write(path, qp, err, sizeof err) != 0)
+        fprintf(stderr, "ismpcd: --dump-qp: %s\n", err);
+    d->dumped++;
+}
+
 /* One tick on the latest state (NULL: open loop). Publishes the plan. */
 static void run_tick(ismpcd_t *d, const ismpc_robot_state_t *st)
 {
@@ -344,6 +363,8 @@ static void run_tick(ismpcd_t *d, const ismpc_robot_state_t *st)
             if (d->exit_on_fault)
                 d->failed = 1;
         }
+        if (d->dump_dir && out.mpc.hard_status != ISMPC_QP_SOLVED)
+            dump_qp(d);
         if (solved)
             d->model = next;
         else
@@ -461,9 +482,14 @@ static void usage(FILE *f)
             "      --exit-on-fault      exit (code 3) when a QP cannot be solved\n"
             "      --mlock              lock memory (mlockall); a failure is a warning\n"
             "      --rt-priority N      SCHED_FIFO priority N; a failure is a warning\n"
+            "      --dump-qp DIR        debugging: write the QP of each tick whose hard QP was not\n"
+            "                           solved (the first %d) as DIR/qp_<tick>.qp (ismpc-qp 1;\n"
+            "                           with fallback = soft, the softened problem): file I/O in\n"
+            "                           the tick, not for real-time runs\n"
             "  -q, --quiet              no start-up line\n"
             "  -h, --help               this text\n"
-            "exit codes: 0 stopped, 1 usage, 2 initialisation failed, 3 fault\n");
+            "exit codes: 0 stopped, 1 usage, 2 initialisation failed, 3 fault\n",
+            ISMPCD_MAX_DUMPS);
 }
 
 static int parse_double(const char *opt, const char *s, double lo, double *out)
@@ -483,7 +509,7 @@ static int parse_double(const char *opt, const char *s, double lo, double *out)
 static int parse_options(ismpcd_t *d, int argc, char **argv)
 {
     enum { O_ROBOT = 256, O_CONFIG, O_PREFIX, O_LOCKSTEP, O_OPEN, O_TIMEOUT, O_STATS, O_DURATION,
-           O_EXITF, O_MLOCK, O_RTPRIO };
+           O_EXITF, O_MLOCK, O_RTPRIO, O_DUMP };
     static const struct option opts[] = {
         {"lcm-url", required_argument, 0, 'l'}, {"robot", required_argument, 0, O_ROBOT},
         {"config", required_argument, 0, O_CONFIG}, {"channel-prefix", required_argument, 0, O_PREFIX},
@@ -491,6 +517,7 @@ static int parse_options(ismpcd_t *d, int argc, char **argv)
         {"cmd-timeout", required_argument, 0, O_TIMEOUT}, {"stats-interval", required_argument, 0, O_STATS},
         {"duration", required_argument, 0, O_DURATION}, {"exit-on-fault", no_argument, 0, O_EXITF},
         {"mlock", no_argument, 0, O_MLOCK}, {"rt-priority", required_argument, 0, O_RTPRIO},
+        {"dump-qp", required_argument, 0, O_DUMP},
         {"quiet", no_argument, 0, 'q'}, {"help", no_argument, 0, 'h'}, {0, 0, 0, 0}};
     int c;
     double v;
@@ -521,6 +548,7 @@ static int parse_options(ismpcd_t *d, int argc, char **argv)
             break;
         case O_EXITF: d->exit_on_fault = 1; break;
         case O_MLOCK: d->mlock = 1; break;
+        case O_DUMP: d->dump_dir = optarg; break;
         case O_RTPRIO:
             if (parse_double("rt-priority", optarg, 1.0, &v) || v > 99.0 || v != floor(v)) {
                 fprintf(stderr, "ismpcd: --rt-priority: '%s' is not an integer in 1..99\n", optarg);

@@ -6,7 +6,7 @@
 # the robot ends) and writes OUT/result.json.
 #
 # Usage: run_closed_loop.sh COMMON-OPTIONS --robot nao|hrp4 --scenario FILE [--plant lip|ode]
-#          [--config FILE] [--duration SEC] [--push "T FX FY DT"]... [--expect-fall]
+#          [--config FILE] [--duration SEC] [--push "T FX FY DT"]... [--expect-fall] [--open-loop]
 #   --robot      must match the scenario's `robot` (default: the scenario's)
 #   --plant      simd's plant (default lip)
 #   --config     parameter overrides given to both ismpcd and simd (models/<robot>/gait.conf)
@@ -16,11 +16,12 @@
 #                copy of the scenario (OUT/scenario.scn), which both simd and ismpc-cmd read.
 #   --expect-fall  a fall is the expected outcome (the push search probing past the limit): the
 #                run still fails, but a fall is not reported as simd misbehaving
+#   --open-loop  ismpcd --open-loop: the MPC runs on its own model, not on the measured CoM
 # COMMON-OPTIONS: see tests/daemons/lib.sh. Run inside tools/netns-run; exit 0 pass, 1 fail,
 # 2 set-up error.
 . "$(dirname "$0")/../daemons/lib.sh"
 
-ROBOT= SCENARIO= PLANT=lip CONFIG= DURATION= EXPECT_FALL=0
+ROBOT= SCENARIO= PLANT=lip CONFIG= DURATION= EXPECT_FALL=0 OPEN_LOOP=()
 PUSHES=()
 set -- "${ARGS[@]}"
 while [ $# -gt 0 ]; do
@@ -32,12 +33,13 @@ while [ $# -gt 0 ]; do
     --duration) DURATION=$2; shift 2 ;;
     --push) PUSHES+=("$2"); shift 2 ;;
     --expect-fall) EXPECT_FALL=1; shift ;;
+    --open-loop) OPEN_LOOP=(--open-loop); shift ;; # ismpcd on its own model, not the measured CoM
     *) setup_error "unknown option $1" ;;
     esac
 done
 [ -n "$SCENARIO" ] || setup_error "--scenario FILE is needed"
 require_files "$ISMPCD" "$SIMD" "$CMD" "$SCENARIO" ${CONFIG:+"$CONFIG"}
-TEST_NAME="$TEST_NAME[$(basename "$SCENARIO" .scn)${PUSHES[*]:+ +push}, $PLANT]"
+TEST_NAME="$TEST_NAME[$(basename "$SCENARIO" .scn)${PUSHES[*]:+ +push}, $PLANT${OPEN_LOOP[*]:+, open loop}]"
 
 # `key = value` of the scenario (first occurrence), comments stripped
 scenario_key() {
@@ -69,7 +71,7 @@ GEN_DURATION=$(awk -v d="$DURATION" 'BEGIN { printf "%d", d + 2.999 }')
 WALL=$(awk -v d="$DURATION" 'BEGIN { printf "%d", 60 + 10 * d }') # s wall, generous (x SCALE)
 
 start_logger
-NICE=$LOCKSTEP_NICE start ismpcd "$WALL" "$ISMPCD" --lockstep --robot "$ROBOT" "${CONFIG_OPT[@]}" \
+NICE=$LOCKSTEP_NICE start ismpcd "$WALL" "$ISMPCD" --lockstep "${OPEN_LOOP[@]}" --robot "$ROBOT" "${CONFIG_OPT[@]}" \
     --duration "$GEN_DURATION"
 wait_status ismpcd READY 10 && wait_logging 5 || exit 1
 # the player first: it only publishes on states, so it must be listening before simd starts
