@@ -2,7 +2,8 @@
 #   make test    unit, scenario, daemon and simulation tests, release build and an ASan/UBSan
 #                build (tests labelled known_failing are left out; make report runs them)
 #   make demo    the main job: the paper's Sims 2 and 4 and HRP-4's cusp walk on the LIP, then
-#                ismpcd + simd (LIP plant) walking commands over LCM, recorded and plotted
+#                ismpcd + simd walking commands over LCM (LIP plant; then the simulated HRP-4 in
+#                ODE through the cusp, ismpcd open loop), recorded, plotted and rendered
 #   make bench   solve and tick times (median / p99 / max)
 #   make report  runs every scenario (offline LIP runs, closed-loop and push tests) and writes an
 #                HTML report: build/release/report/index.html (make test leaves one too)
@@ -58,6 +59,7 @@ demo: build
 	  [ $$rc -eq 0 ] || [ $$rc -eq 3 ] || exit $$rc; \
 	done
 	@tools/demo-daemons.sh $(RELEASE) $(DEMO) tests/scenarios/hrp4_cusp.scn tests/scenarios/nao_l.scn
+	@tools/demo-daemons.sh $(RELEASE) $(DEMO) --plant ode --open-loop tests/scenarios/hrp4_cusp.scn
 	@echo "demo: plots in $(DEMO)/*.png, LCM logs in $(DEMO)/*.lcm"
 
 report: build

@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
-# make demo, daemon part: ismpcd + simd (LIP plant) in lockstep walk a scenario's command
-# sequence played by ismpc-cmd, lcm-logger records every channel, ismpc-plot draws the log.
+# make demo, daemon part: ismpcd + simd in lockstep walk a scenario's command sequence played by
+# ismpc-cmd, lcm-logger records every channel, ismpc-plot draws the log; with the ODE plant,
+# ismpc-render also draws a stroboscopic view of the robot.
 # Runs itself inside tools/netns-run (a private network namespace: nothing leaves this machine).
-#   tools/demo-daemons.sh BUILD_DIR OUT_DIR SCENARIO...
+#   tools/demo-daemons.sh BUILD_DIR OUT_DIR [--plant lip|ode] [--open-loop] SCENARIO...
+# --plant ode walks the robot's model (models/<robot>/, with its gait.conf given to both daemons);
+# --open-loop runs ismpcd on its own model's state.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 if [ -z "${ISMPC_IN_NETNS:-}" ]; then
@@ -11,21 +14,34 @@ if [ -z "${ISMPC_IN_NETNS:-}" ]; then
 fi
 build=$1 out=$2
 shift 2
+plant=lip open_loop=()
+while [ $# -gt 0 ]; do
+  case "$1" in
+  --plant) plant=$2; shift 2 ;;
+  --open-loop) open_loop=(--open-loop); shift ;;
+  *) break ;;
+  esac
+done
+src=$(cd "$here/.." && pwd)
 mkdir -p "$out"
 for scn in "$@"; do
   name=$(basename "$scn" .scn)
   robot=$(sed -n 's/^[[:space:]]*robot[[:space:]]*=[[:space:]]*\([a-z0-9]*\).*/\1/p' "$scn" | head -n1)
-  log="$out/daemons_$name.lcm"
-  echo "== daemons: $name ($robot, lockstep, LIP plant)"
+  config=()
+  [ "$plant" = lip ] || config=(--config "$src/models/$robot/gait.conf")
+  tag=$name
+  [ "$plant" = lip ] || tag=${name}_$plant
+  log="$out/daemons_$tag.lcm"
+  echo "== daemons: $name ($robot, lockstep, $plant plant${open_loop[*]:+, ismpcd open loop})"
   rm -f "$log"
   /usr/bin/lcm-logger --lcm-url="$LCM_DEFAULT_URL" -f -q "$log" &
   logger=$!
-  "$build/ismpcd" --lockstep --robot "$robot" -q &
+  "$build/ismpcd" --lockstep "${open_loop[@]}" --robot "$robot" "${config[@]}" -q &
   gait=$!
   "$build/ismpc-cmd" --scenario "$scn" -q &
   cmd=$!
   rc=0
-  "$build/simd" --lockstep --plant lip --robot "$robot" --scenario "$scn" || rc=$?
+  "$build/simd" --lockstep --plant "$plant" --robot "$robot" --scenario "$scn" "${config[@]}" || rc=$?
   wait "$cmd" || true
   kill -TERM "$gait" 2>/dev/null || true
   wait "$gait" || true
@@ -33,5 +49,9 @@ for scn in "$@"; do
   kill -INT "$logger" 2>/dev/null || true
   wait "$logger" || true
   [ "$rc" -eq 0 ] || { echo "demo: simd ended with exit code $rc on $name" >&2; exit "$rc"; }
-  "$build/ismpc-plot" "$log" -o "$out/daemons_$name" --title "$name: ismpcd + simd (LIP), lockstep"
+  "$build/ismpc-plot" "$log" -o "$out/daemons_$tag" --title "$name: ismpcd + simd ($plant), lockstep"
+  if [ "$plant" = ode ] && [ -x "$build/ismpc-render" ]; then
+    "$build/ismpc-render" --log "$log" --robot "$robot" --strobe 12 --camera three-quarter \
+      --size 1024x640 --out "$out/daemons_${tag}_strobe.png"
+  fi
 done
