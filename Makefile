@@ -4,7 +4,8 @@
 #   make demo    the main job: the paper's Sims 2 and 4 and HRP-4's cusp walk on the LIP, then
 #                ismpcd + simd walking commands over LCM (LIP plant; then the simulated HRP-4 in
 #                ODE through the cusp, ismpcd open loop), recorded, plotted and rendered
-#   make bench   solve and tick times (median / p99 / max)
+#   make bench   solve and tick times (median / p99 / max), LCM latency, real-time runs, the
+#                simulation's real-time factor and physics step, push recovery
 #   make report  runs every scenario (offline LIP runs, closed-loop and push tests) and writes an
 #                HTML report: build/release/report/index.html (make test leaves one too)
 # Options: WERROR=ON (CI), JOBS=N.
@@ -49,6 +50,10 @@ bench: build
 	@tests/daemons/bench_latency.sh $(RELEASE)
 	@echo; echo "== real time: HRP-4 at 200 Hz for 20 s (deadline 5 ms per tick)"
 	@cd $(RELEASE) && ctest -R daemon_timing_hrp4 -V 2>&1 | grep -E 'ok |FAIL|info ' || true
+	@echo; echo "== simulation: real-time factor and physics step (ODE plant, lockstep, ismpcd in the loop)"
+	@tests/sim/bench_sim.sh $(RELEASE)
+	@echo; echo "== push recovery: largest push survived (LIP plant; the ODE robots do not walk closed loop yet)"
+	@.venv/bin/python tests/sim/push_recovery.py --build $(RELEASE) --plant lip
 
 demo: build
 	@mkdir -p $(DEMO)

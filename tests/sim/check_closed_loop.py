@@ -58,6 +58,11 @@ ROBOTS = {
 }
 
 # ---- bounds -------------------------------------------------------------------------------------
+# Fraction of the states / plans the recording may miss (lcm-logger 1.3.1 loses messages when it
+# is starved of CPU: a lockstep run publishes ~800 messages per s of wall time). simd's own
+# counters still check the protocol; the metrics below use what the log holds.
+RECORDER_LOSS = 0.02
+
 BOUNDS = {
     # The LIP plant is the MPC's own model, solved exactly, with kinematic feet that reach their
     # references: every error is rounding (1e-9 leaves six orders of magnitude of margin on 1e-15
@@ -407,7 +412,10 @@ def main():
     t_last = run.t[run.seqs[-1]]
 
     # protocol, health, fall
-    n = lcmtest.check_lockstep(c, log)
+    # the recording may miss a few messages (lcm-logger starved on a loaded machine): the
+    # protocol itself is simd's own fault counters (check_final_faults below: no lockstep
+    # timeout, nothing dropped) and its tick count
+    n = lcmtest.check_lockstep(c, log, max_recorder_loss=RECORDER_LOSS)
     ticks = round(args.duration / period)
     lcmtest.check_decodes(c, log)
     fallen = [run.t[q] for q in run.seqs if run.states[q].flags & ismpc.robot_state_t.FLAG_FALLEN]
