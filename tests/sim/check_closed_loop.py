@@ -77,7 +77,9 @@ BOUNDS = {
         "rest_speed": 0.01,                         # m/s, "at rest" at the end (as check_walk)
     },
     # The ODE plant: a multibody robot tracking the plan with its own joint control and contacts.
-    # First guesses, to be tightened once it runs (the brief's starting values).
+    # HRP-4's walks (ismpcd open loop) measure up to 13 mm RMS / 29 mm max CoM tracking, 19 mm
+    # landing error, 18 mm final CoM error (README table): these bounds leave about 1.5-2 x; NAO's
+    # are tighter below.
     "ode": {
         "com_xy_rms": 0.02, "com_xy_max": 0.05,
         "com_z_rms": 0.02, "com_z_max": 0.05,
@@ -89,6 +91,10 @@ BOUNDS = {
     },
 }
 ROBOT_BOUNDS = {  # (plant, robot) -> overrides of BOUNDS[plant]
+    # NAO (ismpcd open loop) measures up to 4.2 mm RMS / 7.1 mm max CoM tracking, 5.5 mm landing
+    # error, 0.024 rad landing yaw, 5.1 mm final CoM error: about 2 x of margin
+    ("ode", "nao"): {"com_xy_rms": 0.01, "com_xy_max": 0.02, "land_pos_rms": 0.01,
+                     "land_pos_max": 0.015, "land_yaw_max": 0.05, "final_com_vs_plan": 0.015},
 }
 # Where the scenario's commands take the robot (m, rad), any plant: the generator ends with a last
 # step beside the support foot, so where the CoM comes to rest is quantised by a step, and the
