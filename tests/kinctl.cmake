@@ -1,7 +1,7 @@
 # The robot model and the kinematic controller (daemons/kinctl), through their C API: hand-written
 # URDF fixtures in tests/data/kinctl/ and the shipped models in models/ (ISMPC_SOURCE_DIR).
 if(TARGET ismpc_kinctl)
-  add_executable(test_kinctl tests/test_kinctl.c)
+  add_executable(test_kinctl tests/test_kinctl.c tests/alloc_counter.c)
   target_link_libraries(test_kinctl ismpc_kinctl PkgConfig::CHECK m)
   # the library is C++: link with the C++ driver (libstdc++)
   set_target_properties(test_kinctl PROPERTIES LINKER_LANGUAGE CXX)

@@ -9,66 +9,19 @@
 
 #include "ismpc.h"
 #include "ismpc_test_util.h"
+#include "alloc_counter.h"
 
-static volatile int counting;
-static volatile long allocations;
-
-#if defined(__SANITIZE_ADDRESS__)
-/* from the sanitizer runtime (sanitizer/allocator_interface.h, which gcc does not install) */
-int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void *, size_t),
-                                              void (*free_hook)(const volatile void *));
-static void on_malloc(const volatile void *p, size_t n)
-{
-    (void)p;
-    (void)n;
-    if (counting)
-        allocations++;
-}
-static void on_free(const volatile void *p)
-{
-    (void)p;
-}
-static void install_counter(void)
-{
-    __sanitizer_install_malloc_and_free_hooks(on_malloc, on_free);
-}
-#else
-extern void *__libc_malloc(size_t n);
-extern void *__libc_calloc(size_t n, size_t size);
-extern void *__libc_realloc(void *p, size_t n);
-void *malloc(size_t n)
-{
-    if (counting)
-        allocations++;
-    return __libc_malloc(n);
-}
-void *calloc(size_t n, size_t size)
-{
-    if (counting)
-        allocations++;
-    return __libc_calloc(n, size);
-}
-void *realloc(void *p, size_t n)
-{
-    if (counting)
-        allocations++;
-    return __libc_realloc(p, n);
-}
-static void install_counter(void)
-{
-}
-#endif
 
 START_TEST(the_counter_counts)
 {
     void *volatile p;
-    install_counter();
-    allocations = 0;
-    counting = 1;
+    alloc_counter_install();
+    alloc_count = 0;
+    alloc_counting = 1;
     p = malloc(64);
-    counting = 0;
+    alloc_counting = 0;
     free(p);
-    ck_assert_int_eq(allocations, 1);
+    ck_assert_int_eq(alloc_count, 1);
 }
 END_TEST
 
@@ -97,14 +50,14 @@ static void run_without_allocating(const char *file, const char *extra_beta)
     memset(&rs, 0, sizeof rs);
     rs.analyse_feasibility = 1;
     ck_assert_int_eq(ismpc_runner_init(&r, mem, need, sc, &rs, err, sizeof err), ISMPC_OK);
-    install_counter();
-    allocations = 0;
-    counting = 1;
+    alloc_counter_install();
+    alloc_count = 0;
+    alloc_counting = 1;
     for (k = 0; k < 300 && ismpc_runner_state(r) == ISMPC_RUN_RUNNING; k++)
         ismpc_runner_step(r, &rec);
-    counting = 0;
+    alloc_counting = 0;
     ck_assert_int_eq(k, 300);
-    ck_assert_msg(allocations == 0, "%s: %ld allocations in 300 ticks", file, allocations);
+    ck_assert_msg(alloc_count == 0, "%s: %ld allocations in 300 ticks", file, alloc_count);
     free(mem);
     free(sc);
 }

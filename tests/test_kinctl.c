@@ -15,61 +15,13 @@
 
 #include "kin_model.h"
 #include "kinctl.h"
+#include "alloc_counter.h"
 
 static const double PI = 3.14159265358979323846;
 #define DEG (PI / 180.0)
 
 #define DATA(name) KINCTL_TEST_DATA "/" name
 
-/* Counting allocations (kinctl_step() must not allocate): the allocator is interposed in a plain
-   build; under AddressSanitizer its hooks count. */
-static volatile int counting;
-static volatile long allocations;
-
-#if defined(__SANITIZE_ADDRESS__)
-int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void *, size_t),
-                                              void (*free_hook)(const volatile void *));
-static void on_malloc(const volatile void *p, size_t n)
-{
-    (void)p;
-    (void)n;
-    if (counting)
-        allocations++;
-}
-static void on_free(const volatile void *p)
-{
-    (void)p;
-}
-static void install_counter(void)
-{
-    __sanitizer_install_malloc_and_free_hooks(on_malloc, on_free);
-}
-#else
-extern void *__libc_malloc(size_t n);
-extern void *__libc_calloc(size_t n, size_t size);
-extern void *__libc_realloc(void *p, size_t n);
-void *malloc(size_t n)
-{
-    if (counting)
-        allocations++;
-    return __libc_malloc(n);
-}
-void *calloc(size_t n, size_t size)
-{
-    if (counting)
-        allocations++;
-    return __libc_calloc(n, size);
-}
-void *realloc(void *p, size_t n)
-{
-    if (counting)
-        allocations++;
-    return __libc_realloc(p, n);
-}
-static void install_counter(void)
-{
-}
-#endif
 
 /* Small helpers -------------------------------------------------------------------------------- */
 
@@ -639,12 +591,12 @@ static void rig_stand(rig_t *r)
     kinctl_report_t rep;
     kin_status s;
     long allocs;
-    install_counter();
-    allocations = 0;
-    counting = 1;
+    alloc_counter_install();
+    alloc_count = 0;
+    alloc_counting = 1;
     s = kinctl_stand(r->kc, (const double(*)[3])r->foot, yaw, r->com, 0.0, &rep);
-    counting = 0;
-    allocs = allocations;
+    alloc_counting = 0;
+    allocs = alloc_count;
     ck_assert_int_eq(s, KIN_OK);
     ck_assert_msg(allocs == 0, "kinctl_stand allocated %ld times", allocs);
     ck_assert(rep.com_error < 1e-5 && rep.foot_error[0] < 1e-5 && rep.foot_error[1] < 1e-5);
@@ -838,13 +790,13 @@ static void run_shift_and_swing(rig_t *r, double period, run_stats_t *st, int co
             ref.foot_pos[1][2] = r->foot[1][2] + 0.02 * sin(PI * s);
         }
         /* no Check assertion while counting: they allocate */
-        allocations = 0;
-        counting = count_allocations;
+        alloc_count = 0;
+        alloc_counting = count_allocations;
         clock_gettime(CLOCK_MONOTONIC, &t0);
         status = kinctl_step(r->kc, &ref, q, qd, &rep);
         clock_gettime(CLOCK_MONOTONIC, &t1);
-        counting = 0;
-        allocs = allocations;
+        alloc_counting = 0;
+        allocs = alloc_count;
         ck_assert_int_eq(status, KIN_OK);
         ck_assert_msg(allocs == 0, "kinctl_step allocated %ld times", allocs);
         if (st->ticks < 1024)
@@ -899,13 +851,13 @@ START_TEST(test_step_tracks_shift_and_swing)
     run_stats_t st;
     kin_model_t *m = NULL;
     long allocs;
-    install_counter();
+    alloc_counter_install();
     /* the counter counts: loading allocates */
-    allocations = 0;
-    counting = 1;
+    alloc_count = 0;
+    alloc_counting = 1;
     kin_model_load(DATA("biped.urdf"), &m, NULL, 0);
-    counting = 0;
-    allocs = allocations;
+    alloc_counting = 0;
+    allocs = alloc_count;
     ck_assert_int_gt(allocs, 0);
     kin_model_free(m);
     rig_setup(&r, DATA("biped.urdf"), DATA("biped_posture.conf"), 0.01);
@@ -1039,7 +991,7 @@ static void check_robot(const char *robot, double period)
     snprintf(posture, sizeof posture, "%s/models/%s/posture.conf", ISMPC_SOURCE_DIR, robot);
     ck_assert_msg(file_exists(urdf), "%s is missing", urdf);
     ck_assert_msg(file_exists(posture), "%s is missing", posture);
-    install_counter();
+    alloc_counter_install();
     rig_setup(&r, urdf, posture, period);
     rig_stand(&r);
     check_config_meets(&r, (const double(*)[3])r.foot, (const double[2]){0, 0}, r.com, 1e-5);
