@@ -3,7 +3,9 @@
 #               with the robot where its shapes project, a reference picture within a tolerance,
 #               determinism, the PNG writer's failure paths, NAO and HRP-4 when their models exist
 #   render_cli  the tool on logs written by render_make_log: snapshots, composites, the same PNG
-#               twice, and bad input (missing channels, model, output path): exit 2, no files
+#               twice, a LIP-plant log (no joints) with --no-robot, its pictures not blank
+#               (render_png_check), and bad input (missing channels, model, output path, a LIP
+#               log without --no-robot): exit 2, no files
 # Both pin the software rasteriser (llvmpipe, one thread) so that pictures are reproducible.
 if(ISMPC_HAVE_RENDER)
   set(render_test_env "GALLIUM_DRIVER=llvmpipe;LP_NUM_THREADS=1")
@@ -26,10 +28,12 @@ if(ISMPC_HAVE_RENDER)
   add_executable(render_make_log tests/render/make_log.c)
   target_link_libraries(render_make_log ismpc_kinctl ismpc_lcmtypes m)
   set_target_properties(render_make_log PROPERTIES LINKER_LANGUAGE CXX)
+  add_executable(render_png_check tests/render/png_check.c)
+  target_link_libraries(render_png_check PkgConfig::ISMPC_LIBPNG)
   add_test(NAME render_cli
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/render/test_render_cli.sh
                    $<TARGET_FILE:ismpc-render> $<TARGET_FILE:render_make_log>
-                   ${CMAKE_CURRENT_SOURCE_DIR}/tests/render)
+                   ${CMAKE_CURRENT_SOURCE_DIR}/tests/render $<TARGET_FILE:render_png_check>)
   set_tests_properties(render_cli PROPERTIES ENVIRONMENT "${render_test_env}" TIMEOUT 300
                        LABELS render)
 endif()

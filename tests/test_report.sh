@@ -10,7 +10,10 @@
 #   sim_nao_rotate    registered in CTestTestfile.cmake, never run           -> NOT RUN
 # and checks index.html names every one, marks it right and references existing images, on a
 # first run and on a second one (the pictures kept), that ctest's LastTest.log is left as it was,
-# and that an unwritable --out or a missing --build gives exit 2.
+# and that an unwritable --out or a missing --build gives exit 2. The tiny logs have no joint
+# states (as the LIP plant's): when the real build tree (TYPES_DIR/../..) has ismpc-render, it is
+# linked into the fake one and each such run must get a --no-robot snapshot; without it, the page
+# must say that ismpc-render is not built.
 # Usage: tests/test_report.sh PYTHON REPORT_SCRIPT TYPES_DIR (<build>/lcmgen/python)
 # Exit 0 if every check passes, 1 (a message per failed check) otherwise, 2 bad usage.
 
@@ -34,6 +37,14 @@ fail() {
 
 # ---- the fake build tree ----------------------------------------------------------------------
 mkdir -p "$B/lcmgen" && ln -s "$TYPES" "$B/lcmgen/python"
+RENDER=$(cd "$TYPES/../.." && pwd)/ismpc-render
+if [ -x "$RENDER" ]; then
+    ln -s "$RENDER" "$B/ismpc-render"
+    : "${GALLIUM_DRIVER:=llvmpipe}" "${LP_NUM_THREADS:=1}"
+    export GALLIUM_DRIVER LP_NUM_THREADS
+else
+    RENDER=
+fi
 "$PYTHON" - "$B" "$TYPES" <<'PY' || { echo "$0: cannot write the fake build tree" >&2; exit 2; }
 import json, os, sys, time
 build, types = sys.argv[1], sys.argv[2]
@@ -175,10 +186,22 @@ for pass in 1 2; do
     grep -q "sim_nao_l/result.json: unreadable" "$WORK/err" || fail "run $pass: bad JSON not reported on stderr"
     grep -q "no pushed run: the unpushed walk .*fell" "$INDEX" || fail "run $pass: the stale pushed run was not set aside"
     grep -q "diverged" "$INDEX" || fail "run $pass: sim1_standard's end not shown"
-    grep -q "no snapshot: the log has no joint states" "$INDEX" || fail "run $pass: no reason for the missing snapshot"
+    if grep -q "no snapshot: the log has no joint states" "$INDEX"; then
+        fail "run $pass: a log without joint states still gets no snapshot"
+    fi
+    if [ -n "$RENDER" ]; then
+        grep -q "stroboscopic snapshot, 8 CoM markers (no joint states" "$INDEX" ||
+            fail "run $pass: no --no-robot snapshot of the runs without joint states"
+        if grep -q "no snapshot: ismpc-render" "$INDEX"; then
+            fail "run $pass: ismpc-render failed: $(grep "no snapshot" "$INDEX" | head -3)"
+        fi
+    else
+        grep -q "no snapshot: ismpc-render is not built" "$INDEX" ||
+            fail "run $pass: no reason for the missing snapshot"
+    fi
 
     # images: every one referenced exists, relative, and the passing run has its three plots
-    "$PYTHON" - "$INDEX" <<'PY' || fail "run $pass: image references"
+    RENDER=$RENDER "$PYTHON" - "$INDEX" <<'PY' || fail "run $pass: image references"
 import os, re, sys
 index = sys.argv[1]
 page = open(index).read()
@@ -187,8 +210,9 @@ assert srcs, "no images at all"
 for s in srcs:
     assert not os.path.isabs(s) and "://" not in s, f"not a relative path: {s}"
     assert os.path.isfile(os.path.join(os.path.dirname(index), s)), f"missing image {s}"
+snapshots = ("sim_nao_forward_strobe.png",) if os.environ.get("RENDER") else ()  # --no-robot
 for want in ("sim_nao_forward_top.png", "sim_nao_forward_xy.png", "sim_nao_forward_timing.png",
-             "sim4_periodic_timing.png", "sim_hrp4_l_top.png"):
+             "sim4_periodic_timing.png", "sim_hrp4_l_top.png") + snapshots:
     assert any(s.endswith(want) for s in srcs), f"{want} not referenced"
 assert "<script" not in page and "http" not in page.replace('lang=', ''), "scripts or network references"
 PY

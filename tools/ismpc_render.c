@@ -9,6 +9,11 @@
  * state nearest T, the footsteps stepped on so far (each plan's support foot) and those the plan
  * at T still has ahead (lighter), and the CoM and ZMP paths up to T.
  *
+ * A log without joint states (the LIP plant's: num_joints = 0) has no robot to draw: --no-robot
+ * draws the rest of the scene, with a marker at the CoM for each pose (one for a snapshot, one per
+ * pose of a composite), and frames the footsteps, paths and markers instead of the robot. The
+ * model is then optional: it only sizes the footprints.
+ *
  * Several pictures are written all or none: each goes to a temporary file next to its
  * destination, and the files are renamed only once every picture has been drawn.
  *
@@ -48,6 +53,8 @@
 #define ERR_LEN 512
 #define SNAPSHOT_MARGIN 1.25    /* the robot takes up 1 / 1.25 of a snapshot */
 #define STROBE_MARGIN 1.08
+#define MARKER_PER_FOOT 0.15    /* --no-robot: CoM marker radius / footprint length */
+#define TALL_COM 0.5            /* m, a CoM this high is a tall robot's: a coarser grid */
 
 #ifndef ISMPC_SOURCE_DIR
 #define ISMPC_SOURCE_DIR "."
@@ -71,6 +78,9 @@ typedef struct {
     int supersample;
     int collision;
     int need_plan;
+    int no_robot;            /* 1: CoM markers instead of the robot, the model optional */
+    int robot_given;         /* --robot on the command line (else the default, nao) */
+    int urdf_given;
     int verbose;
 } options_t;
 
@@ -125,13 +135,18 @@ static void usage(FILE *out)
             "  --supersample K       draw at K times the size and average down (1..4, default 2)\n"
             "  --collision           draw the collision shapes instead of the visual ones\n"
             "  --no-plan             a log without plans: no footsteps drawn\n"
+            "  --no-robot            a log without joint states (simd --plant lip): no robot, a\n"
+            "                        CoM marker (sphere, line to the ground) for each pose, the\n"
+            "                        camera framing footsteps and paths; the model then only sizes\n"
+            "                        the footprints (without --urdf/--robot: NAO's 0.160x0.088 m)\n"
             "  --channel-prefix P    channel prefix in the log (default ISMPC_)\n"
             "  --torso-frame NAME    model frame of robot_state_t.torso_pos/quat (default torso)\n"
             "  --sole-frames L,R     sole frames sizing the footprints (default l_sole,r_sole)\n"
             "  -v, --verbose         renderer and time per picture on stderr\n"
             "  -h, --help            this text\n"
             "Colours: footsteps blue (left) and red (right), lighter while still planned; CoM\n"
-            "path black, measured ZMP path green; earlier poses of a composite lighter.\n"
+            "path black, measured ZMP path green; CoM markers orange; earlier poses of a composite\n"
+            "lighter.\n"
             "Written files are listed on stdout. Exit: 0 written, 1 usage, 2 error (nothing\n"
             "written: no partial files are left).\n");
 }
@@ -206,7 +221,8 @@ static int ends_with_png(const char *s)
 static int parse_options(int argc, char **argv, options_t *o, char *urdf_buf, size_t urdf_len)
 {
     enum { O_LOG = 256, O_URDF, O_ROBOT, O_OUT, O_AT, O_STROBE, O_STROBE_INTERVAL, O_FROM, O_TO,
-           O_CAMERA, O_SIZE, O_SUPERSAMPLE, O_COLLISION, O_NO_PLAN, O_PREFIX, O_TORSO, O_SOLES };
+           O_CAMERA, O_SIZE, O_SUPERSAMPLE, O_COLLISION, O_NO_PLAN, O_NO_ROBOT, O_PREFIX, O_TORSO,
+           O_SOLES };
     static const struct option longopts[] = {
         {"log", required_argument, NULL, O_LOG},
         {"urdf", required_argument, NULL, O_URDF},
@@ -222,6 +238,7 @@ static int parse_options(int argc, char **argv, options_t *o, char *urdf_buf, si
         {"supersample", required_argument, NULL, O_SUPERSAMPLE},
         {"collision", no_argument, NULL, O_COLLISION},
         {"no-plan", no_argument, NULL, O_NO_PLAN},
+        {"no-robot", no_argument, NULL, O_NO_ROBOT},
         {"channel-prefix", required_argument, NULL, O_PREFIX},
         {"torso-frame", required_argument, NULL, O_TORSO},
         {"sole-frames", required_argument, NULL, O_SOLES},
@@ -247,13 +264,17 @@ static int parse_options(int argc, char **argv, options_t *o, char *urdf_buf, si
     while ((c = getopt_long(argc, argv, "vh", longopts, NULL)) != -1) {
         switch (c) {
         case O_LOG: o->log_path = optarg; break;
-        case O_URDF: o->urdf_path = optarg; break;
+        case O_URDF:
+            o->urdf_path = optarg;
+            o->urdf_given = 1;
+            break;
         case O_ROBOT:
             if (strcmp(optarg, "nao") && strcmp(optarg, "hrp4")) {
                 fprintf(stderr, PROG ": --robot '%s': nao or hrp4\n", optarg);
                 return 1;
             }
             o->robot = optarg;
+            o->robot_given = 1;
             break;
         case O_OUT: o->out = optarg; break;
         case O_AT:
@@ -311,6 +332,7 @@ static int parse_options(int argc, char **argv, options_t *o, char *urdf_buf, si
             break;
         case O_COLLISION: o->collision = 1; break;
         case O_NO_PLAN: o->need_plan = 0; break;
+        case O_NO_ROBOT: o->no_robot = 1; break;
         case O_PREFIX: o->prefix = optarg; break;
         case O_TORSO: o->torso_frame = optarg; break;
         case O_SOLES: {
@@ -521,13 +543,14 @@ static long state_at(const recording_t *r, double t)
 /* ---- one picture ---------------------------------------------------------------------------- */
 
 typedef struct {
-    const kin_model_t *model;
+    const kin_model_t *model;   /* NULL: --no-robot without a model */
     int torso_frame;
     double foot_size[2];
     double grid_step;
     /* scratch, sized once */
-    kin_pose_t *poses;          /* [MAX_STROBE * num_bodies] */
+    kin_pose_t *poses;          /* [MAX_STROBE * num_bodies], NULL with --no-robot */
     scene_pose_t robots[MAX_STROBE];
+    scene_marker_t markers[MAX_STROBE];
     scene_footstep_t *steps;    /* [MAX_FOOTSTEPS] */
     double *com, *zmp;          /* [3 * n_states] */
 } drawing_t;
@@ -579,8 +602,8 @@ static int pose_robot(const options_t *o, drawing_t *d, const state_rec_t *s, ki
     const int nj = kin_model_num_joints(d->model);
     if (s->num_joints != nj) {
         fprintf(stderr, PROG ": %s: the state at t = %.3f s has %d joints, the model %s has %d "
-                        "(another robot's log?)\n", o->log_path, s->t, s->num_joints,
-                o->urdf_path, nj);
+                        "(%s)\n", o->log_path, s->t, s->num_joints, o->urdf_path, nj,
+                s->num_joints == 0 ? "a LIP-plant log? use --no-robot" : "another robot's log?");
         return -1;
     }
     if (scene_robot_poses(d->model, d->torso_frame, s->torso_pos, s->torso_quat, s->q, poses)) {
@@ -595,10 +618,10 @@ static int pose_robot(const options_t *o, drawing_t *d, const state_rec_t *s, ki
 static int build_scene(const options_t *o, const recording_t *r, drawing_t *d,
                        const picture_t *pic, scene_t *scene, scene_camera_t *cam)
 {
-    const int nb = kin_model_num_bodies(d->model);
-    double t0, t1;
+    const int nb = d->model ? kin_model_num_bodies(d->model) : 0;
+    double t0, t1, times[MAX_STROBE];
     long first, last, k;
-    int n_robots = 0, i;
+    int n_poses = 0, i;
     memset(scene, 0, sizeof *scene);
     scene->model = d->model;
     scene->collision_geoms = o->collision;
@@ -606,7 +629,6 @@ static int build_scene(const options_t *o, const recording_t *r, drawing_t *d,
     scene->foot_size[1] = d->foot_size[1];
     scene->grid_step = d->grid_step;
     if (pic->strobe) {
-        double times[MAX_STROBE];
         t0 = isnan(o->from) ? r->states[0].t : o->from;
         t1 = isnan(o->to) ? r->states[r->n_states - 1].t : o->to;
         if (state_at(r, t0) < 0 || state_at(r, t1) < 0 || t1 < t0) {
@@ -617,26 +639,17 @@ static int build_scene(const options_t *o, const recording_t *r, drawing_t *d,
         }
         if (o->strobe_count) {
             for (i = 0; i < o->strobe_count; i++)
-                times[n_robots++] = o->strobe_count == 1
-                                        ? t1 : t0 + (t1 - t0) * i / (o->strobe_count - 1);
+                times[n_poses++] = o->strobe_count == 1
+                                       ? t1 : t0 + (t1 - t0) * i / (o->strobe_count - 1);
         } else {
             for (i = 0; t0 + i * o->strobe_interval <= t1 + 1e-9; i++) {
-                if (n_robots == MAX_STROBE) {
+                if (n_poses == MAX_STROBE) {
                     fprintf(stderr, PROG ": --strobe-interval %g: more than %d poses in %.3f .. "
                                     "%.3f s\n", o->strobe_interval, MAX_STROBE, t0, t1);
                     return -1;
                 }
-                times[n_robots++] = t0 + i * o->strobe_interval;
+                times[n_poses++] = t0 + i * o->strobe_interval;
             }
-        }
-        for (i = 0; i < n_robots; i++) {
-            kin_pose_t *poses = d->poses + (size_t)i * (size_t)nb;
-            if (pose_robot(o, d, &r->states[state_at(r, times[i])], poses) != 0)
-                return -1;
-            d->robots[i].poses = poses;
-            d->robots[i].fade = n_robots == 1 ? STROBE_MIN_FADE
-                                : STROBE_MAX_FADE + (STROBE_MIN_FADE - STROBE_MAX_FADE) * i /
-                                                        (n_robots - 1);
         }
     } else {
         t1 = pic->t;
@@ -646,14 +659,36 @@ static int build_scene(const options_t *o, const recording_t *r, drawing_t *d,
             return -1;
         }
         t0 = r->states[0].t;
-        if (pose_robot(o, d, &r->states[state_at(r, t1)], d->poses) != 0)
-            return -1;
-        d->robots[0].poses = d->poses;
-        d->robots[0].fade = 0;
-        n_robots = 1;
+        times[n_poses++] = t1;
     }
-    scene->robots = d->robots;
-    scene->n_robots = n_robots;
+    for (i = 0; i < n_poses; i++) {
+        const state_rec_t *s = &r->states[state_at(r, times[i])];
+        const double fade = n_poses == 1 ? STROBE_MIN_FADE
+                            : STROBE_MAX_FADE + (STROBE_MIN_FADE - STROBE_MAX_FADE) * i /
+                                                    (n_poses - 1);
+        if (o->no_robot) {
+            if (!isfinite(s->com[0]) || !isfinite(s->com[1]) || !isfinite(s->com[2])) {
+                fprintf(stderr, PROG ": %s: the state at t = %.3f s has a non-finite CoM\n",
+                        o->log_path, s->t);
+                return -1;
+            }
+            memcpy(d->markers[i].com, s->com, sizeof d->markers[i].com);
+            d->markers[i].fade = fade;
+            continue;
+        }
+        d->robots[i].poses = d->poses + (size_t)i * (size_t)nb;
+        d->robots[i].fade = fade;
+        if (pose_robot(o, d, s, d->poses + (size_t)i * (size_t)nb) != 0)
+            return -1;
+    }
+    if (o->no_robot) {
+        scene->markers = d->markers;
+        scene->n_markers = n_poses;
+        scene->marker_radius = MARKER_PER_FOOT * d->foot_size[0];
+    } else {
+        scene->robots = d->robots;
+        scene->n_robots = n_poses;
+    }
     scene->steps = d->steps;
     scene->n_steps = collect_footsteps(r, t1, d->steps);
     /* the paths over the window, up to the last pose's state */
@@ -743,6 +778,38 @@ static int plan_pictures(const options_t *o, picture_t **out, int *n_out)
     return 0;
 }
 
+/* Footprints without a model (--no-robot, no --urdf, and --robot's model not found or --robot not
+ * given: the default robot, nao): the sole boxes of models/nao/nao.urdf and models/hrp4/hrp4.urdf,
+ * NAO H25 V5 0.160 x 0.088 m (Aldebaran's documentation of the NAO's feet) and HRP-4
+ * 0.224 x 0.130 m (Kaneko et al., HRP-4, IROS 2011; models/README.md), as tests/sim's ROBOTS table
+ * has them. */
+static const struct {
+    const char *robot;
+    double sole[2];  /* m, length, width */
+} default_soles[] = {{"nao", {0.160, 0.088}}, {"hrp4", {0.224, 0.130}}};
+
+/* --no-robot without a model to read: the table's footprint and the scratch space. */
+static int no_model(const options_t *o, drawing_t *d, size_t n_states)
+{
+    size_t i;
+    memset(d, 0, sizeof *d);
+    for (i = 0; i < sizeof default_soles / sizeof default_soles[0]; i++) {
+        if (!strcmp(default_soles[i].robot, o->robot)) {
+            d->foot_size[0] = default_soles[i].sole[0];
+            d->foot_size[1] = default_soles[i].sole[1];
+        }
+    }
+    d->torso_frame = -1;
+    d->steps = malloc(MAX_FOOTSTEPS * sizeof *d->steps);
+    d->com = malloc(3 * n_states * sizeof *d->com);
+    d->zmp = malloc(3 * n_states * sizeof *d->zmp);
+    if (!d->steps || !d->com || !d->zmp) {
+        fprintf(stderr, PROG ": out of memory\n");
+        return -1;
+    }
+    return 0;
+}
+
 static int load_model(const options_t *o, kin_model_t **model, drawing_t *d, size_t n_states)
 {
     static const double fallback_foot[2] = {0.16, 0.08};
@@ -750,7 +817,16 @@ static int load_model(const options_t *o, kin_model_t **model, drawing_t *d, siz
     double lsize[2], rsize[2];
     int lsole, rsole;
     kin_status st;
-    FILE *f = fopen(o->urdf_path, "r");
+    FILE *f;
+    if (o->no_robot && !o->urdf_given && !o->robot_given)
+        return no_model(o, d, n_states);
+    f = fopen(o->urdf_path, "r");
+    if (!f && o->no_robot && !o->urdf_given) {
+        /* only the footprint size is at stake: an installed tool may have no models/ */
+        fprintf(stderr, PROG ": %s: cannot open the robot model (%s): footprints of the "
+                        "default %s size\n", o->urdf_path, strerror(errno), o->robot);
+        return no_model(o, d, n_states);
+    }
     if (!f) {
         fprintf(stderr, PROG ": %s: cannot open the robot model: %s\n", o->urdf_path,
                 strerror(errno));
@@ -767,7 +843,7 @@ static int load_model(const options_t *o, kin_model_t **model, drawing_t *d, siz
     memset(d, 0, sizeof *d);
     d->model = *model;
     d->torso_frame = kin_model_find_frame(*model, o->torso_frame);
-    if (d->torso_frame < 0) {
+    if (d->torso_frame < 0 && !o->no_robot) {  /* --no-robot poses no robot */
         fprintf(stderr, PROG ": %s: no frame '%s' in the model (--torso-frame)\n", o->urdf_path,
                 o->torso_frame);
         return -1;
@@ -781,23 +857,28 @@ static int load_model(const options_t *o, kin_model_t **model, drawing_t *d, siz
     scene_footprint_size(*model, rsole, fallback_foot, rsize);
     d->foot_size[0] = 0.5 * (lsize[0] + rsize[0]);
     d->foot_size[1] = 0.5 * (lsize[1] + rsize[1]);
-    d->poses = malloc((size_t)MAX_STROBE * (size_t)kin_model_num_bodies(*model) * sizeof *d->poses);
+    if (!o->no_robot)
+        d->poses = malloc((size_t)MAX_STROBE * (size_t)kin_model_num_bodies(*model) *
+                          sizeof *d->poses);
     d->steps = malloc(MAX_FOOTSTEPS * sizeof *d->steps);
     d->com = malloc(3 * n_states * sizeof *d->com);
     d->zmp = malloc(3 * n_states * sizeof *d->zmp);
-    if (!d->poses || !d->steps || !d->com || !d->zmp) {
+    if ((!d->poses && !o->no_robot) || !d->steps || !d->com || !d->zmp) {
         fprintf(stderr, PROG ": out of memory\n");
         return -1;
     }
     return 0;
 }
 
-/* Grid spacing from the robot's size (its height in the first state). */
+/* Grid spacing from the robot's size (its height in the first state; without a robot, its CoM's
+ * height, about half the robot's). */
 static double grid_step_for(const options_t *o, const recording_t *r, drawing_t *d)
 {
     scene_t probe;
     scene_pose_t one;
     double lo[3], hi[3];
+    if (o->no_robot)
+        return r->states[0].com[2] > TALL_COM ? 0.25 : 0.1;
     memset(&probe, 0, sizeof probe);
     if (scene_robot_poses(d->model, d->torso_frame, r->states[0].torso_pos,
                           r->states[0].torso_quat, r->states[0].q, d->poses) != 0 ||
@@ -868,7 +949,8 @@ int main(int argc, char **argv)
         }
         if (o.verbose)
             fprintf(stderr, PROG ": %s: %d pose%s, %d footsteps, %.1f ms (drawing %.1f, PNG "
-                            "%.1f)\n", pics[i].path, scene.n_robots, scene.n_robots == 1 ? "" : "s",
+                            "%.1f)\n", pics[i].path, scene.n_robots + scene.n_markers,
+                    scene.n_robots + scene.n_markers == 1 ? "" : "s",
                     scene.n_steps, 1e3 * (mono_s() - start), 1e3 * (drawn - start),
                     1e3 * (mono_s() - drawn));
     }

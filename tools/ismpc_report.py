@@ -13,7 +13,8 @@ tests' verdicts, and offline runs left by an earlier --run.
 Writes OUT/index.html (default BUILD/report/), one static page with its images in OUT/img/: a
 summary table, then one section per scenario with every measured value against its bound, the
 plots of its log (tools/ismpc_plot.py, tools/ismpc_plot_plan.py) and a stroboscopic snapshot
-(ismpc-render, which needs joint states: the LIP plant logs none). Plots and snapshots are redrawn
+(ismpc-render; a LIP-plant log has no joint states, so its snapshot is drawn with --no-robot: CoM
+markers, footsteps and paths, without the robot). Plots and snapshots are redrawn
 only when their log is newer; a passing daemon test's log is not plotted. A run that failed,
 fell, left no result.json or a partial log is a failing entry saying what is known; it never
 stops the report. Without --run nothing in the build tree changes but OUT.
@@ -77,6 +78,7 @@ class Entry:
         self.note = ""
         self.images = []     # (caption, path)
         self.snapshot, self.snapshot_why = None, None
+        self.snapshot_no_robot = False  # drawn with --no-robot (a log without joint states)
         self.where = None    # artefact directory
         self.wall = None     # s
         self.output = None   # tail of a failing test's output
@@ -683,10 +685,6 @@ def render_snapshot(entry, img, build):
     if facts.error or not facts.states:
         entry.snapshot_why = f"no snapshot: {facts.error or 'no robot state in the log'}"
         return
-    if facts.num_joints == 0:
-        entry.snapshot_why = ("no snapshot: the log has no joint states (robot_state_t.num_joints = 0, "
-                              "the LIP plant), and ismpc-render draws the robot from its joints")
-        return
     if not os.access(render, os.X_OK):
         entry.snapshot_why = ("no snapshot: ismpc-render is not built (it needs OSMesa, GLU, libpng and "
                               "the robot model library; see tools/render.cmake)")
@@ -695,14 +693,19 @@ def render_snapshot(entry, img, build):
         entry.snapshot_why = "no snapshot: the robot of this log is unknown"
         return
     out = os.path.join(img, entry.name + "_strobe.png")
+    # no joint states (robot_state_t.num_joints = 0, the LIP plant): no robot to draw, so CoM
+    # markers stand in for its poses; the model still sizes the footprints
+    no_robot = ["--no-robot"] if facts.num_joints == 0 else []
     if not newer(out, entry.log):
         p = subprocess.run([render, "--log", entry.log, "--robot", entry.robot, "--out", out,
                             "--strobe", str(STROBE_POSES), "--camera", "three-quarter", "--size",
-                            SNAPSHOT_SIZE], capture_output=True, text=True, timeout=TOOL_TIMEOUT)
+                            SNAPSHOT_SIZE] + no_robot, capture_output=True, text=True,
+                           timeout=TOOL_TIMEOUT)
         if p.returncode != 0:
             entry.snapshot_why = "no snapshot: " + (p.stderr.strip() or f"ismpc-render exit {p.returncode}")
             return
     entry.snapshot = out
+    entry.snapshot_no_robot = bool(no_robot)
 
 
 def pictures(entries, build, out):
@@ -828,7 +831,9 @@ def section(e, out):
         parts.append("<ul>" + "".join(f"<li>{esc(i)}</li>" for i in e.infos) + "</ul>")
     figs = [(c, p) for c, p in e.images if p and os.path.isfile(p)]
     if e.snapshot:
-        figs.append((f"stroboscopic snapshot, {STROBE_POSES} poses (ismpc-render)", e.snapshot))
+        how = (f"{STROBE_POSES} CoM markers (no joint states to draw the robot with: "
+               "ismpc-render --no-robot)" if e.snapshot_no_robot else f"{STROBE_POSES} poses (ismpc-render)")
+        figs.append((f"stroboscopic snapshot, {how}", e.snapshot))
     if figs:
         parts.append('<div class="figs">' + "".join(
             f'<figure><a href="{rel(p)}"><img src="{rel(p)}" alt="{esc(c)}"></a>'

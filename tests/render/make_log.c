@@ -3,9 +3,11 @@
  * walking forward at 0.2 m/s for a few seconds, a robot state and a plan every 10 ms.
  *
  * usage: make_log OUT.lcm --urdf biped.urdf [--without state|plan] [--prefix P] [--joints N]
- *                 [--duration S] [--posture FILE]
+ *                 [--duration S] [--posture FILE] [--lip]
  *   --without C    leave channel C out (a log missing what the renderer needs)
  *   --joints N     states claim N joints (a log of another robot)
+ *   --lip          states as simd --plant lip writes them (daemons/simd/plant_lip.c): no joints,
+ *                  the torso at the CoM (same height, upright)
  *   --posture F    any model (NAO, HRP-4): its posture file's joint values, the torso gliding
  *                  forward with the left sole on the ground, instead of the biped's gait
  * Exit: 0 written, 2 error.
@@ -87,7 +89,7 @@ int main(int argc, char **argv)
     double q0[KIN_MAX_JOINTS] = {0}, torso_height = 0, torso_quat0[4] = {1, 0, 0, 0};
     char ch_state[64], ch_plan[64], err[512];
     double duration = 3.0;
-    int joints = -1, i, k, n_ticks;
+    int joints = -1, lip = 0, i, k, n_ticks;
     kin_model_t *m = NULL;
     lcm_eventlog_t *log;
     unsigned char buf[8192];
@@ -104,11 +106,13 @@ int main(int argc, char **argv)
             posture = argv[++i];
         else if (!strcmp(argv[i], "--duration") && i + 1 < argc)
             duration = atof(argv[++i]);
+        else if (!strcmp(argv[i], "--lip"))
+            lip = 1;
         else if (!out && argv[i][0] != '-')
             out = argv[i];
         else {
             fprintf(stderr, "usage: make_log OUT --urdf FILE [--without state|plan] [--prefix P] "
-                            "[--joints N] [--duration S]\n");
+                            "[--joints N] [--duration S] [--posture FILE] [--lip]\n");
             return 2;
         }
     }
@@ -161,6 +165,13 @@ int main(int argc, char **argv)
         s.com_pos[0] = 0.2 * t;
         s.com_pos[1] = 0.02 * sin(phase);
         s.com_pos[2] = 0.3;
+        if (lip) {
+            s.num_joints = 0;
+            memset(s.q, 0, sizeof s.q);
+            memcpy(s.torso_pos, s.com_pos, sizeof s.torso_pos);
+            s.torso_quat[0] = 1;
+            s.torso_quat[1] = s.torso_quat[2] = s.torso_quat[3] = 0;
+        }
         s.zmp[0] = STEP_LENGTH * step;
         s.zmp[1] = (step % 2 ? -1 : 1) * 0.8 * FOOT_Y;
         s.support = ISMPC_ROBOT_STATE_T_SUPPORT_DOUBLE;

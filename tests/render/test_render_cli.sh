@@ -1,14 +1,18 @@
 #!/bin/sh
 # ismpc-render on logs written by render_make_log (the test biped of tests/render/biped.urdf):
-# snapshots and composites, the same PNG from the same log twice, and bad input (a log without
-# the needed channels, a missing model, an unwritable output path, a time outside the log, a
-# model of another robot): each a clear error naming what is wrong, exit 2, and no file left.
-# usage: tests/render/test_render_cli.sh ISMPC_RENDER RENDER_MAKE_LOG TESTS_RENDER_DIR
+# snapshots and composites, the same PNG from the same log twice, a LIP-plant log (no joint
+# states) drawn with --no-robot (CoM markers, not blank, the same twice), and bad input (a log
+# without the needed channels, a missing model, an unwritable output path, a time outside the log,
+# a model of another robot, a LIP log without --no-robot): each a clear error naming what is
+# wrong, exit 2, and no file left.
+# usage: tests/render/test_render_cli.sh ISMPC_RENDER RENDER_MAKE_LOG TESTS_RENDER_DIR PNG_CHECK
 set -u
-[ $# -eq 3 ] || { echo "usage: $0 ISMPC_RENDER RENDER_MAKE_LOG TESTS_RENDER_DIR" >&2; exit 2; }
+[ $# -eq 4 ] || { echo "usage: $0 ISMPC_RENDER RENDER_MAKE_LOG TESTS_RENDER_DIR PNG_CHECK" >&2
+                  exit 2; }
 RENDER=$1
 MAKE_LOG=$2
 DATA=$3
+PNG_CHECK=$4
 URDF=$DATA/biped.urdf
 : "${GALLIUM_DRIVER:=llvmpipe}" "${LP_NUM_THREADS:=1}"
 export GALLIUM_DRIVER LP_NUM_THREADS
@@ -25,6 +29,7 @@ empty_dir() { [ -z "$(ls -A "$1")" ]; }
 "$MAKE_LOG" "$TMP/nostate.lcm" --urdf "$URDF" --without state || exit 1
 "$MAKE_LOG" "$TMP/other.lcm" --urdf "$URDF" --joints 12 || exit 1
 "$MAKE_LOG" "$TMP/prefixed.lcm" --urdf "$URDF" --prefix SIM2_ || exit 1
+"$MAKE_LOG" "$TMP/lip.lcm" --urdf "$URDF" --lip || exit 1
 
 # --- pictures -------------------------------------------------------------------------------
 mkdir "$TMP/a" "$TMP/b"
@@ -63,6 +68,53 @@ done
     --size 64x48 > /dev/null 2> "$TMP/err" && is_png "$TMP/np.png" \
   || fail "--no-plan: $(cat "$TMP/err")"
 
+# --- a LIP-plant log: --no-robot ----------------------------------------------------------------
+# not blank: many colours (a blank picture has one), and the orange of the CoM markers, which
+# nothing else in a robot-less picture has; a picture without markers has none of it
+not_blank() {  # not_blank WHAT FILE MIN_ORANGE
+  # shellcheck disable=SC2046
+  set -- "$1" "$2" "$3" $("$PNG_CHECK" "$2")
+  [ $# -eq 9 ] || { fail "$1: png_check $2 failed"; return; }
+  [ "$7" -ge 50 ] || fail "$1: $7 colours, a blank picture?"
+  [ "$9" -ge "$3" ] || fail "$1: $9 marker pixels, expected at least $3"
+}
+mkdir "$TMP/lip_a" "$TMP/lip_b"
+for d in lip_a lip_b; do
+  "$RENDER" --log "$TMP/lip.lcm" --urdf "$URDF" --no-robot --out "$TMP/$d" --at 1.25 --strobe 8 \
+      --size 320x240 > "$TMP/list" 2> "$TMP/err"; rc=$?
+  [ $rc -eq 0 ] || fail "--no-robot ($d): exit $rc ($(cat "$TMP/err"))"
+done
+for f in t1.250.png strobe.png; do
+  [ -f "$TMP/lip_a/$f" ] && is_png "$TMP/lip_a/$f" || { fail "--no-robot: no PNG $f"; continue; }
+  cmp -s "$TMP/lip_a/$f" "$TMP/lip_b/$f" || fail "--no-robot: $f differs between two runs"
+done
+not_blank "--no-robot snapshot" "$TMP/lip_a/t1.250.png" 20
+not_blank "--no-robot composite" "$TMP/lip_a/strobe.png" 100
+# more markers in the composite than the single one of the snapshot
+o1=$("$PNG_CHECK" "$TMP/lip_a/t1.250.png" | cut -d' ' -f6)
+o8=$("$PNG_CHECK" "$TMP/lip_a/strobe.png" | cut -d' ' -f6)
+[ "${o8:-0}" -gt "${o1:-0}" ] \
+  || fail "--no-robot: composite has no more marker pixels ($o8) than a snapshot ($o1)"
+# every camera, no model at all (footprints from the default table), the default --robot's model,
+# and a log with joints drawn without its robot
+for cam in side top three-quarter; do
+  "$RENDER" --log "$TMP/lip.lcm" --no-robot --out "$TMP/lip_$cam.png" --strobe-interval 0.5 \
+      --camera $cam --size 160x120 > /dev/null 2> "$TMP/err" \
+    && is_png "$TMP/lip_$cam.png" || fail "--no-robot --camera $cam: $(cat "$TMP/err")"
+  [ ! -s "$TMP/err" ] || fail "--no-robot --camera $cam: stderr: $(cat "$TMP/err")"
+  not_blank "--no-robot --camera $cam" "$TMP/lip_$cam.png" 5
+done
+"$RENDER" --log "$TMP/lip.lcm" --robot nao --no-robot --out "$TMP/lip_nao.png" --strobe 4 \
+    --size 160x120 > /dev/null 2> "$TMP/err" && is_png "$TMP/lip_nao.png" \
+  || fail "--no-robot --robot nao: $(cat "$TMP/err")"
+"$RENDER" --log "$TMP/walk.lcm" --urdf "$URDF" --no-robot --out "$TMP/walk_nr.png" --strobe 4 \
+    --size 160x120 > /dev/null 2> "$TMP/err" && is_png "$TMP/walk_nr.png" \
+  || fail "--no-robot on a log with joints: $(cat "$TMP/err")"
+# the check itself, on a picture with the robot
+# shellcheck disable=SC2046
+set -- $("$PNG_CHECK" "$TMP/a/strobe.png")
+[ "${4:-0}" -ge 50 ] || fail "strobe.png: ${4:-?} colours, a blank picture?"
+
 # --- bad input: exit 2, the message names the culprit, nothing written ----------------------
 mkdir "$TMP/out"
 expect_error() {  # expect_error WHAT PATTERN ARGS...
@@ -89,8 +141,16 @@ expect_error "missing URDF" "$TMP/missing.urdf: cannot open the robot model" \
 printf '<robot name="broken"><link name="a">\n' > "$TMP/broken.urdf"
 expect_error "broken URDF" "broken.urdf: cannot load the robot model" \
   --log "$TMP/walk.lcm" --urdf "$TMP/broken.urdf" --out "$TMP/out" --at 1
-expect_error "another robot's log" "has 12 joints, the model .*biped.urdf has 8" \
+expect_error "another robot's log" \
+  "has 12 joints, the model .*biped.urdf has 8 (another robot's log?)" \
   --log "$TMP/other.lcm" --urdf "$URDF" --out "$TMP/out" --at 1
+expect_error "LIP log without --no-robot" \
+  "has 0 joints, the model .*biped.urdf has 8 (a LIP-plant log? use --no-robot)" \
+  --log "$TMP/lip.lcm" --urdf "$URDF" --out "$TMP/out" --at 1
+expect_error "LIP log without --no-robot, composite" "(a LIP-plant log? use --no-robot)" \
+  --log "$TMP/lip.lcm" --urdf "$URDF" --out "$TMP/out" --strobe 4
+expect_error "--no-robot, missing --urdf" "$TMP/missing.urdf: cannot open the robot model" \
+  --log "$TMP/lip.lcm" --urdf "$TMP/missing.urdf" --no-robot --out "$TMP/out" --at 1
 expect_error "no torso frame" "no frame 'chest'" \
   --log "$TMP/walk.lcm" --urdf "$URDF" --out "$TMP/out" --at 1 --torso-frame chest
 # the second time is outside the log: the first picture must not be left behind either
@@ -125,7 +185,8 @@ for args in "--camera front" "--size 10" "--size 0x10" "--strobe 0" "--strobe 2 
   if [ -z "$args" ]; then args="(no picture asked for)"; fi
   [ $rc -eq 1 ] && [ -s "$TMP/err" ] || fail "usage '$args': exit $rc"
 done
-"$RENDER" --help > "$TMP/help" 2>&1 && grep -q -- "--strobe-interval" "$TMP/help" || fail "--help"
+"$RENDER" --help > "$TMP/help" 2>&1 && grep -q -- "--strobe-interval" "$TMP/help" \
+  && grep -q -- "--no-robot" "$TMP/help" || fail "--help"
 empty_dir "$TMP/out" || fail "usage errors left files: $(ls -A "$TMP/out")"
 
 # --- the binary: OSMesa before GLU, never libGL (the pictures would be blank) ------------------

@@ -4,7 +4,8 @@
  *
  * Drawing order: the ground quad (writes depth), then the ground overlays (grid, footsteps,
  * paths) in painter's order with the depth test off, so that they never fight the ground for
- * depth; then the robot with the depth test on, which hides whatever it stands in front of.
+ * depth; then the robot and the CoM markers with the depth test on, which hides whatever they
+ * stand in front of.
  */
 #include "scene.h"
 
@@ -569,10 +570,56 @@ static void robot_spheres(const void *src, sphere_visit_fn visit, void *fit)
     }
 }
 
+static void footprint_corners(const scene_t *scene, const scene_footstep_t *s, double xy[4][2])
+{
+    static const int around[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+    const double c = cos(s->theta), sn = sin(s->theta);
+    int k;
+    for (k = 0; k < 4; k++) {
+        const double u = 0.5 * around[k][0] * scene->foot_size[0];
+        const double v = 0.5 * around[k][1] * scene->foot_size[1];
+        xy[k][0] = s->x + c * u - sn * v;
+        xy[k][1] = s->y + sn * u + c * v;
+    }
+}
+
+/* A scene without robots: what is drawn of the walk instead, i.e. each marker's sphere and the
+ * ground point below it, the footprints' corners and the paths' points on the ground. */
+static void walk_spheres(const void *src, sphere_visit_fn visit, void *fit)
+{
+    const scene_t *scene = src;
+    const double radius = scene->marker_radius > 0 ? scene->marker_radius : 0.0;
+    int k, j;
+    for (k = 0; k < scene->n_markers; k++) {
+        const double *c = scene->markers[k].com;
+        const double ground[3] = {c[0], c[1], 0.0};
+        visit(fit, c, radius);
+        visit(fit, ground, 0.0);
+    }
+    for (k = 0; k < scene->n_steps; k++) {
+        double xy[4][2];
+        footprint_corners(scene, &scene->steps[k], xy);
+        for (j = 0; j < 4; j++) {
+            const double corner[3] = {xy[j][0], xy[j][1], 0.0};
+            visit(fit, corner, 0.0);
+        }
+    }
+    for (k = 0; k < scene->n_com; k++) {
+        const double p[3] = {scene->com_path[3 * k], scene->com_path[3 * k + 1], 0.0};
+        visit(fit, p, 0.0);
+    }
+    for (k = 0; k < scene->n_zmp; k++) {
+        const double p[3] = {scene->zmp_path[3 * k], scene->zmp_path[3 * k + 1], 0.0};
+        visit(fit, p, 0.0);
+    }
+}
+
 void scene_camera_frame(const scene_t *scene, scene_view_t view, double aspect, double margin,
                         scene_camera_t *cam)
 {
-    fit_camera(view, robot_spheres, scene, aspect, margin >= 1.0 ? margin : 1.0, cam);
+    const int robots = scene->model && scene->n_robots > 0;
+    fit_camera(view, robots ? robot_spheres : walk_spheres, scene, aspect,
+               margin >= 1.0 ? margin : 1.0, cam);
 }
 
 void scene_footprint_size(const kin_model_t *m, int sole_frame, const double fallback[2],
@@ -788,19 +835,6 @@ static void draw_grid(const scene_t *scene, const double lo[2], const double hi[
     }
 }
 
-static void footprint_corners(const scene_t *scene, const scene_footstep_t *s, double xy[4][2])
-{
-    static const int around[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
-    const double c = cos(s->theta), sn = sin(s->theta);
-    int k;
-    for (k = 0; k < 4; k++) {
-        const double u = 0.5 * around[k][0] * scene->foot_size[0];
-        const double v = 0.5 * around[k][1] * scene->foot_size[1];
-        xy[k][0] = s->x + c * u - sn * v;
-        xy[k][1] = s->y + sn * u + c * v;
-    }
-}
-
 static void draw_footsteps(const scene_t *scene, double scale)
 {
     int k, j;
@@ -823,6 +857,32 @@ static void draw_footsteps(const scene_t *scene, double scale)
         for (j = 0; j < 4; j++)
             glVertex3d(xy[j][0], xy[j][1], 0);
         glEnd();
+    }
+}
+
+/* Lines unlit, spheres lit; the caller's state (lighting on, modelview = V) is left as found. */
+static void draw_markers(const scene_t *scene, GLUquadric *quad, double scale)
+{
+    static const float white[3] = {1, 1, 1};
+    int k;
+    for (k = 0; k < scene->n_markers; k++) {
+        const scene_marker_t *m = &scene->markers[k];
+        float rgb[3];
+        glDisable(GL_LIGHTING);
+        mix_rgb(body_rgb[0], white, m->fade, rgb);
+        glColor3fv(rgb);
+        glLineWidth((GLfloat)(1.5 * scale));
+        glBegin(GL_LINES);
+        glVertex3d(m->com[0], m->com[1], m->com[2]);
+        glVertex3d(m->com[0], m->com[1], 0);
+        glEnd();
+        glEnable(GL_LIGHTING);
+        mix_rgb(body_rgb[1], white, m->fade, rgb);
+        glColor3fv(rgb);
+        glPushMatrix();
+        glTranslated(m->com[0], m->com[1], m->com[2]);
+        gluSphere(quad, scene->marker_radius, SPHERE_SLICES, SPHERE_STACKS);
+        glPopMatrix();
     }
 }
 
@@ -900,6 +960,9 @@ void scene_draw(const scene_t *scene, const scene_camera_t *cam, int gl_width, i
         gluQuadricNormals(quad, GLU_SMOOTH);
         for (r = 0; r < scene->n_robots && scene->model; r++)
             draw_robot(scene, &scene->robots[r], V, quad);
+        glLoadMatrixd(V);
+        if (scene->marker_radius > 0)
+            draw_markers(scene, quad, line_scale);
         gluDeleteQuadric(quad);
     }
     glDisable(GL_COLOR_MATERIAL);

@@ -3,7 +3,8 @@
  * @brief What ismpc-render draws: the ground with a grid, the robot's URDF shapes at one or more
  *        poses (a stroboscopic composite draws earlier poses lighter), the footsteps as
  *        rectangles coloured by foot, the CoM and measured ZMP paths as lines on the ground, seen
- *        from a camera preset that frames the robot.
+ *        from a camera preset that frames the robot. Without a robot (a log with no joint
+ *        states), CoM markers stand in for its poses and the camera frames the walk instead.
  *
  * Drawing uses GL 1.x and GLU only, in the context render.h provides. The camera matrices are
  * computed here (not by gluPerspective/gluLookAt) and loaded into GL, so that scene_project()
@@ -51,6 +52,12 @@ typedef struct {
     double fade;              /**< 0: full colour .. 1: white (earlier poses of a composite) */
 } scene_pose_t;
 
+/** The CoM at one pose, drawn where no robot is: a sphere with a vertical line to the ground. */
+typedef struct {
+    double com[3];  /**< m, the sphere's centre */
+    double fade;    /**< 0: full colour .. 1: white, as scene_pose_t.fade */
+} scene_marker_t;
+
 typedef struct {
     const kin_model_t *model;
     int collision_geoms;           /**< 1: draw <collision> shapes; 0: <visual> ones, or a body's
@@ -65,6 +72,9 @@ typedef struct {
     const double *zmp_path;        /**< [3 * n_zmp] m */
     int n_zmp;
     double grid_step;              /**< m, grid line spacing (a heavier line every metre) */
+    const scene_marker_t *markers; /**< [n_markers], drawn in this order, with or without robots */
+    int n_markers;
+    double marker_radius;          /**< m, the markers' sphere radius */
 } scene_t;
 
 /** @return 0 and the preset for "side", "top" or "three-quarter"; -1 for any other name. */
@@ -83,7 +93,8 @@ void scene_camera_fit(scene_view_t view, const double lo[3], const double hi[3],
 /**
  * A camera for @p view that frames every shape of the scene's robot poses, which take up
  * 1 / @p margin (>= 1) of the image's height or width; aspect = width / height. A scene without
- * robots frames a 1 m box around the origin.
+ * robots (n_robots = 0 or no model) frames its markers with the ground below them, footsteps and
+ * paths instead; one with none of those, a 1 m box around the origin.
  */
 void scene_camera_frame(const scene_t *scene, scene_view_t view, double aspect, double margin,
                         scene_camera_t *cam);
