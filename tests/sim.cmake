@@ -17,13 +17,13 @@
 #                            sim_push_<robot> on it;
 #   sim_ode_open_<scenario>  the ODE robots (models/, kinctl, simd --plant ode) with ismpcd
 #                            --open-loop (its own model's state): label sim_ode;
-#   sim_ode_<scenario>       the ODE robots in closed loop (ismpcd on the measured CoM), and the
-#                            push tests sim_ode_push_<robot>.
-# Label `known_failing` (left out of `make test`, run by `make report`): every closed-loop ODE
-# test (the robots fall within about 2.5 s: the footstep adaptation drifts to its kinematic bound
-# during the initial double support and the QP turns infeasible; README "Closed loop on the ODE
-# robots") and the open-loop runs that fall or land outside the bounds (hrp4_cusp, hrp4_l,
-# hrp4_speedup).
+#   sim_ode_<scenario>       the ODE robots in closed loop (ismpcd on the measured CoM through
+#                            its state observer, --observer-gain 0.1, and simd --com-integrator
+#                            0.5 HRP-4 / 0.3 NAO: run_closed_loop.sh), and the push tests sim_ode_push_<robot>.
+# Label `known_failing` (left out of `make test`, run by `make report`): the closed-loop ODE
+# runs that do not pass yet (sim_ode_closed_failing: falls, or soft-fallback QPs), the push tests
+# on the ODE robots, and the open-loop runs that fall or land outside the bounds (hrp4_cusp,
+# hrp4_l, hrp4_speedup).
 
 if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay)
   set(sim_src ${CMAKE_CURRENT_SOURCE_DIR}/tests/sim)
@@ -49,6 +49,8 @@ if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay)
 
   # the open-loop ODE runs that do not pass yet
   set(sim_ode_open_failing hrp4_cusp hrp4_l hrp4_speedup)
+  # the closed-loop ODE runs that do not pass yet
+  set(sim_ode_closed_failing nao_circle nao_diagonal nao_l nao_rotate hrp4_rotate hrp4_speedup)
 
   # one test per scenario and set; the timeout: 60 s plus 20 s per second of robot time (the LIP
   # runs at ~10 x real time for HRP-4, ~40 x for NAO; the ODE plant at ~4-6 x)
@@ -75,7 +77,11 @@ if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay)
                    ${sim_src}/run_closed_loop.sh --out ${sim_out}/sim_ode_open_${scenario} ${sim_common}
                    ${args} --plant ode --open-loop)
     math(EXPR sim_port "${sim_port} + 1")
-    ismpc_sim_test(sim_ode_${scenario} ${sim_port} ${timeout} "sim;sim_ode;known_failing"
+    set(labels "sim;sim_ode")
+    if(scenario IN_LIST sim_ode_closed_failing)
+      set(labels "sim;sim_ode;known_failing")
+    endif()
+    ismpc_sim_test(sim_ode_${scenario} ${sim_port} ${timeout} "${labels}"
                    ${sim_src}/run_closed_loop.sh --out ${sim_out}/sim_ode_${scenario} ${sim_common}
                    ${args} --plant ode)
     math(EXPR sim_port "${sim_port} + 1")

@@ -10,6 +10,14 @@
  * at 1/delta, on the latest state.
  * Closed loop (default): each tick starts from the measured CoM position and velocity of the
  * state, the ZMP from the model's own prediction (Sec. VI-B). --open-loop: the model's own state.
+ * --observer-gain L < 1: a state observer instead, x^ = x_pred + L (x_meas - x_pred) for the CoM
+ * position and velocity (x_pred: the model's state at t_k predicted by the last tick). On the
+ * simulated robot (ODE) the measured CoM velocity carries what the LIP does not model: touchdown
+ * impacts (up to 0.1 m/s in one tick), the sole's rocking on its contacts and a bias of a few mm/s
+ * per tick from the servos' intra-period motion; re-anchoring on all of it every tick makes the
+ * footsteps drift to their bounds and the QP infeasible. L = 0.1 at delta = 5 ms is a 50 ms
+ * time constant (10 ticks), well under the LIP's 1/omega = 0.28 s (HRP-4), so the measurement still
+ * drives the MPC (a push is taken in within about 0.1 s) while one-tick disturbances are filtered.
  *
  * Nothing is allocated and nothing is printed inside a tick: plans and statuses are encoded into
  * buffers allocated at start-up and handed to lcm_publish(); the generated *_publish() (which
@@ -64,6 +72,8 @@ typedef struct {
     /* options */
     const char *lcm_url, *robot, *config, *prefix, *dump_dir;
     int dumped; /* QPs written to dump_dir so far */
+    ismpcd_swing_filter_t swing_filter;
+    double obs_gain;
     int lockstep, open_loop, mlock, rt_priority, exit_on_fault, quiet;
     double cmd_timeout, stats_interval, duration;
 
@@ -281,6 +291,7 @@ static int start_gait(ismpcd_t *d, const ismpc_robot_state_t *st)
     d->plan.zmp[0] = d->model.x[2];
     d->plan.zmp[1] = d->model.y[2];
     d->tick = 0;
+    memset(&d->swing_filter, 0, sizeof d->swing_filter);
     if (d->cmd_pending) {
         apply_command(d, &d->cmd, d->t0);
         d->cmd_rx_time = d->t0;
@@ -337,10 +348,12 @@ static void run_tick(ismpcd_t *d, const ismpc_robot_state_t *st)
 
     s = d->model;
     if (st && !d->open_loop) {
-        s.x[0] = st->com_pos[0];
-        s.x[1] = st->com_vel[0];
-        s.y[0] = st->com_pos[1];
-        s.y[1] = st->com_vel[1];
+        /* the state observer: the model's prediction corrected towards the measurement */
+        const double L = d->obs_gain;
+        s.x[0] += L * (st->com_pos[0] - s.x[0]);
+        s.x[1] += L * (st->com_vel[0] - s.x[1]);
+        s.y[0] += L * (st->com_pos[1] - s.y[0]);
+        s.y[1] += L * (st->com_vel[1] - s.y[1]);
     } else if (!d->open_loop) {
         d->open_loop_ticks++; /* closed loop without a fresh state: the model's own */
     }
@@ -377,6 +390,7 @@ static void run_tick(ismpcd_t *d, const ismpc_robot_state_t *st)
         info.tick = d->tick;
         info.t0 = d->t0;
         info.solved = solved;
+        info.swing = &d->swing_filter;
         ismpcd_fill_plan(&info, &d->plan);
         d->plan.qp_us = out.mpc.qp_us;
     }
@@ -475,6 +489,9 @@ static void usage(FILE *f)
             "      --channel-prefix P   channel prefix (default ISMPC_)\n"
             "      --lockstep           one tick per received state (default: real time at 1/delta)\n"
             "      --open-loop          run on the model's own state (default: measured CoM)\n"
+            "      --observer-gain L    closed loop: start each tick from the model's prediction\n"
+            "                           corrected by L x (measured - predicted) CoM position and\n"
+            "                           velocity, L in (0, 1] (default 1: the measured state)\n"
             "      --cmd-timeout SEC    stop when no command came for SEC of robot time (default 1;\n"
             "                           0 disables)\n"
             "      --stats-interval SEC status period, wall clock (default 1)\n"
@@ -509,7 +526,7 @@ static int parse_double(const char *opt, const char *s, double lo, double *out)
 static int parse_options(ismpcd_t *d, int argc, char **argv)
 {
     enum { O_ROBOT = 256, O_CONFIG, O_PREFIX, O_LOCKSTEP, O_OPEN, O_TIMEOUT, O_STATS, O_DURATION,
-           O_EXITF, O_MLOCK, O_RTPRIO, O_DUMP };
+           O_EXITF, O_MLOCK, O_RTPRIO, O_DUMP, O_OBS };
     static const struct option opts[] = {
         {"lcm-url", required_argument, 0, 'l'}, {"robot", required_argument, 0, O_ROBOT},
         {"config", required_argument, 0, O_CONFIG}, {"channel-prefix", required_argument, 0, O_PREFIX},
@@ -517,7 +534,7 @@ static int parse_options(ismpcd_t *d, int argc, char **argv)
         {"cmd-timeout", required_argument, 0, O_TIMEOUT}, {"stats-interval", required_argument, 0, O_STATS},
         {"duration", required_argument, 0, O_DURATION}, {"exit-on-fault", no_argument, 0, O_EXITF},
         {"mlock", no_argument, 0, O_MLOCK}, {"rt-priority", required_argument, 0, O_RTPRIO},
-        {"dump-qp", required_argument, 0, O_DUMP},
+        {"dump-qp", required_argument, 0, O_DUMP}, {"observer-gain", required_argument, 0, O_OBS},
         {"quiet", no_argument, 0, 'q'}, {"help", no_argument, 0, 'h'}, {0, 0, 0, 0}};
     int c;
     double v;
@@ -549,6 +566,13 @@ static int parse_options(ismpcd_t *d, int argc, char **argv)
         case O_EXITF: d->exit_on_fault = 1; break;
         case O_MLOCK: d->mlock = 1; break;
         case O_DUMP: d->dump_dir = optarg; break;
+        case O_OBS:
+            if (parse_double("observer-gain", optarg, 0.0, &d->obs_gain) || d->obs_gain > 1.0 ||
+                d->obs_gain == 0.0) {
+                fprintf(stderr, "ismpcd: --observer-gain: must be in (0, 1]\n");
+                return -1;
+            }
+            break;
         case O_RTPRIO:
             if (parse_double("rt-priority", optarg, 1.0, &v) || v > 99.0 || v != floor(v)) {
                 fprintf(stderr, "ismpcd: --rt-priority: '%s' is not an integer in 1..99\n", optarg);
@@ -763,6 +787,7 @@ int main(int argc, char **argv)
     static ismpcd_t d; /* large (tick ring, plan): static storage, one instance */
     struct sigaction sa;
     int rc;
+    d.obs_gain = 1.0;
     if (parse_options(&d, argc, argv) != 0)
         return EXIT_USAGE;
     if (load_params(&d) != 0 || setup(&d) != 0)

@@ -54,6 +54,72 @@ static void set_foot(ismpc_plan_t *m, int foot, const double pos[3], const doubl
     }
 }
 
+/* The quintic from (p0, v0, a0) now to (pf, 0, 0) in T, at dt <= T: position, velocity,
+ * acceleration. With an unchanged target it is the planned minimum-jerk swing itself (the same
+ * boundary conditions); a moved target changes only the jerk, never the position or the velocity
+ * of the reference from one tick to the next. */
+static void quintic_to(double p0, double v0, double a0, double pf, double T, double dt, double *p,
+                       double *v, double *a)
+{
+    const double d = pf - p0, T2 = T * T, T3 = T2 * T;
+    const double c3 = (20.0 * d - 12.0 * v0 * T - 3.0 * a0 * T2) / (2.0 * T3);
+    const double c4 = (-30.0 * d + 16.0 * v0 * T + 3.0 * a0 * T2) / (2.0 * T3 * T);
+    const double c5 = (12.0 * d - 6.0 * v0 * T - a0 * T2) / (2.0 * T3 * T2);
+    const double t = dt, t2 = t * t, t3 = t2 * t;
+    *p = p0 + v0 * t + 0.5 * a0 * t2 + c3 * t3 + c4 * t3 * t + c5 * t3 * t2;
+    *v = v0 + a0 * t + 3.0 * c3 * t2 + 4.0 * c4 * t3 + 5.0 * c5 * t3 * t;
+    *a = a0 + 6.0 * c3 * t + 12.0 * c4 * t2 + 20.0 * c5 * t3;
+}
+
+/* Swing reference at t_{k+1} retargeted smoothly (see ismpcd_swing_filter_t): the horizontal
+ * position and yaw continue from the reference published for t_k towards the current landing
+ * footstep; the height keeps its planned profile. */
+static void smooth_swing(ismpcd_swing_filter_t *f, const ismpcd_tick_t *t, ismpc_swing_plan_ref_t *sw)
+{
+    const double delta = t->p->delta;
+    const long lift = lround(sw->step.t_lift / delta), land = lround(sw->step.t_land / delta);
+    const double target[3] = {sw->step.land.x, sw->step.land.y, sw->step.land.yaw};
+    double p[3], v[3], a[3];
+    int i;
+    if (f->active && f->foot == sw->swing_foot && f->t_lift_tick == lift && f->tick == t->tick &&
+        land > t->tick + 1) {
+        const double T = (double)(land - t->tick) * delta;
+        for (i = 0; i < 3; i++) {
+            double pf = target[i];
+            if (i == 2) /* the yaw target nearest to the unwrapped yaw */
+                pf = f->pos[2] + atan2(sin(pf - f->pos[2]), cos(pf - f->pos[2]));
+            quintic_to(f->pos[i], f->vel[i], f->acc[i], pf, T, delta, &p[i], &v[i], &a[i]);
+        }
+    } else {
+        p[0] = sw->swing.pos[0];
+        p[1] = sw->swing.pos[1];
+        p[2] = sw->swing.yaw;
+        if (f->active && f->foot == sw->swing_foot && f->t_lift_tick == lift)
+            p[2] = f->pos[2] + atan2(sin(p[2] - f->pos[2]), cos(p[2] - f->pos[2]));
+        v[0] = sw->swing.vel[0];
+        v[1] = sw->swing.vel[1];
+        v[2] = sw->swing.yaw_rate;
+        a[0] = sw->swing.acc[0];
+        a[1] = sw->swing.acc[1];
+        a[2] = sw->swing.yaw_acc;
+    }
+    f->active = 1;
+    f->foot = sw->swing_foot;
+    f->t_lift_tick = lift;
+    f->tick = t->tick + 1;
+    for (i = 0; i < 3; i++) {
+        f->pos[i] = p[i];
+        f->vel[i] = v[i];
+        f->acc[i] = a[i];
+    }
+    sw->swing.pos[0] = p[0];
+    sw->swing.pos[1] = p[1];
+    sw->swing.vel[0] = v[0];
+    sw->swing.vel[1] = v[1];
+    sw->swing.yaw = atan2(sin(p[2]), cos(p[2]));
+    sw->swing.yaw_rate = v[2];
+}
+
 void ismpcd_fill_plan(const ismpcd_tick_t *t, ismpc_plan_t *m)
 {
     const ismpc_footplan_t *fp = ismpc_gait_plan(t->gait);
@@ -93,6 +159,10 @@ void ismpcd_fill_plan(const ismpcd_tick_t *t, ismpc_plan_t *m)
     swing_settings.apex_height = t->p->swing_height;
     if (ismpc_swing_from_plan(fp, t->tick + 1, delta, &swing_settings, &sw) != ISMPC_OK)
         sw = out->swing;
+    if (sw.swing_foot && t->swing)
+        smooth_swing(t->swing, t, &sw);
+    else if (t->swing)
+        t->swing->active = 0;
     if (sw.swing_foot) {
         const double zero[3] = {0.0, 0.0, 0.0};
         double pos[3];

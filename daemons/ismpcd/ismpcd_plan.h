@@ -10,6 +10,16 @@
 #include "ismpc.h"
 #include "ismpc_plan_t.h"
 
+/** The swing-foot reference last published (for t_{tick}), so that a landing footstep the MPC
+    moves during the swing is reached smoothly from where the reference is (ismpcd_fill_plan()). */
+typedef struct {
+    int active;       /**< a swing reference was published for @p tick */
+    int foot;         /**< ismpc_foot_t of the swinging foot */
+    long t_lift_tick; /**< identifies the swing (its lift-off tick) */
+    long tick;        /**< gait tick the reference below is for */
+    double pos[3], vel[3], acc[3]; /**< x, y, yaw (unwrapped) */
+} ismpcd_swing_filter_t;
+
 /** What one tick produced, as ismpcd_fill_plan() needs it. */
 typedef struct {
     const ismpc_params_t *p;
@@ -20,6 +30,7 @@ typedef struct {
     long tick;                     /**< the gait tick k just run */
     double t0;                     /**< s, robot time of gait tick 0 */
     int solved;                    /**< 1 if the QP was solved (references updated) */
+    ismpcd_swing_filter_t *swing;  /**< smooth retargeting state (NULL: the swing as planned) */
 } ismpcd_tick_t;
 
 /**

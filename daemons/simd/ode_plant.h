@@ -57,6 +57,8 @@ struct OdePlant {
     int fallen = 0;
     char why[256];
     kinctl_report_t last_report;
+    double com_int[2] = {0.0, 0.0}, com_ref_prev[2] = {0.0, 0.0};  // CoM integrator (ode_apply_plan)
+    int com_int_valid = 0;
 
     // measured over the last period
     double zmp[3], foot_force[2][3];

@@ -134,6 +134,8 @@ ismpc_status ode_plant_build_world(OdePlant *p, char *err, size_t errlen)
     }
     ode_targets_hold(&p->targets, p->robot.num_joints, p->opt.period, 1.0 / p->substeps, q);
     p->tick = 0;
+    p->com_int[0] = p->com_int[1] = 0.0;
+    p->com_int_valid = 0;
     p->n_push = 0;
     p->pushed_last_step = 0;
     p->fallen = 0;
@@ -178,6 +180,11 @@ ismpc_status ode_plant_check_options(const simd_plant_options_t *opt, char *err,
     if (opt->quick_iterations < 1) {
         ode_plant_say(err, errlen, "ode plant: %d QuickStep iterations (--quick-iterations): must be >= 1",
             opt->quick_iterations);
+        return ISMPC_ERR_PARAM;
+    }
+    if (!(opt->com_int_gain >= 0.0 && opt->com_int_gain <= 1.0)) {
+        ode_plant_say(err, errlen, "ode plant: CoM integrator gain %g (--com-integrator): must be in [0, 1]",
+            opt->com_int_gain);
         return ISMPC_ERR_PARAM;
     }
     if (!(opt->servo_gain > 0.0) || !std::isfinite(opt->servo_gain)) {

@@ -28,6 +28,17 @@
  * start's static values: ZMP under the CoM, the weight shared equally. CoM and its velocity are
  * the mass-weighted sums over the ODE bodies at the end of the period.
  *
+ * CoM integrator (--com-integrator G, default 0: off): kinctl's CoM target is the plan's plus
+ * I_k = I_{k-1} + G (c_ref(t_k) - c_meas(t_k)) per axis (x, y), c_ref(t_k) the previous plan's CoM
+ * reference for now, bounded to +-COM_INT_MAX. kinctl solves on its own model, whose CoM leads the
+ * simulated robot's (servo lag, contact compliance: mm, and more while the swing leg moves); the
+ * closed-loop MPC re-anchors on the measured CoM every tick, so that lead reads as a disturbance
+ * every tick and the footsteps drift to their bounds. With the integrator the measured CoM meets
+ * the plan to tens of um per tick. It is for closed-loop walking (run_closed_loop.sh gives G =
+ * 0.5 for HRP-4 and 0.3 for NAO, which rings at higher gains; 1 would deadbeat the error); against an open-loop plan, which ignores where the
+ * robot is, it would hold the robot onto the LIP trajectory against the physics (the measured ZMP
+ * differs from the LIP's by cm in single support) and is left off.
+ *
  * A fall: a link other than the soles touches the ground, the torso frame drops below 50 % of
  * its standing height, or tilts more than 45 degrees from upright, or the state goes non-finite.
  *
@@ -44,6 +55,7 @@
  * closed with the last one; its message handler is replaced so that nothing prints (messages are
  * counted in simd_plant_physics_t.solver_messages).
  */
+#include <algorithm>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
@@ -63,6 +75,7 @@ const double CONTACT_FRACTION = 0.02; // of the weight: a sole's contact thresho
 const double FALL_HEIGHT_FRACTION = 0.5;
 const double FALL_TILT = M_PI / 4.0;
 const double TIME_EPS = 1e-9;
+const double COM_INT_MAX = 0.05;     // m, bound of the CoM integrator per axis (a safety bound)
 
 int ode_users = 0;            // plants alive: dInitODE2 with the first, dCloseODE after the last
 long long ode_messages = 0;   // ODE's messages, counted instead of printed
@@ -183,8 +196,25 @@ ismpc_status ode_apply_plan(void *self, const ismpc_plan_t *plan)
     case ISMPC_ROBOT_STATE_T_SUPPORT_RIGHT: ref.support = KINCTL_SUPPORT_RIGHT; break;
     default: return ISMPC_ERR_ARG;
     }
+    // CoM tracking integrator: kinctl's CoM target is the plan's plus the integral of the
+    // measured CoM's error against the previous plan's reference for now (t_k), at gain
+    // com_int_gain per period, so that the physical CoM, not only kinctl's model, meets the plan
+    // (kinctl's model leads the robot: servo lag, contact compliance). See the top of the file.
+    double lead[3] = {0.0, 0.0, 0.0};
+    if (p->opt.com_int_gain > 0.0) {
+        double mcom[3], mvel[3];
+        ode_robot_com(&p->robot, mcom, mvel);
+        for (int a = 0; a < 2; a++) {
+            if (p->com_int_valid)
+                p->com_int[a] = std::clamp(p->com_int[a] + p->opt.com_int_gain * (p->com_ref_prev[a] - mcom[a]),
+                                           -COM_INT_MAX, COM_INT_MAX);
+            p->com_ref_prev[a] = plan->com_pos[a];
+            lead[a] = p->com_int[a];
+        }
+        p->com_int_valid = 1;
+    }
     for (int a = 0; a < 3; a++) {
-        ref.com[a] = plan->com_pos[a];
+        ref.com[a] = plan->com_pos[a] + lead[a];
         ref.com_vel[a] = plan->com_vel[a];
         ref.foot_pos[0][a] = plan->lfoot_pos[a];
         ref.foot_pos[1][a] = plan->rfoot_pos[a];

@@ -50,6 +50,9 @@ void simd_usage(FILE *out)
             "                             dWorldQuickStep (iterative, faster)\n"
             "      --quick-iterations N   ode: dWorldQuickStep iterations (default 50)\n"
             "      --servo-gain KP        ode: joint position servo gain, 1/s (default 200)\n"
+            "      --com-integrator G     ode: integral of the measured CoM's error against the plan\n"
+            "                             added to kinctl's CoM target, gain G in [0, 1] per period\n"
+            "                             (default 0: none; for closed-loop walking, 0.3)\n"
             "      --duration SEC         robot time to stop at (default: the scenario's, else none)\n"
             "      --lockstep-timeout-ms N  lockstep: fault when no answer within N ms (default 10000)\n"
             "      --start-timeout-ms N   lockstep: wait N ms for ismpcd READY (default 30000)\n"
@@ -117,7 +120,7 @@ enum {
     OPT_ROBOT = 256, OPT_PLANT, OPT_SCENARIO, OPT_CONFIG, OPT_PREFIX, OPT_LOCKSTEP, OPT_PERIOD,
     OPT_DT, OPT_ZMP_LAG, OPT_DURATION, OPT_LOCKSTEP_TIMEOUT, OPT_START_TIMEOUT, OPT_RT_FACTOR,
     OPT_STATS_INTERVAL, OPT_EXIT_ON_FAULT, OPT_VERSION, OPT_MODEL, OPT_POSTURE, OPT_STEPPER,
-    OPT_QUICK_ITERATIONS, OPT_SERVO_GAIN
+    OPT_QUICK_ITERATIONS, OPT_SERVO_GAIN, OPT_COM_INTEGRATOR
 };
 
 int simd_parse_args(int argc, char **argv, simd_options_t *o)
@@ -138,6 +141,7 @@ int simd_parse_args(int argc, char **argv, simd_options_t *o)
         {"stepper", required_argument, NULL, OPT_STEPPER},
         {"quick-iterations", required_argument, NULL, OPT_QUICK_ITERATIONS},
         {"servo-gain", required_argument, NULL, OPT_SERVO_GAIN},
+        {"com-integrator", required_argument, NULL, OPT_COM_INTEGRATOR},
         {"duration", required_argument, NULL, OPT_DURATION},
         {"lockstep-timeout-ms", required_argument, NULL, OPT_LOCKSTEP_TIMEOUT},
         {"start-timeout-ms", required_argument, NULL, OPT_START_TIMEOUT},
@@ -163,6 +167,7 @@ int simd_parse_args(int argc, char **argv, simd_options_t *o)
     o->stepper = SIMD_STEPPER_WORLD;
     o->quick_iterations = SIMD_PLANT_QUICK_ITERATIONS_DEFAULT;
     o->servo_gain = SIMD_PLANT_SERVO_GAIN_DEFAULT;
+    o->com_int_gain = 0.0;
     o->duration = -1.0;
     o->lockstep_timeout_ms = 10000;
     o->start_timeout_ms = 30000;
@@ -220,6 +225,9 @@ int simd_parse_args(int argc, char **argv, simd_options_t *o)
             break;
         case OPT_SERVO_GAIN:
             bad = parse_double("servo-gain", optarg, 0.0, 1, 1e6, &o->servo_gain) != 0;
+            break;
+        case OPT_COM_INTEGRATOR:
+            bad = parse_double("com-integrator", optarg, 0.0, 0, 1.0, &o->com_int_gain) != 0;
             break;
         case OPT_DURATION:
             bad = parse_double("duration", optarg, 0.0, 1, 1e7, &o->duration) != 0;
@@ -412,6 +420,7 @@ int simd_load_setup(const simd_options_t *o, const char *scenario_path, simd_set
     po->stepper = o->stepper;
     po->quick_iterations = o->quick_iterations;
     po->servo_gain = o->servo_gain;
+    po->com_int_gain = o->com_int_gain;
     po->period = o->period > 0.0 ? o->period : (strcmp(po->params.robot, "hrp4") == 0 ? 0.005 : 0.01);
     po->dt = o->dt;
     po->zmp_lag = o->zmp_lag;

@@ -38,6 +38,7 @@ typedef struct {
     int stepper;               /**< SIMD_STEPPER_* (--stepper) */
     int quick_iterations;      /**< --quick-iterations */
     double servo_gain;         /**< 1/s, --servo-gain */
+    double com_int_gain;       /**< --com-integrator */
     double duration;           /**< s, robot time to stop at; < 0: scenario's or none */
     int lockstep_timeout_ms;   /**< ms */
     int start_timeout_ms;      /**< ms */

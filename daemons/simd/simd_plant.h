@@ -61,6 +61,8 @@ typedef struct {
     int stepper;               /**< SIMD_STEPPER_*; ODE plant only */
     int quick_iterations;      /**< dWorldQuickStep iterations, >= 1; ODE plant only */
     double servo_gain;         /**< 1/s, Kp of the joint position servos, > 0; ODE plant only */
+    double com_int_gain;       /**< CoM tracking integrator gain per period in [0, 1] (0: none);
+                                    ODE plant only (plant_ode.cpp) */
     double period;             /**< s, control period: one step(), > 0 */
     double dt;                 /**< s, physics substep, in (0, period] */
     double zmp_lag;            /**< s, first-order lag of the actual ZMP behind the commanded one,

@@ -17,6 +17,10 @@
 #   --expect-fall  a fall is the expected outcome (the push search probing past the limit): the
 #                run still fails, but a fall is not reported as simd misbehaving
 #   --open-loop  ismpcd --open-loop: the MPC runs on its own model, not on the measured CoM
+# Closed loop on the ODE plant: ismpcd --observer-gain 0.1 (the MPC's state observer) and simd
+# --com-integrator 0.5 for HRP-4, 0.3 for NAO (CoM tracking of the whole-body controller; the
+# light NAO rings at higher gains); see ismpcd.c and plant_ode.cpp for why. Override with
+# CL_OBSERVER_GAIN / CL_COM_INTEGRATOR.
 # COMMON-OPTIONS: see tests/daemons/lib.sh. Run inside tools/netns-run; exit 0 pass, 1 fail,
 # 2 set-up error.
 . "$(dirname "$0")/../daemons/lib.sh"
@@ -65,6 +69,12 @@ SCN="$OUT/scenario.scn"
     for p in "${PUSHES[@]}"; do echo "push = $p"; done
 } >"$SCN"
 CONFIG_OPT=(${CONFIG:+--config "$CONFIG"})
+ISMPCD_CL=() SIMD_CL=()
+if [ "$PLANT" = ode ] && [ ${#OPEN_LOOP[@]} = 0 ]; then
+    ISMPCD_CL=(--observer-gain "${CL_OBSERVER_GAIN:-0.1}")
+    case "$ROBOT" in hrp4) com_int=0.5 ;; *) com_int=0.3 ;; esac
+    SIMD_CL=(--com-integrator "${CL_COM_INTEGRATOR:-$com_int}")
+fi
 # ismpcd's bound is past simd's (its --duration counts from the first state; simd's last state
 # is one period before its own); it is stopped by SIGINT. Integer seconds for ismpcd.
 GEN_DURATION=$(awk -v d="$DURATION" 'BEGIN { printf "%d", d + 2.999 }')
@@ -72,12 +82,12 @@ WALL=$(awk -v d="$DURATION" 'BEGIN { printf "%d", 60 + 10 * d }') # s wall, gene
 
 start_logger
 NICE=$LOCKSTEP_NICE start ismpcd "$WALL" "$ISMPCD" --lockstep "${OPEN_LOOP[@]}" --robot "$ROBOT" "${CONFIG_OPT[@]}" \
-    --duration "$GEN_DURATION"
+    "${ISMPCD_CL[@]}" --duration "$GEN_DURATION"
 wait_status ismpcd READY 10 && wait_logging 5 || exit 1
 # the player first: it only publishes on states, so it must be listening before simd starts
 start cmd "$WALL" "$CMD" --scenario "$SCN"
 NICE=$LOCKSTEP_NICE start simd "$WALL" "$SIMD" --lockstep --plant "$PLANT" --robot "$ROBOT" \
-    --scenario "$SCN" "${CONFIG_OPT[@]}" --duration "$DURATION" \
+    --scenario "$SCN" "${CONFIG_OPT[@]}" "${SIMD_CL[@]}" --duration "$DURATION" \
     --lockstep-timeout-ms "$((2000 * SCALE))"
 t0=$(date +%s.%N)
 if [ "$EXPECT_FALL" = 1 ]; then finish simd 0 3; else finish simd 0; fi
