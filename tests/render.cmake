@@ -12,7 +12,7 @@ if(ISMPC_HAVE_RENDER)
   if(ISMPC_SANITIZE)
     # OSMesa's own per-context leak (see the file); everything else is still reported
     list(APPEND render_test_env
-         "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tests/render/lsan.supp")
+         "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tests/render/lsan.supp:print_suppressions=0")
   endif()
 
   add_executable(test_render tests/render/test_render.c)

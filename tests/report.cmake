@@ -9,4 +9,7 @@ add_test(NAME report
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_report.sh
                  ${CMAKE_CURRENT_SOURCE_DIR}/.venv/bin/python
                  ${CMAKE_CURRENT_SOURCE_DIR}/tools/ismpc_report.py ${ISMPC_LCMGEN}/python)
-set_tests_properties(report PROPERTIES TIMEOUT 300 LABELS report)
+# ismpc-render of this build draws the snapshots: the renderer's environment (tests/render.cmake:
+# llvmpipe pinned; under the sanitizers, OSMesa's own leaks suppressed, quietly)
+set_tests_properties(report PROPERTIES TIMEOUT 300 LABELS report
+                     ENVIRONMENT "GALLIUM_DRIVER=llvmpipe;LP_NUM_THREADS=1;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/tests/render/lsan.supp:print_suppressions=0")
