@@ -917,7 +917,7 @@ def collect(build, scenarios, groups, verdicts, ran_suite, chosen):
         found = set(os.listdir(d)) if os.path.isdir(d) else set()
         found |= {n for n in verdicts if n.startswith(prefix)}
         for n in registered + sorted(n for n in found if n not in registered and chosen(n)):
-            kind = DAEMON if sub == DAEMON_DIR else PUSH if n.startswith("sim_push_") else CLOSED_LOOP
+            kind = DAEMON if sub == DAEMON_DIR else PUSH if n.startswith(("sim_push_", "sim_ode_push_")) else CLOSED_LOOP
             e = Entry(n, kind)
             e.plant = plant if kind != DAEMON else "lip"
             guarded(e, collect_test, build, n, kind, verdicts.get(n), types)
