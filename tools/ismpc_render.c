@@ -40,6 +40,7 @@
 #include "render/png_write.h"
 #include "render/render.h"
 #include "render/scene.h"
+#include "ismpc_array.h"
 
 #define PROG "ismpc-render"
 #define CHANNEL_LEN 64          /* LCM_MAX_CHANNEL_NAME_LENGTH 63 + NUL */
@@ -156,21 +157,6 @@ static double mono_s(void)
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-static int grow(void **array, size_t *cap, size_t n, size_t elem)
-{
-    void *p;
-    size_t new_cap;
-    if (n < *cap)
-        return 0;
-    new_cap = *cap ? 2 * *cap : 1024;
-    p = realloc(*array, new_cap * elem);
-    if (!p)
-        return -1;
-    *array = p;
-    *cap = new_cap;
-    return 0;
 }
 
 /* ---- options -------------------------------------------------------------------------------- */
@@ -458,7 +444,7 @@ static int read_log(const options_t *o, recording_t *r)
             if (ismpc_robot_state_t_decode(ev->data, 0, len, &s) != len || s.num_joints < 0 ||
                 s.num_joints > KIN_MAX_JOINTS) {
                 undecodable++;
-            } else if (grow((void **)&r->states, &r->cap_states, r->n_states, sizeof *r->states)) {
+            } else if (ismpc_array_grow((void **)&r->states, &r->cap_states, r->n_states, sizeof *r->states)) {
                 oom = 1;
             } else {
                 state_rec_t *d = &r->states[r->n_states++];
@@ -475,7 +461,7 @@ static int read_log(const options_t *o, recording_t *r)
             if (ismpc_plan_t_decode(ev->data, 0, len, &p) != len || p.num_steps < 0 ||
                 p.num_steps > 16) {
                 undecodable++;
-            } else if (grow((void **)&r->plans, &r->cap_plans, r->n_plans, sizeof *r->plans)) {
+            } else if (ismpc_array_grow((void **)&r->plans, &r->cap_plans, r->n_plans, sizeof *r->plans)) {
                 oom = 1;
             } else {
                 plan_rec_t *d = &r->plans[r->n_plans++];

@@ -39,6 +39,7 @@
 #include "ismpc_plan_t.h"
 #include "ismpc_robot_state_t.h"
 #include "ismpc_status_t.h"
+#include "ismpc_array.h"
 
 #define PROG "replay"
 #define CHANNEL_LEN 64           /* LCM_MAX_CHANNEL_NAME_LENGTH 63 + NUL */
@@ -181,22 +182,6 @@ static double mono_ms(void)
     return 1e3 * (double)ts.tv_sec + 1e-6 * (double)ts.tv_nsec;
 }
 
-/* Make room for one more element of @p elem bytes. @return 0 on success. */
-static int grow(void **array, size_t *cap, size_t n, size_t elem)
-{
-    void *p;
-    size_t new_cap;
-    if (n < *cap)
-        return 0;
-    new_cap = *cap ? 2 * *cap : 1024;
-    p = realloc(*array, new_cap * elem);
-    if (!p)
-        return -1;
-    *array = p;
-    *cap = new_cap;
-    return 0;
-}
-
 /* ---- the field table ------------------------------------------------------------------------ */
 
 static size_t field_type_size(field_type_t t)
@@ -278,7 +263,7 @@ static int keep_raw(raw_msg_t **array, size_t *n, size_t *cap, const lcm_eventlo
                     int64_t seq, int64_t utime)
 {
     raw_msg_t *m;
-    if (grow((void **)array, cap, *n, sizeof **array) != 0)
+    if (ismpc_array_grow((void **)array, cap, *n, sizeof **array) != 0)
         return -1;
     m = &(*array)[*n];
     m->event = (long)ev->eventnum;
@@ -348,7 +333,7 @@ static int read_log(const options_t *o, recording_t *r)
                 oom = keep_raw(&r->cmds, &r->n_cmds, &r->cap_cmds, ev, c.seq, c.utime);
             }
         } else if (!strcmp(ev->channel, ch_plan)) {
-            if (grow((void **)&r->plans, &r->cap_plans, r->n_plans, sizeof *r->plans) != 0) {
+            if (ismpc_array_grow((void **)&r->plans, &r->cap_plans, r->n_plans, sizeof *r->plans) != 0) {
                 oom = 1;
             } else if (ismpc_plan_t_decode(ev->data, 0, len, &r->plans[r->n_plans]) != len) {
                 report_undecodable(o->log_path, ev, "ismpc_plan_t");

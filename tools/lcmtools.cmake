@@ -9,7 +9,7 @@ target_link_libraries(ismpc-cmd ismpc_toolsupport ismpc_lcmtypes)
 
 add_executable(ismpc-replay tools/ismpc_replay.c)
 target_compile_definitions(ismpc-replay PRIVATE _POSIX_C_SOURCE=200809L)
-target_link_libraries(ismpc-replay ismpc_lcmtypes)
+target_link_libraries(ismpc-replay ismpc_toolsupport ismpc_lcmtypes)
 
 # <build>/ismpc-plot: written at configure time (file(WRITE) + file(COPY) to set the mode, which
 # works on CMake 3.18; file(GENERATE ... FILE_PERMISSIONS) needs 3.20).

@@ -41,7 +41,7 @@ else()
   add_executable(ismpc-render tools/ismpc_render.c)
   target_compile_definitions(ismpc-render PRIVATE _POSIX_C_SOURCE=200809L
                              ISMPC_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-  target_link_libraries(ismpc-render ismpc_render ismpc_lcmtypes)
+  target_link_libraries(ismpc-render ismpc_render ismpc_toolsupport ismpc_lcmtypes)
   # the model library is C++ inside
   set_target_properties(ismpc-render PROPERTIES LINKER_LANGUAGE CXX)
 endif()
