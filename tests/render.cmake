@@ -6,7 +6,9 @@
 #               twice, a LIP-plant log (no joints) with --no-robot, its pictures not blank
 #               (render_png_check), and bad input (missing channels, model, output path, a LIP
 #               log without --no-robot): exit 2, no files
-# Both pin the software rasteriser (llvmpipe, one thread) so that pictures are reproducible.
+#   render_live the tool on a running simulation (--live), against the same pictures from its log,
+#               and --live with nothing running (tests/render/test_render_live.sh)
+# All pin the software rasteriser (llvmpipe, one thread) so that pictures are reproducible.
 if(ISMPC_HAVE_RENDER)
   set(render_test_env "GALLIUM_DRIVER=llvmpipe;LP_NUM_THREADS=1")
   if(ISMPC_SANITIZE)
@@ -36,4 +38,18 @@ if(ISMPC_HAVE_RENDER)
                    ${CMAKE_CURRENT_SOURCE_DIR}/tests/render $<TARGET_FILE:render_png_check>)
   set_tests_properties(render_cli PROPERTIES ENVIRONMENT "${render_test_env}" TIMEOUT 300
                        LABELS render)
+
+  # render_live: --live on a running simulation (ismpcd + simd, ODE HRP-4) inside netns-run, its
+  # pictures against those of the recorded log; RUN_SERIAL like the daemon tests (lcm-logger)
+  if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd)
+    math(EXPR t "120 * ${dt_timeout_scale}")
+    add_test(NAME render_live
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/netns-run
+                     ${CMAKE_CURRENT_SOURCE_DIR}/tests/render/test_render_live.sh
+                     --out ${dt_out}/render_live ${dt_common}
+                     --render $<TARGET_FILE:ismpc-render> --png-check $<TARGET_FILE:render_png_check>)
+    set_tests_properties(render_live PROPERTIES
+                         ENVIRONMENT "ISMPC_LCM_PORT=7850;${render_test_env}" SKIP_RETURN_CODE 77
+                         TIMEOUT ${t} LABELS "render;daemons;sim_ode" RUN_SERIAL ON)
+  endif()
 endif()

@@ -93,14 +93,16 @@ static void write_csv_header(FILE *f)
 {
     fprintf(f, "t,com_x,com_y,com_vx,com_vy,zmp_x,zmp_y,dcm_x,dcm_y,support,qp_status,"
                "qp_iterations,qp_us,com_ax,com_ay,zmp_lo_x,zmp_hi_x,zmp_lo_y,zmp_hi_y,"
-               "xu_lo_x,xu_hi_x,xu_lo_y,xu_hi_y,tick_us,template_x,template_y,template_theta\n");
+               "xu_lo_x,xu_hi_x,xu_lo_y,xu_hi_y,tick_us,template_x,template_y,template_theta,"
+               "com_z\n");
 }
 
-static void write_csv_row(FILE *f, const ismpc_runner_record_t *r)
+/* @p com_z: the LIP's constant CoM height h_c (for ismpc-render's pictures) */
+static void write_csv_row(FILE *f, const ismpc_runner_record_t *r, double com_z)
 {
     const double nan_v = NAN;
     fprintf(f, "%.4f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%d,%s,%d,%.2f,%.9g,%.9g,"
-               "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.2f,%.9g,%.9g,%.9g\n",
+               "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.2f,%.9g,%.9g,%.9g,%.9g\n",
             r->t, r->state.x[0], r->state.y[0], r->state.x[1], r->state.y[1], r->state.x[2],
             r->state.y[2], r->dcm[0], r->dcm[1], r->support,
             r->mpc.fallback ? "fallback" : ismpc_qp_result_str(r->mpc.qp.status),
@@ -109,7 +111,7 @@ static void write_csv_row(FILE *f, const ismpc_runner_record_t *r)
             r->has_interval ? r->xu_hi[0] : nan_v, r->has_interval ? r->xu_lo[1] : nan_v,
             r->has_interval ? r->xu_hi[1] : nan_v, r->tick_us,
             r->has_template ? r->template_pose[0] : nan_v, r->has_template ? r->template_pose[1] : nan_v,
-            r->has_template ? r->template_pose[2] : nan_v);
+            r->has_template ? r->template_pose[2] : nan_v, com_z);
 }
 
 static int write_footsteps(const char *path, const ismpc_footplan_t *plan, double delta)
@@ -294,7 +296,7 @@ int main(int argc, char **argv)
         int axis;
         ticks++;
         if (csv_path)
-            write_csv_row(csv.f, &rec);
+            write_csv_row(csv.f, &rec, sc.params.h_c);
         if (opt.dump_dir && ismpc_mpc_last_qp(ismpc_runner_mpc(runner))) {
             char path[4200];
             snprintf(path, sizeof path, "%s/qp_%06ld.qp", opt.dump_dir, rec.tick);

@@ -1,7 +1,13 @@
 /*
- * ismpc-render: off-screen pictures of the robot from an LCM log: snapshots at given robot
- * times, or a stroboscopic composite of the whole walk (the robot drawn at regular intervals in
- * one image, earlier poses lighter, as in the paper's Figs. 15, 17, 20 and 21).
+ * ismpc-render: off-screen pictures of the robot from an LCM log, a running simulation or an
+ * offline run: snapshots at given robot times, or a stroboscopic composite of the whole walk (the
+ * robot drawn at regular intervals in one image, earlier poses lighter, as in the paper's
+ * Figs. 15, 17, 20 and 21).
+ *
+ * The walk comes from one of three sources (render/recording.h), all giving the same records:
+ * an LCM log (--log), the bus of a running simulation (--live: listened to until the last time
+ * asked for is reached, the bus goes quiet or SIGINT, then drawn as its log would be), or
+ * ismpc-plan's CSV files (--csv, --footsteps: an offline LIP run, drawn with --no-robot).
  *
  * The log is read once: robot states (<prefix>STATE: the torso frame's pose and the joint values
  * give every body's pose through the URDF model; the CoM and the measured ZMP give the paths on
@@ -23,6 +29,7 @@
 #include <errno.h>
 #include <getopt.h>
 #include <math.h>
+#include <signal.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -31,27 +38,24 @@
 #include <time.h>
 #include <unistd.h>
 
-#include <lcm/eventlog.h>
-
 #include "ismpc_channels.h"
 #include "ismpc_plan_t.h"
 #include "ismpc_robot_state_t.h"
 #include "kin_model.h"
 #include "render/png_write.h"
+#include "render/recording.h"
 #include "render/render.h"
 #include "render/scene.h"
-#include "ismpc_array.h"
 
 #define PROG "ismpc-render"
-#define CHANNEL_LEN 64          /* LCM_MAX_CHANNEL_NAME_LENGTH 63 + NUL */
 #define MAX_TIMES 256           /* --at */
 #define MAX_STROBE 200          /* poses in one composite */
 #define MAX_FOOTSTEPS 4096
-#define MAX_SEEN_CHANNELS 8     /* listed when the needed ones are missing */
-#define TIME_SLACK 1e-3         /* s, a time this close outside the log still takes its end */
 #define STROBE_MIN_FADE 0.0     /* the last pose of a composite */
 #define STROBE_MAX_FADE 0.65    /* the first one */
-#define ERR_LEN 512
+#define ERR_LEN 1024
+#define LIVE_WAIT 10.0          /* s wall, --wait: the first state of a running simulation */
+#define LIVE_IDLE 2.0           /* s wall, --idle: no state for this long ends the listening */
 #define SNAPSHOT_MARGIN 1.25    /* the robot takes up 1 / 1.25 of a snapshot */
 #define STROBE_MARGIN 1.08
 #define MARKER_PER_FOOT 0.15    /* --no-robot: CoM marker radius / footprint length */
@@ -61,8 +65,15 @@
 #define ISMPC_SOURCE_DIR "."
 #endif
 
+typedef enum { FROM_LOG, FROM_CSV, FROM_LIVE } source_kind_t;
+
 typedef struct {
-    const char *log_path;
+    source_kind_t kind;
+    const char *source;      /* the log, the trajectory CSV or the LCM URL: named in messages */
+    const char *log_path, *csv_path, *steps_path;
+    const char *lcm_url;     /* --lcm-url; NULL with --live: LCM's default */
+    double com_height;       /* m, --com-height; NAN: the CSV's com_z */
+    double wait, idle;       /* s wall, listening to a running simulation */
     const char *urdf_path;
     const char *robot;
     const char *out;
@@ -73,7 +84,7 @@ typedef struct {
     int n_at;
     int strobe_count;        /* 0: none */
     double strobe_interval;  /* s, 0: none */
-    double from, to;         /* s, strobe window; NAN: the log's ends */
+    double from, to;         /* s, strobe window; NAN: the walk's ends */
     scene_view_t view;
     int width, height;
     int supersample;
@@ -84,29 +95,6 @@ typedef struct {
     int urdf_given;
     int verbose;
 } options_t;
-
-/* What the pictures need of a state and of a plan. */
-typedef struct {
-    double t;  /* s */
-    double torso_pos[3], torso_quat[4];
-    double com[3], zmp[3];
-    int num_joints;
-    double q[KIN_MAX_JOINTS];
-} state_rec_t;
-
-typedef struct {
-    double t;  /* s */
-    int n_steps;
-    int foot[16];
-    double x[16], y[16], theta[16];
-} plan_rec_t;
-
-typedef struct {
-    state_rec_t *states;
-    size_t n_states, cap_states;
-    plan_rec_t *plans;
-    size_t n_plans, cap_plans;
-} recording_t;
 
 /* One picture: a time (snapshot) or a window (composite), and where it goes. */
 typedef struct {
@@ -119,10 +107,21 @@ typedef struct {
 static void usage(FILE *out)
 {
     fprintf(out,
-            "usage: ismpc-render --log LOG [--urdf FILE | --robot nao|hrp4] --out DIR|FILE.png\n"
+            "usage: ismpc-render (--log LOG | --live | --csv CSV --footsteps CSV)\n"
+            "                    [--urdf FILE | --robot nao|hrp4] --out DIR|FILE.png\n"
             "                    (--at T[,T...] | --strobe N | --strobe-interval S) [options]\n"
-            "Draws the robot of an LCM log off-screen (OSMesa) into PNG files.\n"
-            "  --log LOG             the log: robot states on <prefix>STATE, plans on <prefix>PLAN\n"
+            "Draws the robot of a walk off-screen (OSMesa) into PNG files.\n"
+            "  --log LOG             an LCM log: states on <prefix>STATE, plans on <prefix>PLAN\n"
+            "  --live                a running simulation: its states and plans as published,\n"
+            "                        until the last --at time or --to is reached, no state came\n"
+            "                        for --idle s, or SIGINT/SIGTERM; then drawn like its log\n"
+            "  --lcm-url URL         the bus --live listens to (default: LCM_DEFAULT_URL)\n"
+            "  --wait S              --live: give up when no state came within S s (default %g)\n"
+            "  --idle S              --live: stop listening S s after the last state (default %g)\n"
+            "  --csv CSV             an offline run: ismpc-plan's per-tick CSV (t, com_x, com_y,\n"
+            "                        zmp_x, zmp_y, com_z); no joints, so --no-robot is implied\n"
+            "  --footsteps CSV       ismpc-plan's executed footsteps (with --csv; else --no-plan)\n"
+            "  --com-height H        m, the CoM height of a --csv file without com_z\n"
             "  --urdf FILE           robot model (default: models/<robot>/<robot>.urdf)\n"
             "  --robot R             nao or hrp4, picks the default model (default nao)\n"
             "  --out DIR|FILE.png    an existing directory (t<T>.png per snapshot, strobe.png),\n"
@@ -149,7 +148,7 @@ static void usage(FILE *out)
             "path black, measured ZMP path green; CoM markers orange; earlier poses of a composite\n"
             "lighter.\n"
             "Written files are listed on stdout. Exit: 0 written, 1 usage, 2 error (nothing\n"
-            "written: no partial files are left).\n");
+            "written: no partial files are left).\n", LIVE_WAIT, LIVE_IDLE);
 }
 
 static double mono_s(void)
@@ -208,9 +207,16 @@ static int parse_options(int argc, char **argv, options_t *o, char *urdf_buf, si
 {
     enum { O_LOG = 256, O_URDF, O_ROBOT, O_OUT, O_AT, O_STROBE, O_STROBE_INTERVAL, O_FROM, O_TO,
            O_CAMERA, O_SIZE, O_SUPERSAMPLE, O_COLLISION, O_NO_PLAN, O_NO_ROBOT, O_PREFIX, O_TORSO,
-           O_SOLES };
+           O_SOLES, O_LIVE, O_LCM_URL, O_WAIT, O_IDLE, O_CSV, O_FOOTSTEPS, O_COM_HEIGHT };
     static const struct option longopts[] = {
         {"log", required_argument, NULL, O_LOG},
+        {"live", no_argument, NULL, O_LIVE},
+        {"lcm-url", required_argument, NULL, O_LCM_URL},
+        {"wait", required_argument, NULL, O_WAIT},
+        {"idle", required_argument, NULL, O_IDLE},
+        {"csv", required_argument, NULL, O_CSV},
+        {"footsteps", required_argument, NULL, O_FOOTSTEPS},
+        {"com-height", required_argument, NULL, O_COM_HEIGHT},
         {"urdf", required_argument, NULL, O_URDF},
         {"robot", required_argument, NULL, O_ROBOT},
         {"out", required_argument, NULL, O_OUT},
@@ -234,8 +240,11 @@ static int parse_options(int argc, char **argv, options_t *o, char *urdf_buf, si
     static char soles[2 * KIN_NAME_LEN];
     char why[128];
     double v;
-    int c;
+    int c, live = 0, n_sources;
     memset(o, 0, sizeof *o);
+    o->com_height = NAN;
+    o->wait = LIVE_WAIT;
+    o->idle = LIVE_IDLE;
     o->robot = "nao";
     o->prefix = "ISMPC_";
     o->torso_frame = "torso";
@@ -250,6 +259,26 @@ static int parse_options(int argc, char **argv, options_t *o, char *urdf_buf, si
     while ((c = getopt_long(argc, argv, "vh", longopts, NULL)) != -1) {
         switch (c) {
         case O_LOG: o->log_path = optarg; break;
+        case O_LIVE: live = 1; break;
+        case O_LCM_URL: o->lcm_url = optarg; break;
+        case O_CSV: o->csv_path = optarg; break;
+        case O_FOOTSTEPS: o->steps_path = optarg; break;
+        case O_WAIT:
+        case O_IDLE:
+            if (parse_double(optarg, &v) != 0 || v <= 0 || v > 3600) {
+                fprintf(stderr, PROG ": --%s '%s': seconds, 0 < S <= 3600\n",
+                        c == O_WAIT ? "wait" : "idle", optarg);
+                return 1;
+            }
+            *(c == O_WAIT ? &o->wait : &o->idle) = v;
+            break;
+        case O_COM_HEIGHT:
+            if (parse_double(optarg, &v) != 0 || v <= 0 || v > 10) {
+                fprintf(stderr, PROG ": --com-height '%s': metres, 0 < H <= 10\n", optarg);
+                return 1;
+            }
+            o->com_height = v;
+            break;
         case O_URDF:
             o->urdf_path = optarg;
             o->urdf_given = 1;
@@ -343,9 +372,39 @@ static int parse_options(int argc, char **argv, options_t *o, char *urdf_buf, si
         fprintf(stderr, PROG ": unexpected argument '%s'\n", argv[optind]);
         return 1;
     }
-    if (!o->log_path || !o->out) {
-        fprintf(stderr, PROG ": %s is required (see --help)\n", !o->log_path ? "--log" : "--out");
+    n_sources = !!o->log_path + live + !!o->csv_path;
+    if (n_sources != 1) {
+        fprintf(stderr, PROG ": %s\n", n_sources ? "--log, --live, --csv: one of them"
+                                                   : "give the walk: --log, --live or --csv");
         return 1;
+    }
+    if (o->lcm_url && !live) {
+        fprintf(stderr, PROG ": --lcm-url is for --live\n");
+        return 1;
+    }
+    if ((o->steps_path || !isnan(o->com_height)) && !o->csv_path) {
+        fprintf(stderr, PROG ": %s is for --csv\n", o->steps_path ? "--footsteps" : "--com-height");
+        return 1;
+    }
+    if (o->csv_path && !o->steps_path && o->need_plan) {
+        fprintf(stderr, PROG ": --csv: give its --footsteps CSV, or --no-plan\n");
+        return 1;
+    }
+    if (!o->out) {
+        fprintf(stderr, PROG ": --out is required (see --help)\n");
+        return 1;
+    }
+    if (o->log_path) {
+        o->kind = FROM_LOG;
+        o->source = o->log_path;
+    } else if (o->csv_path) {
+        o->kind = FROM_CSV;
+        o->source = o->csv_path;
+        o->no_robot = 1;  /* an offline run has no joints */
+    } else {
+        o->kind = FROM_LIVE;
+        o->source = o->lcm_url ? o->lcm_url
+                    : getenv("LCM_DEFAULT_URL") ? getenv("LCM_DEFAULT_URL") : "LCM's default URL";
     }
     if (o->n_at == 0 && !o->strobe_count && o->strobe_interval == 0) {
         fprintf(stderr, PROG ": nothing to draw: give --at, --strobe or --strobe-interval\n");
@@ -366,164 +425,85 @@ static int parse_options(int argc, char **argv, options_t *o, char *urdf_buf, si
     return 0;
 }
 
-/* ---- the log -------------------------------------------------------------------------------- */
+/* ---- the walk ------------------------------------------------------------------------------- */
 
-static void note_channel(char seen[][CHANNEL_LEN], int *n_seen, const char *channel)
+static volatile sig_atomic_t stop_listening;
+
+static void on_signal(int sig)
 {
+    (void)sig;
+    stop_listening = 1;
+}
+
+/* The latest robot time a picture needs (--at, --to); NAN: a composite to the walk's end. */
+static double last_time_asked(const options_t *o)
+{
+    double t = isnan(o->to) ? -INFINITY : o->to;
     int i;
-    for (i = 0; i < *n_seen; i++)
-        if (!strcmp(seen[i], channel))
-            return;
-    if (*n_seen < MAX_SEEN_CHANNELS)
-        snprintf(seen[(*n_seen)++], CHANNEL_LEN, "%s", channel);
+    if ((o->strobe_count || o->strobe_interval > 0) && isnan(o->to))
+        return NAN;
+    for (i = 0; i < o->n_at; i++)
+        t = fmax(t, o->at[i]);
+    return t;
 }
 
-static void report_missing(const options_t *o, const char *what, const char *channel,
-                           long events, char seen[][CHANNEL_LEN], int n_seen)
+/* -v: say when the subscription is in place (a test starts the simulation then) */
+static void say_listening(void *user)
 {
-    int i, prefix_seen = 0;
-    if (events == 0) {
-        fprintf(stderr, PROG ": %s: no events: an empty file, or not an LCM log\n", o->log_path);
-        return;
-    }
-    fprintf(stderr, PROG ": %s: no %s on channel %s (%ld events read, channels:", o->log_path,
-            what, channel, events);
-    for (i = 0; i < n_seen; i++) {
-        fprintf(stderr, " %s", seen[i]);
-        prefix_seen |= !strncmp(seen[i], o->prefix, strlen(o->prefix));
-    }
-    fprintf(stderr, "%s)%s\n", n_seen == MAX_SEEN_CHANNELS ? " ..." : "",
-            prefix_seen ? "" : "; another --channel-prefix?");
+    fprintf(stderr, PROG ": listening on %s\n", (const char *)user);
 }
 
-static int cmp_state_time(const void *a, const void *b)
+static int listen_live(const options_t *o, const recording_channels_t *ch, recording_t *r,
+                       char *err, size_t errlen)
 {
-    const double x = ((const state_rec_t *)a)->t, y = ((const state_rec_t *)b)->t;
-    return x < y ? -1 : x > y;
+    recording_listen_t how;
+    struct sigaction sa;
+    int rc;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;  /* no SA_RESTART: the wait for a message returns */
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+    how.lcm_url = o->lcm_url;
+    how.until = last_time_asked(o);
+    how.idle = o->idle;
+    how.wait = o->wait;
+    how.stop = &stop_listening;
+    how.subscribed = o->verbose ? say_listening : NULL;
+    how.user = (void *)o->source;
+    rc = recording_listen(r, ch, &how, err, errlen);
+    signal(SIGINT, SIG_DFL);
+    signal(SIGTERM, SIG_DFL);
+    if (o->verbose)
+        fprintf(stderr, PROG ": %s: %zu states, %zu plans (%ld messages)%s\n", o->source,
+                r->n_states, r->n_plans, r->events, stop_listening ? ", stopped by a signal" : "");
+    return rc;
 }
 
-static int cmp_plan_time(const void *a, const void *b)
+static int read_walk(const options_t *o, recording_t *r)
 {
-    const double x = ((const plan_rec_t *)a)->t, y = ((const plan_rec_t *)b)->t;
-    return x < y ? -1 : x > y;
-}
-
-static int sorted_by_time_states(const recording_t *r)
-{
-    size_t i;
-    for (i = 1; i < r->n_states; i++)
-        if (r->states[i].t < r->states[i - 1].t)
-            return 0;
-    return 1;
-}
-
-static int read_log(const options_t *o, recording_t *r)
-{
-    char ch_state[CHANNEL_LEN], ch_plan[CHANNEL_LEN], seen[MAX_SEEN_CHANNELS][CHANNEL_LEN];
-    lcm_eventlog_t *log;
-    lcm_eventlog_event_t *ev;
-    long events = 0, undecodable = 0;
-    int n_seen = 0;
-    snprintf(ch_state, sizeof ch_state, "%sSTATE", o->prefix);
-    snprintf(ch_plan, sizeof ch_plan, "%sPLAN", o->prefix);
-    memset(r, 0, sizeof *r);
-    errno = 0;
-    log = lcm_eventlog_create(o->log_path, "r");
-    if (!log) {
-        fprintf(stderr, PROG ": %s: cannot open the log: %s\n", o->log_path,
-                errno ? strerror(errno) : "unknown error");
+    const recording_channels_t ch = {o->prefix, o->need_plan};
+    char err[ERR_LEN];
+    int rc;
+    if (o->kind == FROM_LOG)
+        rc = recording_read_log(r, &ch, o->log_path, err, sizeof err);
+    else if (o->kind == FROM_CSV)
+        rc = recording_read_csv(r, o->csv_path, o->steps_path, o->com_height, err, sizeof err);
+    else
+        rc = listen_live(o, &ch, r, err, sizeof err);
+    if (rc == 0 && r->undecodable > 0)
+        fprintf(stderr, PROG ": %s: %ld messages on %sSTATE/%sPLAN could not be decoded, "
+                        "skipped\n", o->source, r->undecodable, o->prefix, o->prefix);
+    if (rc == 0)
+        rc = recording_finish(r, &ch, o->source, err, sizeof err);
+    if (rc != 0) {
+        fprintf(stderr, PROG ": %s\n", err);
         return -1;
     }
-    while ((ev = lcm_eventlog_read_next_event(log)) != NULL) {
-        const int len = (int)ev->datalen;
-        int oom = 0;
-        events++;
-        note_channel(seen, &n_seen, ev->channel);
-        if (!strcmp(ev->channel, ch_state)) {
-            ismpc_robot_state_t s;
-            if (ismpc_robot_state_t_decode(ev->data, 0, len, &s) != len || s.num_joints < 0 ||
-                s.num_joints > KIN_MAX_JOINTS) {
-                undecodable++;
-            } else if (ismpc_array_grow((void **)&r->states, &r->cap_states, r->n_states, sizeof *r->states)) {
-                oom = 1;
-            } else {
-                state_rec_t *d = &r->states[r->n_states++];
-                d->t = 1e-6 * (double)s.utime;
-                memcpy(d->torso_pos, s.torso_pos, sizeof d->torso_pos);
-                memcpy(d->torso_quat, s.torso_quat, sizeof d->torso_quat);
-                memcpy(d->com, s.com_pos, sizeof d->com);
-                memcpy(d->zmp, s.zmp, sizeof d->zmp);
-                d->num_joints = s.num_joints;
-                memcpy(d->q, s.q, sizeof d->q);
-            }
-        } else if (!strcmp(ev->channel, ch_plan)) {
-            ismpc_plan_t p;
-            if (ismpc_plan_t_decode(ev->data, 0, len, &p) != len || p.num_steps < 0 ||
-                p.num_steps > 16) {
-                undecodable++;
-            } else if (ismpc_array_grow((void **)&r->plans, &r->cap_plans, r->n_plans, sizeof *r->plans)) {
-                oom = 1;
-            } else {
-                plan_rec_t *d = &r->plans[r->n_plans++];
-                int k;
-                d->t = 1e-6 * (double)p.utime;
-                d->n_steps = p.num_steps;
-                for (k = 0; k < p.num_steps; k++) {
-                    d->foot[k] = p.step_foot[k];
-                    d->x[k] = p.step_x[k];
-                    d->y[k] = p.step_y[k];
-                    d->theta[k] = p.step_theta[k];
-                }
-            }
-        }
-        lcm_eventlog_free_event(ev);
-        if (oom) {
-            fprintf(stderr, PROG ": %s: out of memory reading the log\n", o->log_path);
-            lcm_eventlog_destroy(log);
-            return -1;
-        }
-    }
-    lcm_eventlog_destroy(log);
-    if (undecodable > 0)
-        fprintf(stderr, PROG ": %s: %ld events on %s/%s could not be decoded, skipped\n",
-                o->log_path, undecodable, ch_state, ch_plan);
-    if (r->n_states == 0) {
-        report_missing(o, "robot states (ismpc_robot_state_t)", ch_state, events, seen, n_seen);
-        return -1;
-    }
-    if (r->n_plans == 0 && o->need_plan) {
-        report_missing(o, "plans (ismpc_plan_t; --no-plan draws without footsteps)", ch_plan,
-                       events, seen, n_seen);
-        return -1;
-    }
-    /* a log holds one run in time order; sort anyway, so that a lookup by time is a search */
-    if (!sorted_by_time_states(r))
+    if (r->backwards)
         fprintf(stderr, PROG ": %s: robot times go backwards (a simulator reset?): the states "
-                        "are taken in time order\n", o->log_path);
-    qsort(r->states, r->n_states, sizeof *r->states, cmp_state_time);
-    if (r->n_plans > 1)  /* qsort() wants a valid pointer even for none */
-        qsort(r->plans, r->n_plans, sizeof *r->plans, cmp_plan_time);
+                        "are taken in time order\n", o->source);
     return 0;
-}
-
-/* The state nearest @p t; -1 if t is outside the log by more than TIME_SLACK. */
-static long state_at(const recording_t *r, double t)
-{
-    size_t lo = 0, hi = r->n_states;
-    if (t < r->states[0].t - TIME_SLACK || t > r->states[r->n_states - 1].t + TIME_SLACK)
-        return -1;
-    while (lo < hi) {  /* first state with time >= t */
-        const size_t mid = lo + (hi - lo) / 2;
-        if (r->states[mid].t < t)
-            lo = mid + 1;
-        else
-            hi = mid;
-    }
-    if (lo == r->n_states)
-        return (long)r->n_states - 1;
-    if (lo > 0 && t - r->states[lo - 1].t <= r->states[lo].t - t)
-        return (long)lo - 1;
-    return (long)lo;
 }
 
 /* ---- one picture ---------------------------------------------------------------------------- */
@@ -551,11 +531,11 @@ static int same_step(const scene_footstep_t *s, int foot, double x, double y, do
  * the last plan at or before t_end. @return how many. */
 static int collect_footsteps(const recording_t *r, double t_end, scene_footstep_t *steps)
 {
-    const plan_rec_t *last = NULL;
+    const rec_plan_t *last = NULL;
     int n = 0, k, j;
     size_t i;
-    for (i = 0; i < r->n_plans && r->plans[i].t <= t_end + TIME_SLACK; i++) {
-        const plan_rec_t *p = &r->plans[i];
+    for (i = 0; i < r->n_plans && r->plans[i].t <= t_end + RECORDING_TIME_SLACK; i++) {
+        const rec_plan_t *p = &r->plans[i];
         int known = 0;
         last = p;
         if (p->n_steps < 1)
@@ -583,18 +563,18 @@ static int collect_footsteps(const recording_t *r, double t_end, scene_footstep_
     return n;
 }
 
-static int pose_robot(const options_t *o, drawing_t *d, const state_rec_t *s, kin_pose_t *poses)
+static int pose_robot(const options_t *o, drawing_t *d, const rec_state_t *s, kin_pose_t *poses)
 {
     const int nj = kin_model_num_joints(d->model);
     if (s->num_joints != nj) {
         fprintf(stderr, PROG ": %s: the state at t = %.3f s has %d joints, the model %s has %d "
-                        "(%s)\n", o->log_path, s->t, s->num_joints, o->urdf_path, nj,
+                        "(%s)\n", o->source, s->t, s->num_joints, o->urdf_path, nj,
                 s->num_joints == 0 ? "a LIP-plant log? use --no-robot" : "another robot's log?");
         return -1;
     }
     if (scene_robot_poses(d->model, d->torso_frame, s->torso_pos, s->torso_quat, s->q, poses)) {
         fprintf(stderr, PROG ": %s: the state at t = %.3f s has a non-finite torso pose or joint "
-                        "value\n", o->log_path, s->t);
+                        "value\n", o->source, s->t);
         return -1;
     }
     return 0;
@@ -617,9 +597,9 @@ static int build_scene(const options_t *o, const recording_t *r, drawing_t *d,
     if (pic->strobe) {
         t0 = isnan(o->from) ? r->states[0].t : o->from;
         t1 = isnan(o->to) ? r->states[r->n_states - 1].t : o->to;
-        if (state_at(r, t0) < 0 || state_at(r, t1) < 0 || t1 < t0) {
-            fprintf(stderr, PROG ": %s: composite window %.3f .. %.3f s outside the log's states "
-                            "(%.3f .. %.3f s)\n", o->log_path, t0, t1, r->states[0].t,
+        if (recording_state_at(r, t0) < 0 || recording_state_at(r, t1) < 0 || t1 < t0) {
+            fprintf(stderr, PROG ": %s: composite window %.3f .. %.3f s outside the walk's states "
+                            "(%.3f .. %.3f s)\n", o->source, t0, t1, r->states[0].t,
                     r->states[r->n_states - 1].t);
             return -1;
         }
@@ -639,23 +619,23 @@ static int build_scene(const options_t *o, const recording_t *r, drawing_t *d,
         }
     } else {
         t1 = pic->t;
-        if (state_at(r, t1) < 0) {
-            fprintf(stderr, PROG ": %s: --at %g: outside the log's states (%.3f .. %.3f s)\n",
-                    o->log_path, t1, r->states[0].t, r->states[r->n_states - 1].t);
+        if (recording_state_at(r, t1) < 0) {
+            fprintf(stderr, PROG ": %s: --at %g: outside the walk's states (%.3f .. %.3f s)\n",
+                    o->source, t1, r->states[0].t, r->states[r->n_states - 1].t);
             return -1;
         }
         t0 = r->states[0].t;
         times[n_poses++] = t1;
     }
     for (i = 0; i < n_poses; i++) {
-        const state_rec_t *s = &r->states[state_at(r, times[i])];
+        const rec_state_t *s = &r->states[recording_state_at(r, times[i])];
         const double fade = n_poses == 1 ? STROBE_MIN_FADE
                             : STROBE_MAX_FADE + (STROBE_MIN_FADE - STROBE_MAX_FADE) * i /
                                                     (n_poses - 1);
         if (o->no_robot) {
             if (!isfinite(s->com[0]) || !isfinite(s->com[1]) || !isfinite(s->com[2])) {
                 fprintf(stderr, PROG ": %s: the state at t = %.3f s has a non-finite CoM\n",
-                        o->log_path, s->t);
+                        o->source, s->t);
                 return -1;
             }
             memcpy(d->markers[i].com, s->com, sizeof d->markers[i].com);
@@ -678,8 +658,8 @@ static int build_scene(const options_t *o, const recording_t *r, drawing_t *d,
     scene->steps = d->steps;
     scene->n_steps = collect_footsteps(r, t1, d->steps);
     /* the paths over the window, up to the last pose's state */
-    first = state_at(r, t0);
-    last = state_at(r, t1);
+    first = recording_state_at(r, t0);
+    last = recording_state_at(r, t1);
     for (k = first; k <= last; k++) {
         memcpy(d->com + 3 * (k - first), r->states[k].com, 3 * sizeof(double));
         memcpy(d->zmp + 3 * (k - first), r->states[k].zmp, 3 * sizeof(double));
@@ -897,7 +877,7 @@ int main(int argc, char **argv)
         return rc == 2 ? 0 : 1;
     memset(&rec, 0, sizeof rec);
     memset(&d, 0, sizeof d);
-    if (plan_pictures(&o, &pics, &n_pics) != 0 || read_log(&o, &rec) != 0 ||
+    if (plan_pictures(&o, &pics, &n_pics) != 0 || read_walk(&o, &rec) != 0 ||
         load_model(&o, &model, &d, rec.n_states) != 0)
         goto done;
     d.grid_step = grid_step_for(&o, &rec, &d);
@@ -965,7 +945,6 @@ done:
     free(d.com);
     free(d.zmp);
     kin_model_free(model);
-    free(rec.states);
-    free(rec.plans);
+    recording_free(&rec);
     return status;
 }

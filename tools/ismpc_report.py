@@ -13,8 +13,9 @@ tests' verdicts, and offline runs left by an earlier --run.
 Writes OUT/index.html (default BUILD/report/), one static page with its images in OUT/img/: a
 summary table, then one section per scenario with every measured value against its bound, the
 plots of its log (tools/ismpc_plot.py, tools/ismpc_plot_plan.py) and a stroboscopic snapshot
-(ismpc-render; a LIP-plant log has no joint states, so its snapshot is drawn with --no-robot: CoM
-markers, footsteps and paths, without the robot). Plots and snapshots are redrawn
+(ismpc-render; a LIP-plant log and an offline run have no joint states, so their snapshots are
+drawn with --no-robot: CoM markers, footsteps and paths, without the robot; an offline run's from
+ismpc-plan's CSVs with --csv). Plots and snapshots are redrawn
 only when their log is newer; a passing daemon test's log is not plotted. A run that failed,
 fell, left no result.json or a partial log is a failing entry saying what is known; it never
 stops the report. Without --run nothing in the build tree changes but OUT.
@@ -397,7 +398,6 @@ def collect_offline(build, scn, expected, entry):
                              "DCM and its feasibility interval", os.path.join(d, "plan.png")))
     else:
         entry.warnings.append("no plot: ismpc-plan's --plot wrote none (see its stderr.txt)")
-    entry.snapshot_why = "offline LIP run: no robot, no log (ismpc-render draws a robot from an LCM log)"
 
 
 def offline_timing_plot(traj, out, title):
@@ -708,6 +708,31 @@ def render_snapshot(entry, img, build):
     entry.snapshot_no_robot = bool(no_robot)
 
 
+def render_offline_snapshot(entry, img, build):
+    """The stroboscopic picture of an offline LIP run from ismpc-plan's CSVs (ismpc-render
+    --csv: no joints, so CoM markers stand in for the robot's poses)."""
+    render = os.path.join(build, "ismpc-render")
+    traj, steps = (os.path.join(entry.where, f) for f in ("traj.csv", "footsteps.csv"))
+    if not (os.path.isfile(traj) and os.path.isfile(steps)):
+        entry.snapshot_why = "no snapshot: ismpc-plan wrote no trajectory or footsteps CSV"
+        return
+    if not os.access(render, os.X_OK):
+        entry.snapshot_why = ("no snapshot: ismpc-render is not built (it needs OSMesa, GLU, libpng and "
+                              "the robot model library; see tools/render.cmake)")
+        return
+    out = os.path.join(img, entry.name + "_strobe.png")
+    robot = ["--robot", entry.robot] if entry.robot in ("nao", "hrp4") else []
+    if not newer(out, traj):
+        p = subprocess.run([render, "--csv", traj, "--footsteps", steps, "--out", out, "--strobe",
+                            str(STROBE_POSES), "--camera", "three-quarter", "--size", SNAPSHOT_SIZE]
+                           + robot, capture_output=True, text=True, timeout=TOOL_TIMEOUT)
+        if p.returncode != 0:
+            entry.snapshot_why = "no snapshot: " + (p.stderr.strip() or f"ismpc-render exit {p.returncode}")
+            return
+    entry.snapshot = out
+    entry.snapshot_no_robot = True
+
+
 def pictures(entries, build, out):
     img = os.path.join(out, "img")
     os.makedirs(img, exist_ok=True)
@@ -728,6 +753,7 @@ def pictures(entries, build, out):
                 timing = offline_timing_plot(os.path.join(e.where, "traj.csv"),
                                              os.path.join(img, f"{e.name}_timing.png"), e.name)
                 e.images = copies + ([("ismpc-plan tick and QP times", timing)] if timing else [])
+                render_offline_snapshot(e, img, build)
             elif e.log_facts is not None and (e.kind != DAEMON or e.status != PASS):
                 # a passing daemon test's log (bad input, restarts, timing) is not worth the time
                 if e.log_facts.error is None and e.log_facts.states and e.log_facts.plans:

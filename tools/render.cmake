@@ -2,7 +2,8 @@
 # composites) through OSMesa + GLU + libpng. Optional: without any of the three, or without the
 # robot model library (ismpc_kinctl), nothing is built and the rest of the project is unaffected.
 #
-#   ismpc_render   static library: render.h's OSMesa backend, the scene, the PNG writer
+#   ismpc_render   static library: render.h's OSMesa backend, the scene, the PNG writer, the walk
+#                  drawn (recording.h: an LCM log, a running simulation, ismpc-plan's CSVs)
 #   ismpc-render   the command-line tool
 #
 # Link order matters: OSMesa before GLU, and never libGL/libOpenGL (glvnd's dispatch would take
@@ -31,11 +32,14 @@ else()
   add_library(ismpc_render STATIC
     tools/render/render_osmesa.c
     tools/render/scene.c
-    tools/render/png_write.c)
+    tools/render/png_write.c
+    tools/render/recording.c
+    tools/render/recording_csv.c
+    tools/render/recording_live.c)
   # "render/render.h" from the tool and the tests
   target_include_directories(ismpc_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools)
   target_compile_definitions(ismpc_render PRIVATE _POSIX_C_SOURCE=200809L)
-  target_link_libraries(ismpc_render PUBLIC ismpc_kinctl
+  target_link_libraries(ismpc_render PUBLIC ismpc_kinctl ismpc_lcmtypes ismpc_toolsupport
                         PkgConfig::ISMPC_OSMESA PkgConfig::ISMPC_GLU PkgConfig::ISMPC_LIBPNG m)
 
   add_executable(ismpc-render tools/ismpc_render.c)

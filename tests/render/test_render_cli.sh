@@ -1,7 +1,9 @@
 #!/bin/sh
 # ismpc-render on logs written by render_make_log (the test biped of tests/render/biped.urdf):
 # snapshots and composites, the same PNG from the same log twice, a LIP-plant log (no joint
-# states) drawn with --no-robot (CoM markers, not blank, the same twice), and bad input (a log
+# states) drawn with --no-robot (CoM markers, not blank, the same twice), an offline run's CSVs
+# (--csv, --footsteps: not blank, the same twice; bad columns, cells and feet named by file and
+# line), and bad input (a log
 # without the needed channels, a missing model, an unwritable output path, a time outside the log,
 # a model of another robot, a LIP log without --no-robot): each a clear error naming what is
 # wrong, exit 2, and no file left.
@@ -110,6 +112,33 @@ done
 "$RENDER" --log "$TMP/walk.lcm" --urdf "$URDF" --no-robot --out "$TMP/walk_nr.png" --strobe 4 \
     --size 160x120 > /dev/null 2> "$TMP/err" && is_png "$TMP/walk_nr.png" \
   || fail "--no-robot on a log with joints: $(cat "$TMP/err")"
+# --- an offline run: ismpc-plan's CSVs (--csv, --footsteps) --------------------------------------
+# a forward walk of 2 s at 0.1 s per row, the CoM swaying between footsteps 0.1 m apart
+awk 'BEGIN { print "t,com_x,com_y,zmp_x,zmp_y,support,com_z";
+             for (i = 0; i <= 20; i++) { t = i / 10; y = 0.03 * sin(3.14159 * t);
+               printf "%.4f,%.4f,%.4f,%.4f,%.4f,0,0.26\n", t, 0.05 * t, y, 0.05 * t, 2 * y } }' \
+  > "$TMP/traj.csv"
+awk 'BEGIN { print "index,foot,x,y,theta,t_land";
+             for (j = 0; j < 6; j++)
+               printf "%d,%s,%.3f,%.3f,0,%.4f\n", j, j % 2 ? "R" : "L", 0.05 * (j > 0 ? j - 1 : 0),
+                      j % 2 ? -0.05 : 0.05, j < 2 ? 0 : 0.4 * (j - 1) }' > "$TMP/steps.csv"
+mkdir "$TMP/csv_a" "$TMP/csv_b"
+for d in csv_a csv_b; do
+  "$RENDER" --csv "$TMP/traj.csv" --footsteps "$TMP/steps.csv" --robot nao --out "$TMP/$d" \
+      --at 1 --strobe 5 --size 320x240 > /dev/null 2> "$TMP/err" || fail "--csv ($d): $(cat "$TMP/err")"
+done
+for f in t1.000.png strobe.png; do
+  [ -f "$TMP/csv_a/$f" ] && is_png "$TMP/csv_a/$f" || { fail "--csv: no PNG $f"; continue; }
+  cmp -s "$TMP/csv_a/$f" "$TMP/csv_b/$f" || fail "--csv: $f differs between two runs"
+done
+not_blank "--csv snapshot" "$TMP/csv_a/t1.000.png" 20
+not_blank "--csv composite" "$TMP/csv_a/strobe.png" 100
+# without com_z: --com-height; without footsteps: --no-plan
+cut -d, -f1-6 "$TMP/traj.csv" > "$TMP/traj_noz.csv"
+"$RENDER" --csv "$TMP/traj_noz.csv" --com-height 0.26 --no-plan --out "$TMP/csv_noz.png" \
+    --strobe 3 --size 160x120 > /dev/null 2> "$TMP/err" && is_png "$TMP/csv_noz.png" \
+  || fail "--csv --com-height --no-plan: $(cat "$TMP/err")"
+
 # the check itself, on a picture with the robot
 # shellcheck disable=SC2046
 set -- $("$PNG_CHECK" "$TMP/a/strobe.png")
@@ -153,8 +182,26 @@ expect_error "--no-robot, missing --urdf" "$TMP/missing.urdf: cannot open the ro
   --log "$TMP/lip.lcm" --urdf "$TMP/missing.urdf" --no-robot --out "$TMP/out" --at 1
 expect_error "no torso frame" "no frame 'chest'" \
   --log "$TMP/walk.lcm" --urdf "$URDF" --out "$TMP/out" --at 1 --torso-frame chest
+expect_error "--csv without com_z" "traj_noz.csv:1: no column 'com_z': give the CoM height" \
+  --csv "$TMP/traj_noz.csv" --footsteps "$TMP/steps.csv" --out "$TMP/out" --at 1
+cut -d, -f1,3- "$TMP/traj.csv" > "$TMP/traj_nox.csv"
+expect_error "--csv without com_x" "traj_nox.csv:1: no column 'com_x'" \
+  --csv "$TMP/traj_nox.csv" --footsteps "$TMP/steps.csv" --out "$TMP/out" --at 1
+sed '5s/^\([^,]*\),[^,]*/\1,oops/' "$TMP/traj.csv" > "$TMP/traj_bad.csv"
+expect_error "--csv with a bad cell" "traj_bad.csv:5: com_x 'oops' is not a finite number" \
+  --csv "$TMP/traj_bad.csv" --footsteps "$TMP/steps.csv" --out "$TMP/out" --at 1
+sed '5s/,R,/,X,/' "$TMP/steps.csv" > "$TMP/steps_bad.csv"
+expect_error "--footsteps with a bad foot" "steps_bad.csv:5: foot 'X': L or R" \
+  --csv "$TMP/traj.csv" --footsteps "$TMP/steps_bad.csv" --out "$TMP/out" --at 1
+head -n 1 "$TMP/steps.csv" > "$TMP/steps_empty.csv"
+expect_error "--footsteps without rows" "steps_empty.csv: a header and no footsteps" \
+  --csv "$TMP/traj.csv" --footsteps "$TMP/steps_empty.csv" --out "$TMP/out" --at 1
+expect_error "missing --csv file" "$TMP/missing.csv: cannot open" \
+  --csv "$TMP/missing.csv" --footsteps "$TMP/steps.csv" --out "$TMP/out" --at 1
+expect_error "--csv, time outside the run" "--at 5: outside the walk's states (0.000 .. 2.000 s)" \
+  --csv "$TMP/traj.csv" --footsteps "$TMP/steps.csv" --out "$TMP/out" --at 5
 # the second time is outside the log: the first picture must not be left behind either
-expect_error "time outside the log" "--at 99: outside the log's states (0.000 .. 3.000 s)" \
+expect_error "time outside the log" "--at 99: outside the walk's states (0.000 .. 3.000 s)" \
   --log "$TMP/walk.lcm" --urdf "$URDF" --out "$TMP/out" --at 1,99
 expect_error "composite window outside the log" "composite window" \
   --log "$TMP/walk.lcm" --urdf "$URDF" --out "$TMP/out" --strobe 4 --from 2 --to 7
@@ -183,6 +230,16 @@ for args in "--camera front" "--size 10" "--size 0x10" "--strobe 0" "--strobe 2 
   "$RENDER" --log "$TMP/walk.lcm" --urdf "$URDF" --out "$TMP/out" $args > /dev/null 2> "$TMP/err"
   rc=$?
   if [ -z "$args" ]; then args="(no picture asked for)"; fi
+  [ $rc -eq 1 ] && [ -s "$TMP/err" ] || fail "usage '$args': exit $rc"
+done
+# the sources: exactly one, and the options that belong to each
+for args in "--log $TMP/walk.lcm --csv $TMP/traj.csv" "--live --log $TMP/walk.lcm" \
+            "--csv $TMP/traj.csv" "--log $TMP/walk.lcm --footsteps $TMP/steps.csv" \
+            "--log $TMP/walk.lcm --lcm-url memq://" "--live --wait 0" "--live --idle x" \
+            "--csv $TMP/traj.csv --no-plan --com-height -1"; do
+  # shellcheck disable=SC2086
+  "$RENDER" $args --urdf "$URDF" --out "$TMP/out" --at 1 > /dev/null 2> "$TMP/err"
+  rc=$?
   [ $rc -eq 1 ] && [ -s "$TMP/err" ] || fail "usage '$args': exit $rc"
 done
 "$RENDER" --help > "$TMP/help" 2>&1 && grep -q -- "--strobe-interval" "$TMP/help" \
