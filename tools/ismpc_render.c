@@ -27,10 +27,8 @@
  * channels, a time outside the log, an unwritable output path, no GL context).
  */
 #include <errno.h>
-#include <getopt.h>
 #include <math.h>
 #include <signal.h>
-#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -38,63 +36,22 @@
 #include <time.h>
 #include <unistd.h>
 
-#include "ismpc_channels.h"
-#include "ismpc_plan_t.h"
-#include "ismpc_robot_state_t.h"
 #include "kin_model.h"
 #include "render/png_write.h"
 #include "render/recording.h"
+#include "render/render_options.h"
 #include "render/render.h"
 #include "render/scene.h"
 
 #define PROG "ismpc-render"
-#define MAX_TIMES 256           /* --at */
-#define MAX_STROBE 200          /* poses in one composite */
 #define MAX_FOOTSTEPS 4096
 #define STROBE_MIN_FADE 0.0     /* the last pose of a composite */
 #define STROBE_MAX_FADE 0.65    /* the first one */
 #define ERR_LEN 1024
-#define LIVE_WAIT 10.0          /* s wall, --wait: the first state of a running simulation */
-#define LIVE_IDLE 2.0           /* s wall, --idle: no state for this long ends the listening */
 #define SNAPSHOT_MARGIN 1.25    /* the robot takes up 1 / 1.25 of a snapshot */
 #define STROBE_MARGIN 1.08
 #define MARKER_PER_FOOT 0.15    /* --no-robot: CoM marker radius / footprint length */
 #define TALL_COM 0.5            /* m, a CoM this high is a tall robot's: a coarser grid */
-
-#ifndef ISMPC_SOURCE_DIR
-#define ISMPC_SOURCE_DIR "."
-#endif
-
-typedef enum { FROM_LOG, FROM_CSV, FROM_LIVE } source_kind_t;
-
-typedef struct {
-    source_kind_t kind;
-    const char *source;      /* the log, the trajectory CSV or the LCM URL: named in messages */
-    const char *log_path, *csv_path, *steps_path;
-    const char *lcm_url;     /* --lcm-url; NULL with --live: LCM's default */
-    double com_height;       /* m, --com-height; NAN: the CSV's com_z */
-    double wait, idle;       /* s wall, listening to a running simulation */
-    const char *urdf_path;
-    const char *robot;
-    const char *out;
-    const char *prefix;
-    const char *torso_frame;
-    const char *lsole_frame, *rsole_frame;
-    double at[MAX_TIMES];
-    int n_at;
-    int strobe_count;        /* 0: none */
-    double strobe_interval;  /* s, 0: none */
-    double from, to;         /* s, strobe window; NAN: the walk's ends */
-    scene_view_t view;
-    int width, height;
-    int supersample;
-    int collision;
-    int need_plan;
-    int no_robot;            /* 1: CoM markers instead of the robot, the model optional */
-    int robot_given;         /* --robot on the command line (else the default, nao) */
-    int urdf_given;
-    int verbose;
-} options_t;
 
 /* One picture: a time (snapshot) or a window (composite), and where it goes. */
 typedef struct {
@@ -104,325 +61,11 @@ typedef struct {
     char staged[RENDER_PNG_PATH_MAX];
 } picture_t;
 
-static void usage(FILE *out)
-{
-    fprintf(out,
-            "usage: ismpc-render (--log LOG | --live | --csv CSV --footsteps CSV)\n"
-            "                    [--urdf FILE | --robot nao|hrp4] --out DIR|FILE.png\n"
-            "                    (--at T[,T...] | --strobe N | --strobe-interval S) [options]\n"
-            "Draws the robot of a walk off-screen (OSMesa) into PNG files.\n"
-            "  --log LOG             an LCM log: states on <prefix>STATE, plans on <prefix>PLAN\n"
-            "  --live                a running simulation: its states and plans as published,\n"
-            "                        until the last --at time or --to is reached, no state came\n"
-            "                        for --idle s, or SIGINT/SIGTERM; then drawn like its log\n"
-            "  --lcm-url URL         the bus --live listens to (default: LCM_DEFAULT_URL)\n"
-            "  --wait S              --live: give up when no state came within S s (default %g)\n"
-            "  --idle S              --live: stop listening S s after the last state (default %g)\n"
-            "  --csv CSV             an offline run: ismpc-plan's per-tick CSV (t, com_x, com_y,\n"
-            "                        zmp_x, zmp_y, com_z); no joints, so --no-robot is implied\n"
-            "  --footsteps CSV       ismpc-plan's executed footsteps (with --csv; else --no-plan)\n"
-            "  --com-height H        m, the CoM height of a --csv file without com_z\n"
-            "  --urdf FILE           robot model (default: models/<robot>/<robot>.urdf)\n"
-            "  --robot R             nao or hrp4, picks the default model (default nao)\n"
-            "  --out DIR|FILE.png    an existing directory (t<T>.png per snapshot, strobe.png),\n"
-            "                        or one .png file when a single picture is asked for\n"
-            "  --at T[,T...]         snapshots at these robot times (s; the nearest state)\n"
-            "  --strobe N            composite of N poses evenly spread over the walk\n"
-            "  --strobe-interval S   composite of a pose every S seconds\n"
-            "  --from T0, --to T1    the composite's window (default: the whole log)\n"
-            "  --camera C            side, top or three-quarter (default three-quarter)\n"
-            "  --size WxH            image size in pixels (default 800x600)\n"
-            "  --supersample K       draw at K times the size and average down (1..4, default 2)\n"
-            "  --collision           draw the collision shapes instead of the visual ones\n"
-            "  --no-plan             a log without plans: no footsteps drawn\n"
-            "  --no-robot            a log without joint states (simd --plant lip): no robot, a\n"
-            "                        CoM marker (sphere, line to the ground) for each pose, the\n"
-            "                        camera framing footsteps and paths; the model then only sizes\n"
-            "                        the footprints (without --urdf/--robot: NAO's 0.160x0.088 m)\n"
-            "  --channel-prefix P    channel prefix in the log (default ISMPC_)\n"
-            "  --torso-frame NAME    model frame of robot_state_t.torso_pos/quat (default torso)\n"
-            "  --sole-frames L,R     sole frames sizing the footprints (default l_sole,r_sole)\n"
-            "  -v, --verbose         renderer and time per picture on stderr\n"
-            "  -h, --help            this text\n"
-            "Colours: footsteps blue (left) and red (right), lighter while still planned; CoM\n"
-            "path black, measured ZMP path green; CoM markers orange; earlier poses of a composite\n"
-            "lighter.\n"
-            "Written files are listed on stdout. Exit: 0 written, 1 usage, 2 error (nothing\n"
-            "written: no partial files are left).\n", LIVE_WAIT, LIVE_IDLE);
-}
-
 static double mono_s(void)
 {
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-/* ---- options -------------------------------------------------------------------------------- */
-
-static int parse_double(const char *s, double *out)
-{
-    char *end;
-    errno = 0;
-    *out = strtod(s, &end);
-    return (end == s || *end || errno || !isfinite(*out)) ? -1 : 0;
-}
-
-static int parse_times(const char *arg, options_t *o)
-{
-    char buf[4096], *tok, *save = NULL;
-    if (strlen(arg) >= sizeof buf)
-        return -1;
-    strcpy(buf, arg);
-    for (tok = strtok_r(buf, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
-        if (o->n_at >= MAX_TIMES || parse_double(tok, &o->at[o->n_at]) != 0)
-            return -1;
-        o->n_at++;
-    }
-    return o->n_at > 0 ? 0 : -1;
-}
-
-static int parse_size(const char *arg, int *w, int *h)
-{
-    char x;
-    long a, b;
-    char tail;
-    if (sscanf(arg, "%ld%c%ld%c", &a, &x, &b, &tail) != 3 || (x != 'x' && x != 'X'))
-        return -1;
-    if (a < 1 || b < 1 || a > RENDER_MAX_SIZE || b > RENDER_MAX_SIZE)
-        return -1;
-    *w = (int)a;
-    *h = (int)b;
-    return 0;
-}
-
-static int ends_with_png(const char *s)
-{
-    const size_t n = strlen(s);
-    return n > 4 && (!strcmp(s + n - 4, ".png") || !strcmp(s + n - 4, ".PNG"));
-}
-
-/* @return 0 parsed, 1 usage error (reported), 2 --help */
-static int parse_options(int argc, char **argv, options_t *o, char *urdf_buf, size_t urdf_len)
-{
-    enum { O_LOG = 256, O_URDF, O_ROBOT, O_OUT, O_AT, O_STROBE, O_STROBE_INTERVAL, O_FROM, O_TO,
-           O_CAMERA, O_SIZE, O_SUPERSAMPLE, O_COLLISION, O_NO_PLAN, O_NO_ROBOT, O_PREFIX, O_TORSO,
-           O_SOLES, O_LIVE, O_LCM_URL, O_WAIT, O_IDLE, O_CSV, O_FOOTSTEPS, O_COM_HEIGHT };
-    static const struct option longopts[] = {
-        {"log", required_argument, NULL, O_LOG},
-        {"live", no_argument, NULL, O_LIVE},
-        {"lcm-url", required_argument, NULL, O_LCM_URL},
-        {"wait", required_argument, NULL, O_WAIT},
-        {"idle", required_argument, NULL, O_IDLE},
-        {"csv", required_argument, NULL, O_CSV},
-        {"footsteps", required_argument, NULL, O_FOOTSTEPS},
-        {"com-height", required_argument, NULL, O_COM_HEIGHT},
-        {"urdf", required_argument, NULL, O_URDF},
-        {"robot", required_argument, NULL, O_ROBOT},
-        {"out", required_argument, NULL, O_OUT},
-        {"at", required_argument, NULL, O_AT},
-        {"strobe", required_argument, NULL, O_STROBE},
-        {"strobe-interval", required_argument, NULL, O_STROBE_INTERVAL},
-        {"from", required_argument, NULL, O_FROM},
-        {"to", required_argument, NULL, O_TO},
-        {"camera", required_argument, NULL, O_CAMERA},
-        {"size", required_argument, NULL, O_SIZE},
-        {"supersample", required_argument, NULL, O_SUPERSAMPLE},
-        {"collision", no_argument, NULL, O_COLLISION},
-        {"no-plan", no_argument, NULL, O_NO_PLAN},
-        {"no-robot", no_argument, NULL, O_NO_ROBOT},
-        {"channel-prefix", required_argument, NULL, O_PREFIX},
-        {"torso-frame", required_argument, NULL, O_TORSO},
-        {"sole-frames", required_argument, NULL, O_SOLES},
-        {"verbose", no_argument, NULL, 'v'},
-        {"help", no_argument, NULL, 'h'},
-        {NULL, 0, NULL, 0}};
-    static char soles[2 * KIN_NAME_LEN];
-    char why[128];
-    double v;
-    int c, live = 0, n_sources;
-    memset(o, 0, sizeof *o);
-    o->com_height = NAN;
-    o->wait = LIVE_WAIT;
-    o->idle = LIVE_IDLE;
-    o->robot = "nao";
-    o->prefix = "ISMPC_";
-    o->torso_frame = "torso";
-    o->lsole_frame = "l_sole";
-    o->rsole_frame = "r_sole";
-    o->from = o->to = NAN;
-    o->view = SCENE_VIEW_THREE_QUARTER;
-    o->width = 800;
-    o->height = 600;
-    o->supersample = 2;
-    o->need_plan = 1;
-    while ((c = getopt_long(argc, argv, "vh", longopts, NULL)) != -1) {
-        switch (c) {
-        case O_LOG: o->log_path = optarg; break;
-        case O_LIVE: live = 1; break;
-        case O_LCM_URL: o->lcm_url = optarg; break;
-        case O_CSV: o->csv_path = optarg; break;
-        case O_FOOTSTEPS: o->steps_path = optarg; break;
-        case O_WAIT:
-        case O_IDLE:
-            if (parse_double(optarg, &v) != 0 || v <= 0 || v > 3600) {
-                fprintf(stderr, PROG ": --%s '%s': seconds, 0 < S <= 3600\n",
-                        c == O_WAIT ? "wait" : "idle", optarg);
-                return 1;
-            }
-            *(c == O_WAIT ? &o->wait : &o->idle) = v;
-            break;
-        case O_COM_HEIGHT:
-            if (parse_double(optarg, &v) != 0 || v <= 0 || v > 10) {
-                fprintf(stderr, PROG ": --com-height '%s': metres, 0 < H <= 10\n", optarg);
-                return 1;
-            }
-            o->com_height = v;
-            break;
-        case O_URDF:
-            o->urdf_path = optarg;
-            o->urdf_given = 1;
-            break;
-        case O_ROBOT:
-            if (strcmp(optarg, "nao") && strcmp(optarg, "hrp4")) {
-                fprintf(stderr, PROG ": --robot '%s': nao or hrp4\n", optarg);
-                return 1;
-            }
-            o->robot = optarg;
-            o->robot_given = 1;
-            break;
-        case O_OUT: o->out = optarg; break;
-        case O_AT:
-            if (parse_times(optarg, o) != 0) {
-                fprintf(stderr, PROG ": --at '%s': a comma-separated list of at most %d times "
-                                "in seconds\n", optarg, MAX_TIMES);
-                return 1;
-            }
-            break;
-        case O_STROBE:
-            if (parse_double(optarg, &v) != 0 || v != floor(v) || v < 1 || v > MAX_STROBE) {
-                fprintf(stderr, PROG ": --strobe '%s': a number of poses, 1..%d\n", optarg,
-                        MAX_STROBE);
-                return 1;
-            }
-            o->strobe_count = (int)v;
-            break;
-        case O_STROBE_INTERVAL:
-            if (parse_double(optarg, &v) != 0 || v <= 0) {
-                fprintf(stderr, PROG ": --strobe-interval '%s': seconds, > 0\n", optarg);
-                return 1;
-            }
-            o->strobe_interval = v;
-            break;
-        case O_FROM:
-        case O_TO:
-            if (parse_double(optarg, &v) != 0) {
-                fprintf(stderr, PROG ": --%s '%s': a time in seconds\n",
-                        c == O_FROM ? "from" : "to", optarg);
-                return 1;
-            }
-            *(c == O_FROM ? &o->from : &o->to) = v;
-            break;
-        case O_CAMERA:
-            if (scene_view_parse(optarg, &o->view) != 0) {
-                fprintf(stderr, PROG ": --camera '%s': side, top or three-quarter\n", optarg);
-                return 1;
-            }
-            break;
-        case O_SIZE:
-            if (parse_size(optarg, &o->width, &o->height) != 0) {
-                fprintf(stderr, PROG ": --size '%s': WxH, each 1..%d pixels\n", optarg,
-                        RENDER_MAX_SIZE);
-                return 1;
-            }
-            break;
-        case O_SUPERSAMPLE:
-            if (parse_double(optarg, &v) != 0 || v != floor(v) || v < 1 ||
-                v > RENDER_MAX_SUPERSAMPLE) {
-                fprintf(stderr, PROG ": --supersample '%s': 1..%d\n", optarg,
-                        RENDER_MAX_SUPERSAMPLE);
-                return 1;
-            }
-            o->supersample = (int)v;
-            break;
-        case O_COLLISION: o->collision = 1; break;
-        case O_NO_PLAN: o->need_plan = 0; break;
-        case O_NO_ROBOT: o->no_robot = 1; break;
-        case O_PREFIX: o->prefix = optarg; break;
-        case O_TORSO: o->torso_frame = optarg; break;
-        case O_SOLES: {
-            char *comma;
-            if (strlen(optarg) >= sizeof soles || !(comma = strchr(optarg, ',')) ||
-                comma == optarg || !comma[1]) {
-                fprintf(stderr, PROG ": --sole-frames '%s': LEFT,RIGHT frame names\n", optarg);
-                return 1;
-            }
-            strcpy(soles, optarg);
-            soles[comma - optarg] = '\0';
-            o->lsole_frame = soles;
-            o->rsole_frame = soles + (comma - optarg) + 1;
-            break;
-        }
-        case 'v': o->verbose = 1; break;
-        case 'h': usage(stdout); return 2;
-        default: usage(stderr); return 1;
-        }
-    }
-    if (optind < argc) {
-        fprintf(stderr, PROG ": unexpected argument '%s'\n", argv[optind]);
-        return 1;
-    }
-    n_sources = !!o->log_path + live + !!o->csv_path;
-    if (n_sources != 1) {
-        fprintf(stderr, PROG ": %s\n", n_sources ? "--log, --live, --csv: one of them"
-                                                   : "give the walk: --log, --live or --csv");
-        return 1;
-    }
-    if (o->lcm_url && !live) {
-        fprintf(stderr, PROG ": --lcm-url is for --live\n");
-        return 1;
-    }
-    if ((o->steps_path || !isnan(o->com_height)) && !o->csv_path) {
-        fprintf(stderr, PROG ": %s is for --csv\n", o->steps_path ? "--footsteps" : "--com-height");
-        return 1;
-    }
-    if (o->csv_path && !o->steps_path && o->need_plan) {
-        fprintf(stderr, PROG ": --csv: give its --footsteps CSV, or --no-plan\n");
-        return 1;
-    }
-    if (!o->out) {
-        fprintf(stderr, PROG ": --out is required (see --help)\n");
-        return 1;
-    }
-    if (o->log_path) {
-        o->kind = FROM_LOG;
-        o->source = o->log_path;
-    } else if (o->csv_path) {
-        o->kind = FROM_CSV;
-        o->source = o->csv_path;
-        o->no_robot = 1;  /* an offline run has no joints */
-    } else {
-        o->kind = FROM_LIVE;
-        o->source = o->lcm_url ? o->lcm_url
-                    : getenv("LCM_DEFAULT_URL") ? getenv("LCM_DEFAULT_URL") : "LCM's default URL";
-    }
-    if (o->n_at == 0 && !o->strobe_count && o->strobe_interval == 0) {
-        fprintf(stderr, PROG ": nothing to draw: give --at, --strobe or --strobe-interval\n");
-        return 1;
-    }
-    if (o->strobe_count && o->strobe_interval > 0) {
-        fprintf(stderr, PROG ": --strobe and --strobe-interval: one or the other\n");
-        return 1;
-    }
-    if (ismpc_channel_prefix_check(o->prefix, "STATE", why, sizeof why) != 0) {
-        fprintf(stderr, PROG ": --channel-prefix '%s': %s\n", o->prefix, why);
-        return 1;
-    }
-    if (!o->urdf_path) {
-        snprintf(urdf_buf, urdf_len, "%s/models/%s/%s.urdf", ISMPC_SOURCE_DIR, o->robot, o->robot);
-        o->urdf_path = urdf_buf;
-    }
-    return 0;
 }
 
 /* ---- the walk ------------------------------------------------------------------------------- */
@@ -436,7 +79,7 @@ static void on_signal(int sig)
 }
 
 /* The latest robot time a picture needs (--at, --to); NAN: a composite to the walk's end. */
-static double last_time_asked(const options_t *o)
+static double last_time_asked(const render_options_t *o)
 {
     double t = isnan(o->to) ? -INFINITY : o->to;
     int i;
@@ -453,7 +96,7 @@ static void say_listening(void *user)
     fprintf(stderr, PROG ": listening on %s\n", (const char *)user);
 }
 
-static int listen_live(const options_t *o, const recording_channels_t *ch, recording_t *r,
+static int listen_live(const render_options_t *o, const recording_channels_t *ch, recording_t *r,
                        char *err, size_t errlen)
 {
     recording_listen_t how;
@@ -480,7 +123,7 @@ static int listen_live(const options_t *o, const recording_channels_t *ch, recor
     return rc;
 }
 
-static int read_walk(const options_t *o, recording_t *r)
+static int read_walk(const render_options_t *o, recording_t *r)
 {
     const recording_channels_t ch = {o->prefix, o->need_plan};
     char err[ERR_LEN];
@@ -563,7 +206,7 @@ static int collect_footsteps(const recording_t *r, double t_end, scene_footstep_
     return n;
 }
 
-static int pose_robot(const options_t *o, drawing_t *d, const rec_state_t *s, kin_pose_t *poses)
+static int pose_robot(const render_options_t *o, drawing_t *d, const rec_state_t *s, kin_pose_t *poses)
 {
     const int nj = kin_model_num_joints(d->model);
     if (s->num_joints != nj) {
@@ -581,7 +224,7 @@ static int pose_robot(const options_t *o, drawing_t *d, const rec_state_t *s, ki
 }
 
 /* Fill @p scene for picture @p pic and frame it. @return 0, -1 (reported). */
-static int build_scene(const options_t *o, const recording_t *r, drawing_t *d,
+static int build_scene(const render_options_t *o, const recording_t *r, drawing_t *d,
                        const picture_t *pic, scene_t *scene, scene_camera_t *cam)
 {
     const int nb = d->model ? kin_model_num_bodies(d->model) : 0;
@@ -677,10 +320,10 @@ static int build_scene(const options_t *o, const recording_t *r, drawing_t *d,
 /* ---- set-up --------------------------------------------------------------------------------- */
 
 /* Check that the pictures can be written before any work; fill in their paths. */
-static int plan_pictures(const options_t *o, picture_t **out, int *n_out)
+static int plan_pictures(const render_options_t *o, picture_t **out, int *n_out)
 {
     const int n = o->n_at + (o->strobe_count || o->strobe_interval > 0);
-    const int to_file = ends_with_png(o->out);
+    const int to_file = render_options_is_png(o->out);
     struct stat st;
     picture_t *pics;
     int i;
@@ -755,7 +398,7 @@ static const struct {
 } default_soles[] = {{"nao", {0.160, 0.088}}, {"hrp4", {0.224, 0.130}}};
 
 /* --no-robot without a model to read: the table's footprint and the scratch space. */
-static int no_model(const options_t *o, drawing_t *d, size_t n_states)
+static int no_model(const render_options_t *o, drawing_t *d, size_t n_states)
 {
     size_t i;
     memset(d, 0, sizeof *d);
@@ -776,7 +419,7 @@ static int no_model(const options_t *o, drawing_t *d, size_t n_states)
     return 0;
 }
 
-static int load_model(const options_t *o, kin_model_t **model, drawing_t *d, size_t n_states)
+static int load_model(const render_options_t *o, kin_model_t **model, drawing_t *d, size_t n_states)
 {
     static const double fallback_foot[2] = {0.16, 0.08};
     char err[ERR_LEN];
@@ -838,7 +481,7 @@ static int load_model(const options_t *o, kin_model_t **model, drawing_t *d, siz
 
 /* Grid spacing from the robot's size (its height in the first state; without a robot, its CoM's
  * height, about half the robot's). */
-static double grid_step_for(const options_t *o, const recording_t *r, drawing_t *d)
+static double grid_step_for(const render_options_t *o, const recording_t *r, drawing_t *d)
 {
     scene_t probe;
     scene_pose_t one;
@@ -863,7 +506,7 @@ static double grid_step_for(const options_t *o, const recording_t *r, drawing_t 
 int main(int argc, char **argv)
 {
     char urdf_buf[RENDER_PNG_PATH_MAX], err[ERR_LEN];
-    options_t o;
+    render_options_t o;
     recording_t rec;
     kin_model_t *model = NULL;
     drawing_t d;
@@ -872,7 +515,7 @@ int main(int argc, char **argv)
     unsigned char *rgba = NULL;
     int n_pics = 0, i, rc, status = 2;
 
-    rc = parse_options(argc, argv, &o, urdf_buf, sizeof urdf_buf);
+    rc = render_options_parse(argc, argv, &o, urdf_buf, sizeof urdf_buf);
     if (rc)
         return rc == 2 ? 0 : 1;
     memset(&rec, 0, sizeof rec);

@@ -42,7 +42,7 @@ else()
   target_link_libraries(ismpc_render PUBLIC ismpc_kinctl ismpc_lcmtypes ismpc_toolsupport
                         PkgConfig::ISMPC_OSMESA PkgConfig::ISMPC_GLU PkgConfig::ISMPC_LIBPNG m)
 
-  add_executable(ismpc-render tools/ismpc_render.c)
+  add_executable(ismpc-render tools/ismpc_render.c tools/render/render_options.c)
   target_compile_definitions(ismpc-render PRIVATE _POSIX_C_SOURCE=200809L
                              ISMPC_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   target_link_libraries(ismpc-render ismpc_render ismpc_toolsupport ismpc_lcmtypes)
