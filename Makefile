@@ -63,9 +63,13 @@ demo: build
 	    --footsteps $(DEMO)/$$s.footsteps.csv --plot $(DEMO)/$$s.png; rc=$$?; \
 	  [ $$rc -eq 0 ] || [ $$rc -eq 3 ] || exit $$rc; \
 	done
+	@if [ -x $(RELEASE)/ismpc-render ]; then \
+	  GALLIUM_DRIVER=llvmpipe LP_NUM_THREADS=1 $(RELEASE)/ismpc-render --csv $(DEMO)/hrp4_cusp.csv \
+	    --footsteps $(DEMO)/hrp4_cusp.footsteps.csv --robot hrp4 --strobe 16 --size 800x500 \
+	    --out $(DEMO)/hrp4_cusp_lip_strobe.png; fi
 	@tools/demo-daemons.sh $(RELEASE) $(DEMO) tests/scenarios/hrp4_cusp.scn tests/scenarios/nao_l.scn
 	@tools/demo-daemons.sh $(RELEASE) $(DEMO) --plant ode --open-loop tests/scenarios/hrp4_cusp.scn
-	@echo "demo: plots in $(DEMO)/*.png, LCM logs in $(DEMO)/*.lcm"
+	@echo "demo: plots and snapshots in $(DEMO)/*.png, LCM logs in $(DEMO)/*.lcm"
 
 report: build
 	@.venv/bin/python tools/ismpc_report.py --build $(RELEASE) --run
