@@ -206,7 +206,8 @@ static int collect_footsteps(const recording_t *r, double t_end, scene_footstep_
     return n;
 }
 
-static int pose_robot(const render_options_t *o, drawing_t *d, const rec_state_t *s, kin_pose_t *poses)
+static int pose_robot(const render_options_t *o, drawing_t *d, const rec_state_t *s,
+                      kin_pose_t *poses)
 {
     const int nj = kin_model_num_joints(d->model);
     if (s->num_joints != nj) {

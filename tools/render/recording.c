@@ -4,6 +4,7 @@
  * a running simulation.
  */
 #include "render/recording.h"
+#include "render/recording_internal.h"
 
 #include <errno.h>
 #include <stdarg.h>
@@ -15,7 +16,7 @@
 
 #include "ismpc_array.h"
 
-static void say(char *err, size_t errlen, const char *fmt, ...)
+void recording_say(char *err, size_t errlen, const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
@@ -110,7 +111,7 @@ int recording_read_log(recording_t *r, const recording_channels_t *ch, const cha
     errno = 0;
     log = lcm_eventlog_create(path, "r");
     if (!log) {
-        say(err, errlen, "%s: cannot open the log: %s", path,
+        recording_say(err, errlen, "%s: cannot open the log: %s", path,
             errno ? strerror(errno) : "unknown error");
         return -1;
     }
@@ -119,7 +120,7 @@ int recording_read_log(recording_t *r, const recording_channels_t *ch, const cha
         lcm_eventlog_free_event(ev);
         if (oom) {
             lcm_eventlog_destroy(log);
-            say(err, errlen, "%s: out of memory reading the log", path);
+            recording_say(err, errlen, "%s: out of memory reading the log", path);
             return -1;
         }
     }
@@ -133,18 +134,18 @@ static void missing(const recording_t *r, const recording_channels_t *ch, const 
     size_t used;
     int i, prefix_seen = 0;
     if (r->events == 0) {
-        say(err, errlen, "%s: no events: an empty file, or not an LCM log", source);
+        recording_say(err, errlen, "%s: no events: an empty file, or not an LCM log", source);
         return;
     }
-    say(err, errlen, "%s: no %s on channel %s%s (%ld events read, channels:", source, what,
-        ch->prefix, suffix, r->events);
+    recording_say(err, errlen, "%s: no %s on channel %s%s (%ld events read, channels:", source,
+                  what, ch->prefix, suffix, r->events);
     for (i = 0; i < r->n_seen; i++) {
         used = strlen(err);
-        say(err + used, errlen - used, " %s", r->seen[i]);
+        recording_say(err + used, errlen - used, " %s", r->seen[i]);
         prefix_seen |= !strncmp(r->seen[i], ch->prefix, strlen(ch->prefix));
     }
     used = strlen(err);
-    say(err + used, errlen - used, "%s)%s", r->n_seen == RECORDING_MAX_SEEN ? " ..." : "",
+    recording_say(err + used, errlen - used, "%s)%s", r->n_seen == RECORDING_MAX_SEEN ? " ..." : "",
         prefix_seen ? "" : "; another --channel-prefix?");
 }
 

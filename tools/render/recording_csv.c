@@ -6,10 +6,10 @@
  * the column.
  */
 #include "render/recording.h"
+#include "render/recording_internal.h"
 
 #include <errno.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -25,14 +25,6 @@ typedef struct {
     char *cell[MAX_COLUMNS];
     int n_cells;
 } csv_t;
-
-static void say(char *err, size_t errlen, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(err, errlen, fmt, ap);
-    va_end(ap);
-}
 
 /* The next non-empty line, split at commas. @return 1 a line, 0 end of file. */
 static int csv_next(csv_t *c)
@@ -65,11 +57,11 @@ static int csv_open(csv_t *c, const char *path, char *err, size_t errlen)
     errno = 0;
     c->f = fopen(path, "r");
     if (!c->f) {
-        say(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+        recording_say(err, errlen, "%s: cannot open: %s", path, strerror(errno));
         return -1;
     }
     if (!csv_next(c)) {
-        say(err, errlen, "%s: empty: no header line", path);
+        recording_say(err, errlen, "%s: empty: no header line", path);
         return -1;
     }
     return 0;
@@ -99,7 +91,7 @@ static int csv_columns(const csv_t *c, const char *const *names, int *cols, int 
     for (i = 0; i < n; i++) {
         cols[i] = csv_column(c, names[i]);
         if (cols[i] < 0) {
-            say(err, errlen, "%s:%ld: no column '%s' in the header", c->path, c->lineno,
+            recording_say(err, errlen, "%s:%ld: no column '%s' in the header", c->path, c->lineno,
                 names[i]);
             return -1;
         }
@@ -112,14 +104,16 @@ static int csv_number(const csv_t *c, int col, const char *name, double *out, ch
 {
     char *end;
     if (col >= c->n_cells) {
-        say(err, errlen, "%s:%ld: %d cells, no '%s' (column %d)", c->path, c->lineno, c->n_cells,
+        recording_say(err, errlen, "%s:%ld: %d cells, no '%s' (column %d)", c->path, c->lineno,
+                      c->n_cells,
             name, col + 1);
         return -1;
     }
     errno = 0;
     *out = strtod(c->cell[col], &end);
     if (end == c->cell[col] || *end || errno || !isfinite(*out)) {
-        say(err, errlen, "%s:%ld: %s '%s' is not a finite number", c->path, c->lineno, name,
+        recording_say(err, errlen, "%s:%ld: %s '%s' is not a finite number", c->path, c->lineno,
+                      name,
             c->cell[col]);
         return -1;
     }
@@ -139,7 +133,8 @@ static int read_trajectory(recording_t *r, const char *path, double com_height, 
         goto done;
     com_z = csv_column(&c, "com_z");
     if (com_z < 0 && isnan(com_height)) {
-        say(err, errlen, "%s:%ld: no column 'com_z': give the CoM height (--com-height)", path,
+        recording_say(err, errlen, "%s:%ld: no column 'com_z': give the CoM height (--com-height)",
+                      path,
             c.lineno);
         goto done;
     }
@@ -160,12 +155,12 @@ static int read_trajectory(recording_t *r, const char *path, double com_height, 
         s.zmp[1] = v[ZMP_Y];
         s.torso_quat[0] = 1;
         if (recording_add_state(r, &s) != 0) {
-            say(err, errlen, "%s: out of memory", path);
+            recording_say(err, errlen, "%s: out of memory", path);
             goto done;
         }
     }
     if (ferror(c.f)) {
-        say(err, errlen, "%s: read error after line %ld", path, c.lineno);
+        recording_say(err, errlen, "%s: read error after line %ld", path, c.lineno);
         goto done;
     }
     rc = 0;
@@ -200,7 +195,7 @@ static int read_steps(recording_t *r, const char *path, char *err, size_t errlen
         } else if (!strcmp(foot, "R")) {
             s.foot = ISMPC_PLAN_T_FOOT_RIGHT;
         } else {
-            say(err, errlen, "%s:%ld: foot '%s': L or R", path, c.lineno, foot);
+            recording_say(err, errlen, "%s:%ld: foot '%s': L or R", path, c.lineno, foot);
             goto done;
         }
         if (csv_number(&c, cols[S_X], "x", &s.x, err, errlen) ||
@@ -211,7 +206,7 @@ static int read_steps(recording_t *r, const char *path, char *err, size_t errlen
         if (n == cap) {
             step_row_t *grown = realloc(rows, (cap ? 2 * cap : 64) * sizeof *rows);
             if (!grown) {
-                say(err, errlen, "%s: out of memory", path);
+                recording_say(err, errlen, "%s: out of memory", path);
                 goto done;
             }
             rows = grown;
@@ -220,7 +215,7 @@ static int read_steps(recording_t *r, const char *path, char *err, size_t errlen
         rows[n++] = s;
     }
     if (n == 0) {
-        say(err, errlen, "%s: a header and no footsteps", path);
+        recording_say(err, errlen, "%s: a header and no footsteps", path);
         goto done;
     }
     /* footstep i is the support foot from its landing on: a plan then, with the steps after it */
@@ -236,7 +231,7 @@ static int read_steps(recording_t *r, const char *path, char *err, size_t errlen
         }
         p.num_steps = k;
         if (recording_add_plan(r, &p) != 0) {
-            say(err, errlen, "%s: out of memory", path);
+            recording_say(err, errlen, "%s: out of memory", path);
             goto done;
         }
     }
@@ -253,7 +248,7 @@ int recording_read_csv(recording_t *r, const char *traj_path, const char *steps_
     if (read_trajectory(r, traj_path, com_height, err, errlen) != 0)
         return -1;
     if (r->n_states == 0) {
-        say(err, errlen, "%s: a header and no rows", traj_path);
+        recording_say(err, errlen, "%s: a header and no rows", traj_path);
         return -1;
     }
     return steps_path ? read_steps(r, steps_path, err, errlen) : 0;

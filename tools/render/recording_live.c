@@ -8,9 +8,9 @@
  * nothing while a record array grows.
  */
 #include "render/recording.h"
+#include "render/recording_internal.h"
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
 #include <time.h>
@@ -26,14 +26,6 @@ typedef struct {
     const recording_channels_t *ch;
     int oom;
 } listener_t;
-
-static void say(char *err, size_t errlen, const char *fmt, ...)
-{
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(err, errlen, fmt, ap);
-    va_end(ap);
-}
 
 static double wall_s(void)
 {
@@ -75,13 +67,13 @@ int recording_listen(recording_t *r, const recording_channels_t *ch,
     int rc = -1;
     lcm = lcm_create(how->lcm_url);
     if (!lcm) {
-        say(err, errlen, "%s: cannot create LCM (udpm needs a multicast route: "
+        recording_say(err, errlen, "%s: cannot create LCM (udpm needs a multicast route: "
                          "ip route add 224.0.0.0/4 dev lo, or tools/netns-run)", url);
         return -1;
     }
     sub = lcm_subscribe(lcm, ".*", on_message, &l);
     if (!sub || lcm_subscription_set_queue_capacity(sub, QUEUE_CAPACITY) != 0) {
-        say(err, errlen, "%s: cannot subscribe", url);
+        recording_say(err, errlen, "%s: cannot subscribe", url);
         goto done;
     }
     if (how->subscribed)
@@ -92,11 +84,11 @@ int recording_listen(recording_t *r, const recording_channels_t *ch,
         const int h = lcm_handle_timeout(lcm, POLL_MS);
         const double now = wall_s();
         if (h < 0 && !(how->stop && *how->stop)) {  /* a signal interrupts the wait */
-            say(err, errlen, "%s: receiving failed", url);
+            recording_say(err, errlen, "%s: receiving failed", url);
             goto done;
         }
         if (l.oom) {
-            say(err, errlen, "%s: out of memory after %zu states", url, r->n_states);
+            recording_say(err, errlen, "%s: out of memory after %zu states", url, r->n_states);
             goto done;
         }
         if (r->n_states != n_before) {
@@ -104,7 +96,7 @@ int recording_listen(recording_t *r, const recording_channels_t *ch,
             last_state = now;
         }
         if (r->n_states == 0 && now - start > how->wait) {
-            say(err, errlen, "%s: no state on %sSTATE within %g s (%ld messages on other "
+            recording_say(err, errlen, "%s: no state on %sSTATE within %g s (%ld messages on other "
                              "channels%s%s)", url, ch->prefix, how->wait, r->events,
                 r->n_seen ? ", first: " : "", r->n_seen ? r->seen[0] : "");
             goto done;
@@ -118,7 +110,7 @@ int recording_listen(recording_t *r, const recording_channels_t *ch,
         if (lcm_handle_timeout(lcm, POLL_MS) < 0)
             break;
     if (l.oom) {
-        say(err, errlen, "%s: out of memory after %zu states", url, r->n_states);
+        recording_say(err, errlen, "%s: out of memory after %zu states", url, r->n_states);
         goto done;
     }
     rc = 0;
