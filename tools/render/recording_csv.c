@@ -105,16 +105,14 @@ static int csv_number(const csv_t *c, int col, const char *name, double *out, ch
     char *end;
     if (col >= c->n_cells) {
         recording_say(err, errlen, "%s:%ld: %d cells, no '%s' (column %d)", c->path, c->lineno,
-                      c->n_cells,
-            name, col + 1);
+                      c->n_cells, name, col + 1);
         return -1;
     }
     errno = 0;
     *out = strtod(c->cell[col], &end);
     if (end == c->cell[col] || *end || errno || !isfinite(*out)) {
         recording_say(err, errlen, "%s:%ld: %s '%s' is not a finite number", c->path, c->lineno,
-                      name,
-            c->cell[col]);
+                      name, c->cell[col]);
         return -1;
     }
     return 0;
@@ -134,8 +132,7 @@ static int read_trajectory(recording_t *r, const char *path, double com_height, 
     com_z = csv_column(&c, "com_z");
     if (com_z < 0 && isnan(com_height)) {
         recording_say(err, errlen, "%s:%ld: no column 'com_z': give the CoM height (--com-height)",
-                      path,
-            c.lineno);
+                      path, c.lineno);
         goto done;
     }
     while (csv_next(&c)) {
