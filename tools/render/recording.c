@@ -112,7 +112,7 @@ int recording_read_log(recording_t *r, const recording_channels_t *ch, const cha
     log = lcm_eventlog_create(path, "r");
     if (!log) {
         recording_say(err, errlen, "%s: cannot open the log: %s", path,
-            errno ? strerror(errno) : "unknown error");
+                      errno ? strerror(errno) : "unknown error");
         return -1;
     }
     while ((ev = lcm_eventlog_read_next_event(log)) != NULL) {
@@ -146,7 +146,7 @@ static void missing(const recording_t *r, const recording_channels_t *ch, const 
     }
     used = strlen(err);
     recording_say(err + used, errlen - used, "%s)%s", r->n_seen == RECORDING_MAX_SEEN ? " ..." : "",
-        prefix_seen ? "" : "; another --channel-prefix?");
+                  prefix_seen ? "" : "; another --channel-prefix?");
 }
 
 static int cmp_state_time(const void *a, const void *b)

@@ -92,7 +92,7 @@ static int csv_columns(const csv_t *c, const char *const *names, int *cols, int 
         cols[i] = csv_column(c, names[i]);
         if (cols[i] < 0) {
             recording_say(err, errlen, "%s:%ld: no column '%s' in the header", c->path, c->lineno,
-                names[i]);
+                      names[i]);
             return -1;
         }
     }

@@ -68,7 +68,7 @@ int recording_listen(recording_t *r, const recording_channels_t *ch,
     lcm = lcm_create(how->lcm_url);
     if (!lcm) {
         recording_say(err, errlen, "%s: cannot create LCM (udpm needs a multicast route: "
-                         "ip route add 224.0.0.0/4 dev lo, or tools/netns-run)", url);
+                                   "ip route add 224.0.0.0/4 dev lo, or tools/netns-run)", url);
         return -1;
     }
     sub = lcm_subscribe(lcm, ".*", on_message, &l);
@@ -97,8 +97,8 @@ int recording_listen(recording_t *r, const recording_channels_t *ch,
         }
         if (r->n_states == 0 && now - start > how->wait) {
             recording_say(err, errlen, "%s: no state on %sSTATE within %g s (%ld messages on other "
-                             "channels%s%s)", url, ch->prefix, how->wait, r->events,
-                r->n_seen ? ", first: " : "", r->n_seen ? r->seen[0] : "");
+                                       "channels%s%s)", url, ch->prefix, how->wait, r->events,
+                          r->n_seen ? ", first: " : "", r->n_seen ? r->seen[0] : "");
             goto done;
         }
         if (r->n_states > 0 && now - last_state > how->idle)
