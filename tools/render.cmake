@@ -32,6 +32,7 @@ else()
   add_library(ismpc_render STATIC
     tools/render/render_osmesa.c
     tools/render/scene.c
+    tools/render/scene_draw.c
     tools/render/png_write.c
     tools/render/recording.c
     tools/render/recording_csv.c
