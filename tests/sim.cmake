@@ -19,11 +19,12 @@
 #                            --open-loop (its own model's state): label sim_ode;
 #   sim_ode_<scenario>       the ODE robots in closed loop (ismpcd on the measured CoM through
 #                            its state observer, --observer-gain 0.1, and simd --com-integrator
-#                            0.5 HRP-4 / 0.3 NAO: run_closed_loop.sh), and the push tests sim_ode_push_<robot>.
+#                            0.5 HRP-4 / 0.3 NAO, --com-integrator-dcm 0 HRP-4 / 0.5 NAO and
+#                            --foot-force-control 0.03: run_closed_loop.sh),
+#                            and the push tests sim_ode_push_<robot>.
 # Label `known_failing` (left out of `make test`, run by `make report`): the closed-loop ODE
-# runs that do not pass yet (sim_ode_closed_failing: falls, or soft-fallback QPs), the push tests
-# on the ODE robots, and the open-loop runs that fall or land outside the bounds (hrp4_cusp,
-# hrp4_l, hrp4_speedup).
+# runs that do not pass yet (sim_ode_closed_failing: falls, or soft-fallback QPs) and the
+# open-loop runs that fall or land outside the bounds (hrp4_cusp, hrp4_l, hrp4_speedup).
 
 if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay)
   set(sim_src ${CMAKE_CURRENT_SOURCE_DIR}/tests/sim)
@@ -50,7 +51,7 @@ if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay)
   # the open-loop ODE runs that do not pass yet
   set(sim_ode_open_failing hrp4_cusp hrp4_l hrp4_speedup)
   # the closed-loop ODE runs that do not pass yet
-  set(sim_ode_closed_failing nao_circle nao_diagonal nao_l nao_rotate hrp4_rotate hrp4_speedup)
+  set(sim_ode_closed_failing nao_rotate hrp4_rotate hrp4_speedup)
 
   # one test per scenario and set; the timeout: 60 s plus 20 s per second of robot time (the LIP
   # runs at ~10 x real time for HRP-4, ~40 x for NAO; the ODE plant at ~4-6 x)
@@ -93,8 +94,8 @@ if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay)
   # push search (push_recovery.py, `make bench`) found survived with footstep adaptation on,
   # lateral (+y, toward the swing foot). LIP plant: NAO 2 N survived, 3 N fell; HRP-4 15-20 N
   # survived, 20-25 N fell (the first gait command lands on state 0 or 1, a race between ismpc-cmd
-  # and ismpcd, which moves the limit by a search step). The ODE robots fall unpushed in closed
-  # loop, so their push tests are known_failing.
+  # and ismpcd, which moves the limit by a search step). The same forces on the ODE robots in
+  # closed loop (passing since simd's foot force control: three runs out of three).
   set(sim_push_direction y)
   set(sim_push_force_nao 1)
   set(sim_push_force_hrp4 10)
@@ -104,7 +105,7 @@ if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay)
                    --out ${sim_out}/sim_push_${robot} --plant lip --test ${robot}
                    --direction ${sim_push_direction} --force ${sim_push_force_${robot}})
     math(EXPR sim_port "${sim_port} + 1")
-    ismpc_sim_test(sim_ode_push_${robot} ${sim_port} 300 "sim;sim_ode;known_failing"
+    ismpc_sim_test(sim_ode_push_${robot} ${sim_port} 300 "sim;sim_ode"
                    ${sim_python} ${sim_src}/push_recovery.py --build ${CMAKE_CURRENT_BINARY_DIR}
                    --out ${sim_out}/sim_ode_push_${robot} --plant ode --test ${robot}
                    --direction ${sim_push_direction} --force ${sim_push_force_${robot}})

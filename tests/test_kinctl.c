@@ -15,6 +15,7 @@
 
 #include "kin_model.h"
 #include "kinctl.h"
+#include "foot_force.h"
 #include "alloc_counter.h"
 
 static const double PI = 3.14159265358979323846;
@@ -1034,6 +1035,167 @@ START_TEST(test_nao_mimic)
 }
 END_TEST
 
+
+/* Foot force difference control (foot_force.h) ------------------------------------------------ */
+
+static foot_force_config_t ff_config(void)
+{
+    foot_force_config_t c;
+    c.period = 0.01;
+    c.time_constant = 0.04;
+    c.stiffness = 1e5;   /* N/m */
+    c.max_offset = 5e-3; /* m */
+    c.zmp_half[0] = c.zmp_half[1] = 0.015;
+    return c;
+}
+
+START_TEST(test_foot_force_share)
+{
+    const foot_force_config_t c = ff_config();
+    const double feet[2][3] = {{0.0, 0.05, 0.0}, {0.0, -0.05, 0.0}};
+    const double yaw0[2] = {0.0, 0.0};
+    const double on_left[2] = {0.01, 0.06}, on_right[2] = {-0.014, -0.036}, mid[2] = {0.0, 0.0};
+    const double near_right[2] = {0.0, -0.035 + 0.0025}; /* 2.5 mm off the right region */
+    ck_assert_double_eq_tol(foot_force_left_share(&c, on_left, feet, yaw0), 1.0, 1e-15);
+    ck_assert_double_eq_tol(foot_force_left_share(&c, on_right, feet, yaw0), 0.0, 1e-15);
+    ck_assert_double_eq_tol(foot_force_left_share(&c, mid, feet, yaw0), 0.5, 1e-15);
+    /* d_r = 2.5 mm, d_l = 0.035 + 0.0325 = 67.5 mm by hand */
+    ck_assert_double_eq_tol(foot_force_left_share(&c, near_right, feet, yaw0), 0.0025 / 0.07, 1e-12);
+    {
+        /* the regions turn with the soles: 25 mm ahead of the left sole's centre is inside a
+           region 30 mm long and 10 mm wide at yaw 0, outside it at yaw 90 deg */
+        foot_force_config_t narrow = c;
+        const double ahead[2] = {0.025, 0.05}, yaw90[2] = {PI / 2, 0.0};
+        narrow.zmp_half[0] = 0.03;
+        narrow.zmp_half[1] = 0.01;
+        ck_assert_double_eq_tol(foot_force_left_share(&narrow, ahead, feet, yaw0), 1.0, 1e-15);
+        ck_assert(foot_force_left_share(&narrow, ahead, feet, yaw90) < 1.0);
+    }
+    {
+        const double same[2][3] = {{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
+        ck_assert_double_eq_tol(foot_force_left_share(&c, mid, same, yaw0), 0.5, 1e-15);
+    }
+}
+END_TEST
+
+/* A two-spring plant: raising the left sole by z with the right down moves stiffness z / 2 of
+   load from left to right; the total stays the weight. */
+static void ff_plant(const foot_force_config_t *c, double weight, double left0, double z,
+                     double f[2])
+{
+    f[0] = left0 - 0.5 * c->stiffness * z;
+    f[1] = weight - f[0];
+}
+
+static foot_force_input_t ff_input(int phase, int sole, double share, const double f[2])
+{
+    foot_force_input_t in;
+    in.phase = phase;
+    in.sole = sole;
+    in.swing_in_contact = 0;
+    in.left_share = share;
+    in.force_z[0] = f[0];
+    in.force_z[1] = f[1];
+    return in;
+}
+
+START_TEST(test_foot_force_unloads_the_sole_that_lifts)
+{
+    const foot_force_config_t c = ff_config();
+    const double weight = 52.0, left0 = 14.0, share = 0.1;
+    foot_force_t ff = {{0.0, 0.0}, 0.5};
+    foot_force_input_t in;
+    double f[2], e_prev = 0.0;
+    int k;
+    ck_assert_int_eq(foot_force_check(&c), 0);
+    for (k = 0; k < 40; k++) {
+        ff_plant(&c, weight, left0, ff.offset[0], f);
+        const double e = f[0] - share * weight;
+        if (k > 0) /* the excess decays by 1 - T / tau every tick, as the header says */
+            ck_assert_double_eq_tol(e, e_prev * (1.0 - c.period / c.time_constant), 1e-9);
+        e_prev = e;
+        in = ff_input(FOOT_FORCE_DOUBLE, 0, share, f);
+        foot_force_update(&ff, &c, &in);
+    }
+    ff_plant(&c, weight, left0, ff.offset[0], f);
+    ck_assert_double_eq_tol(f[0], share * weight, 1e-3);
+    ck_assert(ff.left_share == share);
+    ck_assert(ff.offset[0] > 0.0 && ff.offset[1] == 0.0);
+    {
+        /* applied: the left sole raised */
+        double feet[2][3] = {{0.0, 0.05, 0.0}, {0.0, -0.05, 0.0}};
+        foot_force_apply(&ff, feet);
+        ck_assert(feet[0][2] == ff.offset[0] && feet[1][2] == 0.0);
+    }
+    {
+        /* single support: held while the swing sole still touches, then it decays */
+        const double held = ff.offset[0], lifted[2] = {0.0, weight};
+        in = ff_input(FOOT_FORCE_SINGLE, 0, 0.0, lifted);
+        in.swing_in_contact = 1;
+        foot_force_update(&ff, &c, &in);
+        ck_assert(ff.offset[0] == held);
+        in.swing_in_contact = 0;
+        foot_force_update(&ff, &c, &in);
+        ck_assert_double_eq_tol(ff.offset[0], held * (1.0 - c.period / c.time_constant), 1e-15);
+        /* standing: both decay */
+        ff.offset[1] = 1e-4;
+        in = ff_input(FOOT_FORCE_STANDING, -1, 0.5, lifted);
+        foot_force_update(&ff, &c, &in);
+        ck_assert_double_eq_tol(ff.offset[1], 1e-4 * (1.0 - c.period / c.time_constant), 1e-15);
+    }
+}
+END_TEST
+
+START_TEST(test_foot_force_never_presses_a_sole_down)
+{
+    const foot_force_config_t c = ff_config();
+    foot_force_t ff = {{0.0, 0.0}, 0.5};
+    /* the sole about to lift carries less than its share: nothing moves */
+    const double light[2] = {5.0, 47.0};
+    foot_force_input_t in = ff_input(FOOT_FORCE_DOUBLE, 0, 0.5, light);
+    foot_force_update(&ff, &c, &in);
+    ck_assert(ff.offset[0] == 0.0 && ff.offset[1] == 0.0);
+    /* the other sole's old offset decays meanwhile */
+    ff.offset[1] = 1e-4;
+    foot_force_update(&ff, &c, &in);
+    ck_assert(ff.offset[0] == 0.0);
+    ck_assert_double_eq_tol(ff.offset[1], 1e-4 * (1.0 - c.period / c.time_constant), 1e-15);
+}
+END_TEST
+
+START_TEST(test_foot_force_bounds_and_bad_settings)
+{
+    foot_force_config_t c = ff_config();
+    foot_force_t ff = {{0.0, 0.0}, 0.5};
+    const double all_left[2] = {52.0, 0.0}, bad[2] = {NAN, 10.0};
+    foot_force_input_t in = ff_input(FOOT_FORCE_DOUBLE, 0, 0.0, all_left);
+    int k;
+    for (k = 0; k < 1000; k++) /* asked for what the offset cannot reach: it stops at the bound */
+        foot_force_update(&ff, &c, &in);
+    ck_assert(ff.offset[0] == c.max_offset);
+    in = ff_input(FOOT_FORCE_DOUBLE, 1, 0.0, bad); /* a non-finite force changes nothing */
+    foot_force_update(&ff, &c, &in);
+    in = ff_input(FOOT_FORCE_DOUBLE, 2, 0.0, all_left); /* nor a sole out of range */
+    foot_force_update(&ff, &c, &in);
+    ck_assert(ff.offset[0] == c.max_offset && ff.offset[1] == 0.0);
+    c.period = 0.0;
+    ck_assert_int_eq(foot_force_check(&c), -1);
+    c = ff_config();
+    c.time_constant = -1.0;
+    ck_assert_int_eq(foot_force_check(&c), -2);
+    c = ff_config();
+    c.stiffness = NAN;
+    ck_assert_int_eq(foot_force_check(&c), -3);
+    c = ff_config();
+    c.max_offset = 0.0;
+    ck_assert_int_eq(foot_force_check(&c), -4);
+    c = ff_config();
+    c.zmp_half[1] = 0.0;
+    ck_assert_int_eq(foot_force_check(&c), -5);
+    ck_assert_int_eq(foot_force_check(NULL), -1);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("kinctl");
@@ -1060,6 +1222,10 @@ int main(void)
     tcase_add_test(ctl, test_step_holds_joint_limits);
     tcase_add_test(ctl, test_step_rejects_bad_references);
     tcase_add_test(ctl, test_set_config_follows_mimics);
+    tcase_add_test(ctl, test_foot_force_share);
+    tcase_add_test(ctl, test_foot_force_unloads_the_sole_that_lifts);
+    tcase_add_test(ctl, test_foot_force_never_presses_a_sole_down);
+    tcase_add_test(ctl, test_foot_force_bounds_and_bad_settings);
     tcase_add_test(robots, test_nao_mimic);
     tcase_add_test(robots, test_nao);
     tcase_add_test(robots, test_hrp4);

@@ -12,6 +12,7 @@
 
 #include <ode/ode.h>
 
+#include "foot_force.h"
 #include "kin_model.h"
 #include "kinctl.h"
 #include "ode_contact.h"
@@ -57,8 +58,10 @@ struct OdePlant {
     int fallen = 0;
     char why[256];
     kinctl_report_t last_report;
-    double com_int[2] = {0.0, 0.0}, com_ref_prev[2] = {0.0, 0.0};  // CoM integrator (ode_apply_plan)
+    double com_int[2] = {0.0, 0.0}, com_ref_prev[2] = {0.0, 0.0}, com_vel_prev[2] = {0.0, 0.0};  // CoM integrator (ode_apply_plan)
     int com_int_valid = 0;
+    foot_force_config_t ff_cfg;  // foot force difference control (ode_apply_plan), if opt.foot_force_tc > 0
+    foot_force_t ff = {{0.0, 0.0}, 0.5};
 
     // measured over the last period
     double zmp[3], foot_force[2][3];

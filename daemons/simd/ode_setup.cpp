@@ -29,6 +29,8 @@ namespace {
 
 const double MU = 0.7;
 const double SOLE_SINK = 0.5e-3;    // m, static sink of one sole under the robot's weight
+const double FOOT_FORCE_MAX_OFFSET = 10.0 * SOLE_SINK; // m, bound of the soles' height offset:
+                                                       // ten times what moves the whole weight
 const double DAMPING_RATIO = 1.0;   // of the vertical contact mode in single support
 
 } // namespace
@@ -136,6 +138,8 @@ ismpc_status ode_plant_build_world(OdePlant *p, char *err, size_t errlen)
     p->tick = 0;
     p->com_int[0] = p->com_int[1] = 0.0;
     p->com_int_valid = 0;
+    p->ff.offset[0] = p->ff.offset[1] = 0.0;
+    p->ff.left_share = 0.5;
     p->n_push = 0;
     p->pushed_last_step = 0;
     p->fallen = 0;
@@ -160,6 +164,14 @@ static void contact_surface(OdePlant *p)
     p->surface.mu = MU;
     p->surface.erp = p->h * kp / (p->h * kp + kd);
     p->surface.cfm = 1.0 / (p->h * kp + kd);
+    // the foot force difference control on the same contact: a sole's stiffness is the weight
+    // over its sink; the ZMP region of a sole is the gait generator's ZMP box
+    p->ff_cfg.period = p->opt.period;
+    p->ff_cfg.time_constant = p->opt.foot_force_tc;
+    p->ff_cfg.stiffness = p->weight / SOLE_SINK;
+    p->ff_cfg.max_offset = FOOT_FORCE_MAX_OFFSET;
+    p->ff_cfg.zmp_half[0] = 0.5 * p->opt.params.d_zx;
+    p->ff_cfg.zmp_half[1] = 0.5 * p->opt.params.d_zy;
 }
 
 ismpc_status ode_plant_check_options(const simd_plant_options_t *opt, char *err, size_t errlen)
@@ -185,6 +197,16 @@ ismpc_status ode_plant_check_options(const simd_plant_options_t *opt, char *err,
     if (!(opt->com_int_gain >= 0.0 && opt->com_int_gain <= 1.0)) {
         ode_plant_say(err, errlen, "ode plant: CoM integrator gain %g (--com-integrator): must be in [0, 1]",
             opt->com_int_gain);
+        return ISMPC_ERR_PARAM;
+    }
+    if (!(opt->com_int_dcm >= 0.0 && opt->com_int_dcm <= 1.0)) {
+        ode_plant_say(err, errlen, "ode plant: CoM integrator DCM share %g (--com-integrator-dcm): must be in [0, 1]",
+            opt->com_int_dcm);
+        return ISMPC_ERR_PARAM;
+    }
+    if (!(opt->foot_force_tc >= 0.0) || !std::isfinite(opt->foot_force_tc)) {
+        ode_plant_say(err, errlen, "ode plant: foot force control time constant %g s (--foot-force-control): "
+            "must be >= 0", opt->foot_force_tc);
         return ISMPC_ERR_PARAM;
     }
     if (!(opt->servo_gain > 0.0) || !std::isfinite(opt->servo_gain)) {

@@ -37,7 +37,23 @@
  * the plan to tens of um per tick. It is for closed-loop walking (run_closed_loop.sh gives G =
  * 0.5 for HRP-4 and 0.3 for NAO, which rings at higher gains; 1 would deadbeat the error); against an open-loop plan, which ignores where the
  * robot is, it would hold the robot onto the LIP trajectory against the physics (the measured ZMP
- * differs from the LIP's by cm in single support) and is left off.
+ * differs from the LIP's by cm in single support) and is left off. --com-integrator-dcm K
+ * (default 0) integrates the error of c + K v / omega instead, omega = sqrt(g / h_c) (K = 1: the
+ * divergent component of motion): a velocity error, such as the 4-7 mm/s NAO's CoM gains at
+ * lift-off, is then corrected before it shows as a position error, and before the MPC, which
+ * re-anchors on the measured CoM, has to take it with the landing footstep. run_closed_loop.sh
+ * gives K = 0.5 for NAO (nao_diagonal and nao_l then walk without a soft-fallback QP); HRP-4 keeps
+ * 0 (at 0.2 its cusp walk needs the fallback, at 0.5 it falls).
+ *
+ * Foot force difference control (--foot-force-control TAU, default 0: off; foot_force.h): in
+ * double support the robot's weight is shared between the soles as the contact compliance and
+ * the legs' kinematics make it, not as the plan means: measured, the sole the plan lifts still
+ * carries a quarter of the weight at lift-off (NAO 14 of 52 N, HRP-4 90 of 373 N) with the plan's
+ * ZMP already on the other sole; that load moves to the support sole within 50 ms, the measured
+ * ZMP jumps 15-30 mm outwards and the CoM gains 10-20 mm/s towards the swing side, which the MPC
+ * of a long single support cannot absorb. In the double support before a lift-off the control
+ * raises the reference of the sole that lifts (at most 5 mm) while it carries more than the
+ * share of the plan's ZMP; it is for closed-loop walking (run_closed_loop.sh gives TAU = 0.03 s).
  *
  * A fall: a link other than the soles touches the ground, the torso frame drops below 50 % of
  * its standing height, or tilts more than 45 degrees from upright, or the state goes non-finite.
@@ -204,11 +220,15 @@ ismpc_status ode_apply_plan(void *self, const ismpc_plan_t *plan)
     if (p->opt.com_int_gain > 0.0) {
         double mcom[3], mvel[3];
         ode_robot_com(&p->robot, mcom, mvel);
+        // with --com-integrator-dcm K the error is that of c + K v / omega (K = 1: the DCM)
+        const double tv = p->opt.com_int_dcm / std::sqrt(p->opt.params.g / p->opt.params.h_c);
         for (int a = 0; a < 2; a++) {
             if (p->com_int_valid)
-                p->com_int[a] = std::clamp(p->com_int[a] + p->opt.com_int_gain * (p->com_ref_prev[a] - mcom[a]),
+                p->com_int[a] = std::clamp(p->com_int[a] + p->opt.com_int_gain * (p->com_ref_prev[a] - mcom[a] +
+                                                                                  tv * (p->com_vel_prev[a] - mvel[a])),
                                            -COM_INT_MAX, COM_INT_MAX);
             p->com_ref_prev[a] = plan->com_pos[a];
+            p->com_vel_prev[a] = plan->com_vel[a];
             lead[a] = p->com_int[a];
         }
         p->com_int_valid = 1;
@@ -223,6 +243,28 @@ ismpc_status ode_apply_plan(void *self, const ismpc_plan_t *plan)
     }
     ref.foot_yaw[0] = plan->lfoot_yaw;
     ref.foot_yaw[1] = plan->rfoot_yaw;
+    if (p->opt.foot_force_tc > 0.0) {
+        // foot force difference control (foot_force.h): the sole the plan's ZMP is leaving is
+        // unloaded while both are down, so that its lift-off moves no load (see the top)
+        foot_force_input_t in;
+        const int next = plan->num_steps > 1 ? plan->step_foot[1] : ISMPC_PLAN_T_FOOT_NONE;
+        if (ref.support != KINCTL_SUPPORT_DOUBLE) {
+            in.phase = FOOT_FORCE_SINGLE;
+            in.sole = ref.support == KINCTL_SUPPORT_LEFT ? 1 : 0;
+        } else if (plan->gait_mode == ISMPC_PLAN_T_GAIT_STANDING || next == ISMPC_PLAN_T_FOOT_NONE) {
+            in.phase = FOOT_FORCE_STANDING;
+            in.sole = -1;
+        } else {
+            in.phase = FOOT_FORCE_DOUBLE; // the next footstep's foot is the one that lifts
+            in.sole = next == ISMPC_PLAN_T_FOOT_LEFT ? 0 : 1;
+        }
+        in.swing_in_contact = in.phase == FOOT_FORCE_SINGLE && p->contact[in.sole];
+        in.left_share = foot_force_left_share(&p->ff_cfg, plan->zmp, ref.foot_pos, ref.foot_yaw);
+        in.force_z[0] = p->foot_force[0][2];
+        in.force_z[1] = p->foot_force[1][2];
+        foot_force_update(&p->ff, &p->ff_cfg, &in);
+        foot_force_apply(&p->ff, ref.foot_pos);
+    }
     ref.foot_yaw_rate[0] = plan->lfoot_yaw_rate;
     ref.foot_yaw_rate[1] = plan->rfoot_yaw_rate;
     ref.torso_yaw = plan->torso_yaw;

@@ -53,6 +53,12 @@ void simd_usage(FILE *out)
             "      --com-integrator G     ode: integral of the measured CoM's error against the plan\n"
             "                             added to kinctl's CoM target, gain G in [0, 1] per period\n"
             "                             (default 0: none; for closed-loop walking, 0.3)\n"
+            "      --com-integrator-dcm K  ode: the integrator takes the error of c + K v / omega\n"
+            "                             (K in [0, 1]; 1: the DCM; default 0: the CoM position)\n"
+            "      --foot-force-control TAU  ode: in double support, drive the soles' normal-force\n"
+            "                             difference to the share the plan's ZMP asks for (the sole\n"
+            "                             about to lift unloaded before it lifts), error time\n"
+            "                             constant TAU s (default 0: off; closed-loop walking: 0.03)\n"
             "      --duration SEC         robot time to stop at (default: the scenario's, else none)\n"
             "      --lockstep-timeout-ms N  lockstep: fault when no answer within N ms (default 10000)\n"
             "      --start-timeout-ms N   lockstep: wait N ms for ismpcd READY (default 30000)\n"
@@ -120,7 +126,7 @@ enum {
     OPT_ROBOT = 256, OPT_PLANT, OPT_SCENARIO, OPT_CONFIG, OPT_PREFIX, OPT_LOCKSTEP, OPT_PERIOD,
     OPT_DT, OPT_ZMP_LAG, OPT_DURATION, OPT_LOCKSTEP_TIMEOUT, OPT_START_TIMEOUT, OPT_RT_FACTOR,
     OPT_STATS_INTERVAL, OPT_EXIT_ON_FAULT, OPT_VERSION, OPT_MODEL, OPT_POSTURE, OPT_STEPPER,
-    OPT_QUICK_ITERATIONS, OPT_SERVO_GAIN, OPT_COM_INTEGRATOR
+    OPT_QUICK_ITERATIONS, OPT_SERVO_GAIN, OPT_COM_INTEGRATOR, OPT_COM_INTEGRATOR_DCM, OPT_FOOT_FORCE
 };
 
 int simd_parse_args(int argc, char **argv, simd_options_t *o)
@@ -142,6 +148,8 @@ int simd_parse_args(int argc, char **argv, simd_options_t *o)
         {"quick-iterations", required_argument, NULL, OPT_QUICK_ITERATIONS},
         {"servo-gain", required_argument, NULL, OPT_SERVO_GAIN},
         {"com-integrator", required_argument, NULL, OPT_COM_INTEGRATOR},
+        {"com-integrator-dcm", required_argument, NULL, OPT_COM_INTEGRATOR_DCM},
+        {"foot-force-control", required_argument, NULL, OPT_FOOT_FORCE},
         {"duration", required_argument, NULL, OPT_DURATION},
         {"lockstep-timeout-ms", required_argument, NULL, OPT_LOCKSTEP_TIMEOUT},
         {"start-timeout-ms", required_argument, NULL, OPT_START_TIMEOUT},
@@ -168,6 +176,8 @@ int simd_parse_args(int argc, char **argv, simd_options_t *o)
     o->quick_iterations = SIMD_PLANT_QUICK_ITERATIONS_DEFAULT;
     o->servo_gain = SIMD_PLANT_SERVO_GAIN_DEFAULT;
     o->com_int_gain = 0.0;
+    o->foot_force_tc = 0.0;
+    o->com_int_dcm = 0.0;
     o->duration = -1.0;
     o->lockstep_timeout_ms = 10000;
     o->start_timeout_ms = 30000;
@@ -228,6 +238,12 @@ int simd_parse_args(int argc, char **argv, simd_options_t *o)
             break;
         case OPT_COM_INTEGRATOR:
             bad = parse_double("com-integrator", optarg, 0.0, 0, 1.0, &o->com_int_gain) != 0;
+            break;
+        case OPT_COM_INTEGRATOR_DCM:
+            bad = parse_double("com-integrator-dcm", optarg, 0.0, 0, 1.0, &o->com_int_dcm) != 0;
+            break;
+        case OPT_FOOT_FORCE:
+            bad = parse_double("foot-force-control", optarg, 0.0, 0, 10.0, &o->foot_force_tc) != 0;
             break;
         case OPT_DURATION:
             bad = parse_double("duration", optarg, 0.0, 1, 1e7, &o->duration) != 0;
@@ -421,6 +437,8 @@ int simd_load_setup(const simd_options_t *o, const char *scenario_path, simd_set
     po->quick_iterations = o->quick_iterations;
     po->servo_gain = o->servo_gain;
     po->com_int_gain = o->com_int_gain;
+    po->foot_force_tc = o->foot_force_tc;
+    po->com_int_dcm = o->com_int_dcm;
     po->period = o->period > 0.0 ? o->period : (strcmp(po->params.robot, "hrp4") == 0 ? 0.005 : 0.01);
     po->dt = o->dt;
     po->zmp_lag = o->zmp_lag;

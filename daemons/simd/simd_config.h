@@ -39,6 +39,8 @@ typedef struct {
     int quick_iterations;      /**< --quick-iterations */
     double servo_gain;         /**< 1/s, --servo-gain */
     double com_int_gain;       /**< --com-integrator */
+    double foot_force_tc;      /**< --foot-force-control */
+    double com_int_dcm;        /**< --com-integrator-dcm */
     double duration;           /**< s, robot time to stop at; < 0: scenario's or none */
     int lockstep_timeout_ms;   /**< ms */
     int start_timeout_ms;      /**< ms */

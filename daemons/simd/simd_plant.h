@@ -63,6 +63,10 @@ typedef struct {
     double servo_gain;         /**< 1/s, Kp of the joint position servos, > 0; ODE plant only */
     double com_int_gain;       /**< CoM tracking integrator gain per period in [0, 1] (0: none);
                                     ODE plant only (plant_ode.cpp) */
+    double com_int_dcm;        /**< in [0, 1]: the CoM integrator takes the error of
+                                    c + com_int_dcm v / omega (0: the CoM position); ODE only */
+    double foot_force_tc;      /**< s, time constant of the foot force difference control
+                                    (daemons/kinctl/foot_force.h), >= 0 (0: off); ODE plant only */
     double period;             /**< s, control period: one step(), > 0 */
     double dt;                 /**< s, physics substep, in (0, period] */
     double zmp_lag;            /**< s, first-order lag of the actual ZMP behind the commanded one,

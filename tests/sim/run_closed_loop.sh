@@ -19,8 +19,11 @@
 #   --open-loop  ismpcd --open-loop: the MPC runs on its own model, not on the measured CoM
 # Closed loop on the ODE plant: ismpcd --observer-gain 0.1 (the MPC's state observer) and simd
 # --com-integrator 0.5 for HRP-4, 0.3 for NAO (CoM tracking of the whole-body controller; the
-# light NAO rings at higher gains); see ismpcd.c and plant_ode.cpp for why. Override with
-# CL_OBSERVER_GAIN / CL_COM_INTEGRATOR.
+# light NAO rings at higher gains) with --com-integrator-dcm 0.5 for NAO, 0 for HRP-4 (the
+# integrator on c + 0.5 v / omega: NAO's lift-off velocity errors), and simd
+# --foot-force-control 0.03 (the sole about to lift unloaded in double support); see ismpcd.c
+# and plant_ode.cpp for why. Override with CL_OBSERVER_GAIN / CL_COM_INTEGRATOR /
+# CL_COM_INTEGRATOR_DCM / CL_FOOT_FORCE (0: off).
 # COMMON-OPTIONS: see tests/daemons/lib.sh. Run inside tools/netns-run; exit 0 pass, 1 fail,
 # 2 set-up error.
 . "$(dirname "$0")/../daemons/lib.sh"
@@ -72,8 +75,10 @@ CONFIG_OPT=(${CONFIG:+--config "$CONFIG"})
 ISMPCD_CL=() SIMD_CL=()
 if [ "$PLANT" = ode ] && [ ${#OPEN_LOOP[@]} = 0 ]; then
     ISMPCD_CL=(--observer-gain "${CL_OBSERVER_GAIN:-0.1}")
-    case "$ROBOT" in hrp4) com_int=0.5 ;; *) com_int=0.3 ;; esac
-    SIMD_CL=(--com-integrator "${CL_COM_INTEGRATOR:-$com_int}")
+    case "$ROBOT" in hrp4) com_int=0.5 com_dcm=0 ;; *) com_int=0.3 com_dcm=0.5 ;; esac
+    SIMD_CL=(--com-integrator "${CL_COM_INTEGRATOR:-$com_int}"
+             --com-integrator-dcm "${CL_COM_INTEGRATOR_DCM:-$com_dcm}"
+             --foot-force-control "${CL_FOOT_FORCE:-0.03}")
 fi
 # ismpcd's bound is past simd's (its --duration counts from the first state; simd's last state
 # is one period before its own); it is stopped by SIGINT. Integer seconds for ismpcd.
