@@ -51,6 +51,12 @@ set(ISMPC_LIB_SOURCES
   lib/ismpc_gait.c
 )
 add_library(ismpc STATIC ${ISMPC_LIB_SOURCES})
+# The structured solver's kernels (triangular products and rotations over rows of its factor)
+# are loops over a few hundred doubles: GCC's -O2 cost model ("very cheap") leaves them scalar.
+if(CMAKE_C_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(lib/ismpc_qps.c PROPERTIES COMPILE_OPTIONS
+    "-ftree-vectorize;-fvect-cost-model=dynamic")
+endif()
 target_include_directories(ismpc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lib)
 target_compile_definitions(ismpc PRIVATE ISMPC_BUILDING_LIB)
 set_target_properties(ismpc PROPERTIES C_VISIBILITY_PRESET hidden POSITION_INDEPENDENT_CODE ON)

@@ -11,7 +11,8 @@
 
 /* A remembered working-set entry, keyed so that it survives the time shift to the next tick. */
 typedef struct {
-    long key;  /* ZMP row: absolute tick of the sample; kinematic row: footstep index */
+    long key;  /* ZMP row: absolute tick of the sample; kinematic row: the footstep's touchdown
+                  tick (plan indices shift when the gait drops landed footsteps) */
     int kind;  /* 0 ZMP, 1 kinematic */
     int axis;  /* 0 / 1: the row's local axis */
     int side;  /* -1 lower, +1 upper */
@@ -65,6 +66,13 @@ struct ismpc_mpc {
     active_entry_t *saved;
     int n_saved;
     int *rows, *sides;   /* [max_m] scratch */
+    /* the time shift for ismpc_qps_set_shift(): the saved set's tick and free footsteps (a
+     * footstep is known by its touchdown tick: the gait's plans drop landed footsteps) */
+    long saved_tick;
+    int saved_n_free, saved_nf;
+    long *free_land, *saved_land; /* [max_free] touchdown ticks of this and the saved solve's */
+    int *carry_row;      /* [max_m] next row of each saved entry, -1: gone */
+    int *free_map;       /* [2*max_free + 2] next index of each free variable of the saved solve */
     int built;
     int first_free, n_free;
     long tick;
@@ -169,7 +177,11 @@ static size_t layout(const ismpc_params_t *p, void *mem, size_t cap, ismpc_mpc_t
         void *t5 = arena_take(&a, 2 * sizeof(ismpc_qps_row_t));
         void *t6 = arena_take(&a, (size_t)s.max_sp * sizeof(int));
         void *t7 = arena_take(&a, sizeof(int));
-        if (!t1 || !t2 || !t3 || !t4 || !t5 || !t6 || !t7)
+        void *t8 = arena_take(&a, m * sizeof(int));
+        void *t9 = arena_take(&a, (2 * (size_t)s.max_free + 2) * sizeof(int));
+        void *t10 = arena_take(&a, ((size_t)s.max_free + 1) * sizeof(long));
+        void *t11 = arena_take(&a, ((size_t)s.max_free + 1) * sizeof(long));
+        if (!t1 || !t2 || !t3 || !t4 || !t5 || !t6 || !t7 || !t8 || !t9 || !t10 || !t11)
             return 0;
         if (base) {
             w->saved = (active_entry_t *)t1;
@@ -179,6 +191,10 @@ static size_t layout(const ismpc_params_t *p, void *mem, size_t cap, ismpc_mpc_t
             w->rows_eq = (ismpc_qps_row_t *)t5;
             w->sp_idx = (int *)t6;
             w->dense_stale = (int *)t7;
+            w->carry_row = (int *)t8;
+            w->free_map = (int *)t9;
+            w->free_land = (long *)t10;
+            w->saved_land = (long *)t11;
         }
     }
     if (s.structured) {
@@ -340,6 +356,8 @@ ismpc_status ismpc_mpc_init(ismpc_mpc_t **mpc, void *mem, size_t mem_size, const
     if (p->controller == ISMPC_CONTROLLER_STANDARD)
         build_jerk_model(w);
     w->n_saved = 0;
+    w->saved_tick = 0;
+    w->saved_n_free = w->saved_nf = 0;
     w->have_pred = 0;
     w->built = 0;
     w->clock = NULL;
@@ -496,6 +514,7 @@ static ismpc_status build_qp(ismpc_mpc_t *w, long tick, const ismpc_mpc_state_t 
         w->f[i] = 0.0;
     for (fidx = 0; fidx < w->n_free; fidx++) {
         const ismpc_footstep_t *fs = &plan->step[w->first_free + fidx];
+        w->free_land[fidx] = fs->land_tick;
         w->h_free[fidx] = w->h_free[w->n_free + fidx] = 2.0 * w->p.beta;
         w->f[2 * C + fidx] = -2.0 * w->p.beta * fs->x;
         w->f[2 * C + w->n_free + fidx] = -2.0 * w->p.beta * fs->y;
@@ -675,19 +694,35 @@ static void restore_working_set(ismpc_mpc_t *w)
             if (i >= 1 && i <= w->C)
                 row = 2 * (int)(i - 1) + e->axis;
         } else {
-            const long f = e->key - w->first_free;
-            if (f >= 0 && f < w->n_free)
-                row = 2 * w->C + 2 * (int)f + e->axis;
+            int f;
+            for (f = 0; f < w->n_free; f++)
+                if (w->free_land[f] == e->key)
+                    row = 2 * w->C + 2 * f + e->axis;
         }
         if (row >= 0) {
             w->rows[count] = row;
             w->sides[count] = e->side;
             count++;
         }
+        w->carry_row[q] = row;
     }
-    if (w->structured)
+    if (w->structured) {
+        /* the saved set is the last solve's: announce how the QP moved so that the solver can
+         * carry its factor (ZMP rows lose their first ZMP velocity per tick, footsteps that
+         * touched down leave the variables) */
+        const int F0 = w->saved_n_free;
+        int f;
+        for (q = 0; q < w->saved_nf; q++) {
+            w->free_map[q] = -1;
+            for (f = 0; q < 2 * F0 && f < w->n_free; f++)
+                if (w->free_land[f] == w->saved_land[q % F0])
+                    w->free_map[q] = (q / F0) * w->n_free + f;
+        }
         ismpc_qps_set_active_set(w->qps, w->rows, w->sides, count);
-    else
+        if (w->tick >= w->saved_tick && w->tick - w->saved_tick <= w->C)
+            ismpc_qps_set_shift(w->qps, (int)(w->tick - w->saved_tick), w->carry_row, w->n_saved,
+                                w->free_map, w->saved_nf);
+    } else
         ismpc_qp_set_active_set(w->qp, w->rows, w->sides, count);
 }
 
@@ -696,6 +731,11 @@ static void save_working_set(ismpc_mpc_t *w)
     int q, count = w->structured ? ismpc_qps_active_set(w->qps, w->rows, w->sides, w->max_m)
                                  : ismpc_qp_active_set(w->qp, w->rows, w->sides, w->max_m);
     w->n_saved = 0;
+    w->saved_tick = w->tick;
+    w->saved_n_free = w->n_free;
+    w->saved_nf = w->sprob.dims.nf;
+    for (q = 0; q < w->n_free; q++)
+        w->saved_land[q] = w->free_land[q];
     for (q = 0; q < count; q++) {
         active_entry_t *e = &w->saved[w->n_saved++];
         const int row = w->rows[q];
@@ -706,7 +746,7 @@ static void save_working_set(ismpc_mpc_t *w)
             e->key = w->tick + row / 2 + 1;
         } else {
             e->kind = 1;
-            e->key = w->first_free + (row - 2 * w->C) / 2;
+            e->key = w->free_land[(row - 2 * w->C) / 2];
         }
     }
 }

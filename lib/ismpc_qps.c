@@ -6,11 +6,16 @@
  * multiplier mu_k (>= 0 for inequalities, free for equalities), so that
  *     D x + f + N mu = 0,   x = -D^{-1}(f + N mu),   y = s * mu  (header convention),
  *     upper side s = +1, b = ub;  lower side s = -1, b = -lb;  equality b = s * beq.
- * S = N' D^{-1} N = L L' (L lower triangular, rows packed: row i at i(i+1)/2). Adding the
- * violated row p with multiplier t moves mu_W by -t r, S r = N' D^{-1} n_p, and reduces its
- * violation at the rate pivot = n_p' D^{-1} n_p - (N' D^{-1} n_p)' r, the squared D^{-1/2} norm of
- * the part n_p - N r of n_p outside the span of N (computed in that form, see residual_pivot()).
- * x is recomputed from the multipliers after every step.
+ * S = N' D^{-1} N = L L' (L lower triangular), kept as the inverse factor M = L^{-1} (rows
+ * packed: row i at i(i+1)/2), so that S^{-1} = M'M is two triangular products and dropping the
+ * last row of the working set costs O(k). Adding the violated row p with multiplier t moves mu_W
+ * by -t r, S r = N' D^{-1} n_p, and reduces its violation at the rate pivot = n_p' D^{-1} n_p -
+ * (N' D^{-1} n_p)' r, the squared D^{-1/2} norm of the part n_p - N r of n_p outside the span of N
+ * (computed in that form, see residual_pivot()). x is recomputed from the multipliers after every
+ * change of the working set (within one addition, after its last dual step).
+ *
+ * Between solves the factor is carried through an MPC time shift announced by the caller
+ * (ismpc_qps_set_shift(), carry()): a few rank-one downdates instead of re-adding every row.
  *
  * Structure: with the prefix sums
  *     G_{p,q}[L] = sum_{l<L} profile_p[l] profile_q[l]     (once per solve)
@@ -25,6 +30,10 @@
 #include <string.h>
 
 #define QPS_ALIGN 16u
+/* Sparse entries of a working-set row that the time shift can carry (more: the row is re-added). */
+#define CARRY_SP 8
+/* Largest ramp shift carried (each sample costs two rank-one downdates). */
+#define CARRY_MAX_SHIFT 4
 
 enum { KIND_EQ = 0, KIND_IN = 1 };
 
@@ -32,10 +41,10 @@ struct ismpc_qps {
     ismpc_qps_dims_t max_dims;
     ismpc_qps_settings_t settings;
     int k_max;       /* working-set capacity */
-    double *L;       /* [k_max(k_max+1)/2] Cholesky factor of S, lower, packed rows */
+    double *M;       /* [k_max(k_max+1)/2] inverse Cholesky factor L^{-1} of S, lower, packed rows */
     double *mu;      /* [k_max] oriented multipliers of the working set */
     double *v;       /* [k_max] N' D^{-1} n_p of the candidate row */
-    double *wv;      /* [k_max] L^{-1} v (the new row of L when p is appended) */
+    double *wv;      /* [k_max] M v = L^{-1} v (L would get the row [wv', d] when p is appended) */
     double *r;       /* [k_max] S^{-1} v, the dual step direction */
     double *tmp;     /* [k_max] scratch */
     int *ws_kind;    /* [k_max] KIND_EQ / KIND_IN */
@@ -54,7 +63,25 @@ struct ismpc_qps {
     double *acc;     /* [np*2*(C+1)] gradient weight of each (profile, block, len) */
     double *scat;    /* [nf] sparse part of the candidate, divided by h_free; zero between uses */
     int k;           /* working-set size */
-    int k_eq;        /* equalities at the front of the working set */
+    int k_eq;        /* equalities in the working set (at the front, or at the end after a carry) */
+    /* The last solve's working set, kept for carrying its factor through a time shift:
+     * row data of each inequality entry in ismpc_qps_active_set() order, the profiles and the
+     * Hessian; the shift the caller announced with ismpc_qps_set_shift(). */
+    int carry_ok;          /* the factor in M belongs to the last, solved, problem */
+    int carry_k, carry_keq; /* its working-set size and equalities */
+    int old_C, old_np, old_nf, old_k;
+    double old_h_ramp;
+    int *old_len, *old_prof, *old_sp_n; /* [k_max]; old_sp_n -1: too many sparse entries */
+    double *old_c;         /* [2 k_max] */
+    int *old_sp_idx;       /* [CARRY_SP k_max] */
+    double *old_sp_val;    /* [CARRY_SP k_max] */
+    double *old_profile;   /* [np C] */
+    double *old_h_free;    /* [nf] */
+    int shift;             /* announced ramp shift, -1: none */
+    int *carry_row;        /* [k_max] new row of each old entry, -1: gone */
+    int *free_map;         /* [nf] new index of each old free variable, -1: gone */
+    int *mark;             /* [nf] scratch */
+    double *z;             /* [k_max] downdate vector */
 };
 
 /* A row being added: its multiplier is not in mu yet but is part of the iterate. */
@@ -103,13 +130,16 @@ static size_t layout(const ismpc_qps_dims_t *d, ismpc_qps_t *w, unsigned char *b
 {
     const size_t k = (size_t)capacity(d), n = 2u * (size_t)d->C + (size_t)d->nf;
     const size_t np = (size_t)d->n_profiles, c1 = (size_t)d->C + 1u, m = (size_t)d->min;
-    double **dptr[] = {&w->L, &w->mu, &w->v, &w->wv, &w->r, &w->tmp, &w->row_norm, &w->x, &w->x0,
-                       &w->dx, &w->G, &w->Q, &w->acc, &w->scat};
+    const size_t nf = (size_t)d->nf;
+    double **dptr[] = {&w->M, &w->mu, &w->v, &w->wv, &w->r, &w->tmp, &w->row_norm, &w->x, &w->x0,
+                       &w->dx, &w->G, &w->Q, &w->acc, &w->scat, &w->old_c, &w->old_sp_val,
+                       &w->old_profile, &w->old_h_free, &w->z};
     const size_t dlen[] = {k * (k + 1u) / 2u, k, k, k, k, k, m, n, n, n, np * np * c1, np * 2u * c1,
-                           np * 2u * c1, (size_t)d->nf};
+                           np * 2u * c1, nf, 2u * k, CARRY_SP * k, np * (size_t)d->C, nf, k};
     int **iptr[] = {&w->ws_kind, &w->ws_row, &w->ws_sign, &w->saved_row, &w->saved_side,
-                    &w->in_ws};
-    const size_t ilen[] = {k, k, k, k, k, m};
+                    &w->in_ws, &w->old_len, &w->old_prof, &w->old_sp_n, &w->old_sp_idx,
+                    &w->carry_row, &w->free_map, &w->mark};
+    const size_t ilen[] = {k, k, k, k, k, m, k, k, k, CARRY_SP * k, k, nf, nf};
     size_t off = round_up(sizeof(struct ismpc_qps)), i;
     for (i = 0; i < sizeof dlen / sizeof dlen[0]; ++i) {
         *dptr[i] = base != NULL ? (double *)(void *)(base + off) : NULL;
@@ -172,6 +202,7 @@ ismpc_status ismpc_qps_init(ismpc_qps_t **qp, void *mem, size_t mem_size,
     w->max_dims = *max_dims;
     w->settings = s;
     w->k_max = capacity(max_dims);
+    w->shift = -1;
     memset(w->scat, 0, (size_t)max_dims->nf * sizeof(double));
     *qp = w;
     return ISMPC_OK;
@@ -220,10 +251,34 @@ ismpc_status ismpc_qps_set_active_set(ismpc_qps_t *qp, const int *rows, const in
     return ISMPC_OK;
 }
 
+ismpc_status ismpc_qps_set_shift(ismpc_qps_t *qp, int ramp_shift, const int *new_row, int count,
+                                 const int *free_map, int nf_old)
+{
+    int e;
+    if (qp == NULL || ramp_shift < 0 || count < 0 || nf_old < 0 || (count > 0 && new_row == NULL)
+        || (nf_old > 0 && free_map == NULL))
+        return ISMPC_ERR_ARG;
+    if (count > qp->k_max || nf_old > qp->max_dims.nf)
+        return ISMPC_ERR_DIMS;
+    qp->shift = -1;
+    /* only the working set of the last solve, with its free variables, can be carried */
+    if (!qp->carry_ok || count != qp->old_k || nf_old != qp->old_nf || ramp_shift > CARRY_MAX_SHIFT)
+        return ISMPC_OK;
+    for (e = 0; e < count; ++e)
+        qp->carry_row[e] = new_row[e];
+    for (e = 0; e < nf_old; ++e)
+        qp->free_map[e] = free_map[e];
+    qp->shift = ramp_shift;
+    return ISMPC_OK;
+}
+
 void ismpc_qps_reset(ismpc_qps_t *qp)
 {
-    if (qp != NULL)
+    if (qp != NULL) {
         qp->n_saved = 0;
+        qp->carry_ok = 0;
+        qp->shift = -1;
+    }
 }
 
 /* ---------------------------------------------------------------------------------------------
@@ -471,16 +526,16 @@ static void compute_x(ismpc_qps_t *w, const ismpc_qps_problem_t *p, const pendin
 }
 
 /* ---------------------------------------------------------------------------------------------
- * Cholesky factor of S and working-set updates
+ * Inverse Cholesky factor of S and working-set updates
  * ------------------------------------------------------------------------------------------- */
 
-/* Row i of L (i + 1 entries). */
-static double *lrow(const ismpc_qps_t *w, int i)
+/* Row i of M (i + 1 entries). */
+static double *mrow(const ismpc_qps_t *w, int i)
 {
-    return w->L + (size_t)i * (size_t)(i + 1) / 2u;
+    return w->M + (size_t)i * (size_t)(i + 1) / 2u;
 }
 
-/* sum_{j<n} a[j] b[j] with four independent partial sums: the solves are dot-product bound, and
+/* sum_{j<n} a[j] b[j] with four independent partial sums: the products are dot-product bound, and
  * one accumulator makes them wait on the latency of every addition. */
 static double dot4(const double *a, const double *b, int n)
 {
@@ -497,28 +552,29 @@ static double dot4(const double *a, const double *b, int n)
     return (s0 + s1) + (s2 + s3);
 }
 
-/* out = L^{-1} b (k x k) */
-static void solve_lower(const ismpc_qps_t *w, const double *b, double *out)
+/* out = M b = L^{-1} b (k x k); out and b must not alias */
+static void apply_m(const ismpc_qps_t *w, const double *b, double *out)
 {
     int i;
-    for (i = 0; i < w->k; ++i) {
-        const double *Li = lrow(w, i);
-        out[i] = (b[i] - dot4(Li, out, i)) / Li[i];
-    }
+    for (i = 0; i < w->k; ++i)
+        out[i] = dot4(mrow(w, i), b, i + 1);
 }
 
-/* out = L^{-T} b, by rows of L (row i of L is column i of L'); b and out may alias */
-static void solve_upper(const ismpc_qps_t *w, const double *b, double *out)
+/* out += c m over n entries */
+static void axpy(double *restrict out, const double *restrict m, double c, int n)
 {
-    int i, j;
-    if (out != b)
-        memcpy(out, b, (size_t)w->k * sizeof(double));
-    for (i = w->k - 1; i >= 0; --i) {
-        const double *Li = lrow(w, i);
-        out[i] /= Li[i];
-        for (j = 0; j < i; ++j)
-            out[j] -= Li[j] * out[i];
-    }
+    int j;
+    for (j = 0; j < n; ++j)
+        out[j] += c * m[j];
+}
+
+/* out = M' b = L^{-T} b, by rows of M; out and b must not alias */
+static void apply_mt(const ismpc_qps_t *w, const double *b, double *out)
+{
+    int i;
+    memset(out, 0, (size_t)w->k * sizeof(double));
+    for (i = 0; i < w->k; ++i)
+        axpy(out, mrow(w, i), b[i], i + 1);
 }
 
 /* v = N' D^{-1} n_p for the oriented candidate (a, sign); @return n_p' D^{-1} n_p. */
@@ -537,11 +593,13 @@ static double prepare_candidate(ismpc_qps_t *w, const ismpc_qps_problem_t *p,
     return nn;
 }
 
-/* w = L^{-1} v, r = L^{-T} w = S^{-1} v. */
-static void step_direction(ismpc_qps_t *w)
+/* wv = M v, r = M' wv = S^{-1} v (unless ready: ws_drop() kept both). */
+static void step_direction(ismpc_qps_t *w, int ready)
 {
-    solve_lower(w, w->v, w->wv);
-    solve_upper(w, w->wv, w->r);
+    if (ready)
+        return;
+    apply_m(w, w->v, w->wv);
+    apply_mt(w, w->wv, w->r);
 }
 
 /*
@@ -578,12 +636,18 @@ static int is_dependent(const ismpc_qps_t *w, double pivot, double nn)
            || !(pivot > (tol > ISMPC_QPS_PIVOT_FLOOR ? tol : ISMPC_QPS_PIVOT_FLOOR) * nn);
 }
 
-/* Append the candidate (wv must be L^{-1} v): L gets the row [wv', sqrt(pivot)]. */
+/*
+ * Append the candidate (r must be S^{-1} v). L would get the row [wv', d] with d = sqrt(pivot),
+ * so M = L^{-1} gets [-wv' M / d, 1 / d] = [-r' / d, 1 / d].
+ */
 static void ws_append(ismpc_qps_t *w, int kind, int row, int sign, double mu, double pivot)
 {
-    double *Lk = lrow(w, w->k);
-    memcpy(Lk, w->wv, (size_t)w->k * sizeof(double));
-    Lk[w->k] = sqrt(pivot);
+    double *Mk = mrow(w, w->k);
+    const double d = sqrt(pivot);
+    int j;
+    for (j = 0; j < w->k; ++j)
+        Mk[j] = -w->r[j] / d;
+    Mk[w->k] = 1.0 / d;
     w->ws_kind[w->k] = kind;
     w->ws_row[w->k] = row;
     w->ws_sign[w->k] = sign;
@@ -595,42 +659,67 @@ static void ws_append(ismpc_qps_t *w, int kind, int row, int sign, double mu, do
     w->k++;
 }
 
-/*
- * Remove working-set entry j (an inequality). Deleting row and column j of S leaves the factor
- * [L11 0; L31 L33] with L33~ L33~' = L33 L33' + c c' (c: column j of L below the diagonal): a
- * rank-one update of the trailing block, O(k^2), no square roots of differences.
- */
-static void ws_drop(ismpc_qps_t *w, int j)
+/* (a, m) <- (cs a + sn m, cs m - sn a) over n entries, the second into out. */
+static void rotate_rows(double *restrict a, const double *restrict m, double *restrict out,
+                        double cs, double sn, int n)
 {
-    const int k = w->k, m = k - 1 - j;
-    double *c = w->tmp;
-    int i, t;
-    w->in_ws[w->ws_row[j]] = 0;
-    for (t = 0; t < m; ++t)
-        c[t] = lrow(w, j + 1 + t)[j];
-    /* packed rows move down in order: each lands before the next one's source */
-    for (i = j + 1; i < k; ++i) {
-        double *dst = lrow(w, i - 1);
-        const double *src = lrow(w, i);
-        memmove(dst, src, (size_t)j * sizeof(double));
-        memmove(dst + j, src + j + 1, (size_t)(i - j) * sizeof(double));
-        w->ws_kind[i - 1] = w->ws_kind[i];
-        w->ws_row[i - 1] = w->ws_row[i];
-        w->ws_sign[i - 1] = w->ws_sign[i];
-        w->mu[i - 1] = w->mu[i];
-        w->v[i - 1] = w->v[i];
+    int i;
+    for (i = 0; i < n; ++i) {
+        const double ai = a[i];
+        a[i] = cs * ai + sn * m[i];
+        out[i] = cs * m[i] - sn * ai;
     }
-    for (t = 0; t < m; ++t) {
-        double *Lt = lrow(w, j + t);
-        const double d = Lt[j + t], rho = hypot(d, c[t]), cs = rho / d, sn = c[t] / d;
-        Lt[j + t] = rho;
-        for (i = t + 1; i < m; ++i) {
-            double *Li = lrow(w, j + i);
-            Li[j + t] = (Li[j + t] + sn * c[i]) / cs;
-            c[i] = cs * c[i] - sn * Li[j + t];
+}
+
+/*
+ * Remove working-set entry j. Row i of M holds the coefficients of the i-th orthonormal basis
+ * vector of the span of the working-set rows (in D^{-1/2} space: M N' D^{-1/2} has orthonormal
+ * rows) on those rows; rows before j do not involve row j. Rotating the rows from j on, pairwise
+ * with a carried row A, removes column j from all of them but A, which is then dropped: O(k (k -
+ * j)), O(k) for the last row. With keep_dir, wv = M v and r = M' wv follow: wv by the same
+ * rotations, r by subtracting the part of A (the sum over rows of wv_i M_i is invariant under
+ * the rotations), so that the next step direction costs O(k) here instead of O(k^2).
+ * @return with keep_dir the component of wv rotated out: |wv|^2 loses its square.
+ */
+static double ws_drop(ismpc_qps_t *w, int j, int keep_dir)
+{
+    const int k = w->k;
+    double *A = w->tmp, wa = w->wv[j];
+    int i, t;
+    if (w->ws_kind[j] == KIND_IN) {
+        if (w->ws_row[j] >= 0) /* -1: an entry carry() could not map */
+            w->in_ws[w->ws_row[j]] = 0;
+    } else {
+        w->k_eq--;
+    }
+    memcpy(A, mrow(w, j), (size_t)(j + 1) * sizeof(double));
+    memset(A + j + 1, 0, (size_t)(k - j - 1) * sizeof(double));
+    for (t = j + 1; t < k; ++t) {
+        const double *src = mrow(w, t);
+        double *dst = mrow(w, t - 1);
+        const double h = hypot(A[j], src[j]), cs = A[j] / h, sn = src[j] / h;
+        /* A[j] only grows from 1/d_j > 0 on, so h > 0 and cs > 0 */
+        rotate_rows(A, src, dst, cs, sn, j);
+        A[j] = h;
+        rotate_rows(A + j + 1, src + j + 1, dst + j, cs, sn, t - j);
+        if (keep_dir) {
+            const double wt = w->wv[t];
+            w->wv[t - 1] = cs * wt - sn * wa;
+            wa = cs * wa + sn * wt;
         }
+        w->ws_kind[t - 1] = w->ws_kind[t];
+        w->ws_row[t - 1] = w->ws_row[t];
+        w->ws_sign[t - 1] = w->ws_sign[t];
+        w->mu[t - 1] = w->mu[t];
+        w->v[t - 1] = w->v[t];
+    }
+    if (keep_dir) {
+        for (i = 0; i < k; ++i)
+            w->r[i] -= wa * A[i];
+        memmove(w->r + j, w->r + j + 1, (size_t)(k - 1 - j) * sizeof(double));
     }
     w->k = k - 1;
+    return keep_dir ? wa : 0.0;
 }
 
 /* out[j] = s_j a_j vec - b_j for the working set; Q must hold the prefix sums of vec. */
@@ -644,13 +733,14 @@ static void ws_residuals(const ismpc_qps_t *w, const ismpc_qps_problem_t *p, con
     }
 }
 
-/* Multipliers of the working set as equalities: S mu = N' x0 - b, so that N' x = b. */
+/* Multipliers of the working set as equalities: S mu = N' x0 - b, so that N' x = b. Leaves
+ * v = N' x0 - b and wv = M v, the vectors ws_drop() needs to update mu as a step direction. */
 static void solve_working_set(ismpc_qps_t *w, const ismpc_qps_problem_t *p)
 {
     update_prefix(w, p, w->x0);
-    ws_residuals(w, p, w->x0, w->tmp);
-    solve_lower(w, w->tmp, w->r);
-    solve_upper(w, w->r, w->mu);
+    ws_residuals(w, p, w->x0, w->v);
+    apply_m(w, w->v, w->wv);
+    apply_mt(w, w->wv, w->mu);
 }
 
 /* ---------------------------------------------------------------------------------------------
@@ -667,30 +757,37 @@ static int add_row(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t *st
 {
     const ismpc_qps_row_t *a = row_of(p, kind, row);
     const double b = row_rhs(p, kind, row, sign), nn = prepare_candidate(w, p, a, sign);
-    int j;
+    /* After a drop the direction, the pivot and the violation are updated, not recomputed: ws_drop()
+     * keeps wv and r, the pivot gains the square of the component rotated out (a sum of positive
+     * terms, no cancellation), the violation falls by t * pivot; x is rebuilt once, at the end. */
+    double viol = sign * row_value(w, p, a, w->x) - b, pivot = 0.0;
+    int j, updated = 0;
     st->pend.active = 1;
     st->pend.kind = kind;
     st->pend.row = row;
     st->pend.sign = sign;
     st->pend.mu = 0.0;
     for (;;) {
-        const double viol = sign * row_value(w, p, a, w->x) - b;
-        double pivot, t1 = INFINITY, t2 = INFINITY, t;
+        double t1 = INFINITY, t2 = INFINITY, t;
         int block = -1, indep;
-        step_direction(w);
-        pivot = residual_pivot(w, p, a, sign);
+        if (!updated) {
+            step_direction(w, 0);
+            pivot = residual_pivot(w, p, a, sign);
+        }
         indep = !is_dependent(w, pivot, nn);
         if (!indep && kind == KIND_EQ) {
             /* a combination of the equalities already in: consistent or contradictory */
             double scale = row_norm2(w, p, a);
             st->pend.active = 0;
+            if (updated)
+                compute_x(w, p, NULL);
             if (fabs(viol) <= w->settings.feas_tol * (scale > 0.0 ? scale : 1.0))
                 return 1;
             st->status = ISMPC_QP_INFEASIBLE;
             return 0;
         }
-        for (j = w->k_eq; j < w->k; ++j) {
-            if (w->r[j] > 0.0) {
+        for (j = 0; j < w->k; ++j) {
+            if (w->ws_kind[j] == KIND_IN && w->r[j] > 0.0) {
                 const double ratio = (w->mu[j] > 0.0 ? w->mu[j] : 0.0) / w->r[j];
                 if (ratio < t1) {
                     t1 = ratio;
@@ -700,13 +797,11 @@ static int add_row(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t *st
         }
         if (indep)
             t2 = viol > 0.0 ? viol / pivot : 0.0;
-        if (block < 0 && !indep) {
-            /* n_p is a combination of the working set with no multiplier to release */
-            st->status = ISMPC_QP_INFEASIBLE;
-            return 0;
-        }
-        if (st->iterations >= w->settings.max_iterations) {
-            st->status = ISMPC_QP_ITERATION_LIMIT;
+        if ((block < 0 && !indep) || st->iterations >= w->settings.max_iterations) {
+            /* n_p is a combination of the working set with no multiplier to release, or the cap */
+            st->status = block < 0 && !indep ? ISMPC_QP_INFEASIBLE : ISMPC_QP_ITERATION_LIMIT;
+            if (updated)
+                compute_x(w, p, &st->pend);
             return 0;
         }
         t = t1 < t2 ? t1 : t2;
@@ -720,9 +815,13 @@ static int add_row(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t *st
             compute_x(w, p, NULL);
             return 1;
         }
+        viol -= t * pivot;
         w->mu[block] = 0.0;
-        ws_drop(w, block);
-        compute_x(w, p, &st->pend);
+        {
+            const double out = ws_drop(w, block, 1);
+            pivot += out * out;
+        }
+        updated = 1;
     }
 }
 
@@ -753,18 +852,31 @@ static int pick_violated(const ismpc_qps_t *w, const ismpc_qps_problem_t *p, int
     return best;
 }
 
-/* Solve on the working set as equalities; drop the most negative multiplier until none is. */
-static int drop_wrong_signs(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t *st)
+/*
+ * Solve on the working set as equalities (unless mu_solved: the caller just did, with
+ * solve_working_set()); drop the most negative multiplier until none is. A drop updates mu like
+ * a step direction (mu = M'M v, see ws_drop()) in O(k (k - j)) instead of solving again; the
+ * multipliers are solved for afresh before the set is accepted.
+ */
+static int drop_wrong_signs(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t *st,
+                            int mu_solved)
 {
+    int fresh = 1;
+    if (!mu_solved)
+        solve_working_set(w, p);
     for (;;) {
         int j, worst = -1;
         double worst_mu = 0.0;
-        solve_working_set(w, p);
-        for (j = w->k_eq; j < w->k; ++j) {
-            if (w->mu[j] < worst_mu) {
+        for (j = 0; j < w->k; ++j) {
+            if (w->ws_kind[j] == KIND_IN && w->mu[j] < worst_mu) {
                 worst_mu = w->mu[j];
                 worst = j;
             }
+        }
+        if (worst < 0 && !fresh) {
+            solve_working_set(w, p);
+            fresh = 1;
+            continue;
         }
         if (worst < 0 || st->iterations >= w->settings.max_iterations) {
             compute_x(w, p, NULL);
@@ -773,13 +885,268 @@ static int drop_wrong_signs(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_st
             st->status = ISMPC_QP_ITERATION_LIMIT;
             return 0;
         }
-        ws_drop(w, worst);
+        memcpy(w->r, w->mu, (size_t)w->k * sizeof(double));
+        ws_drop(w, worst, 1);
+        memcpy(w->mu, w->r, (size_t)w->k * sizeof(double));
+        fresh = 0;
         st->iterations++;
     }
 }
 
+/* ---------------------------------------------------------------------------------------------
+ * Carrying the factor through a time shift
+ * ------------------------------------------------------------------------------------------- */
+
 /* Relative pivot below which a stored row is not re-added by the warm start. */
 #define WARM_PIVOT 1e-8
+/* Smallest 1 - |L^{-1} z|^2 accepted by a downdate: below it S - z z' is too close to singular. */
+#define CARRY_MIN_MARGIN 1e-8
+/* Largest error of M S M' g = g (g all ones) accepted for a carried factor. */
+#define CARRY_MAX_DRIFT 1e-9
+
+/*
+ * Downdate: S~ = S - z z'. By Sherman-Morrison S~^{-1} = S^{-1} + u u' / alpha^2 with p = M z,
+ * alpha^2 = 1 - |p|^2, u = M' p, i.e. M~' M~ = M' (I + q q') M with q = p / alpha. With K lower
+ * triangular, K'K = I + q q' (rotations folding q' into the identity from the last index on:
+ * K_ii = rho_i, K_ic = beta_i q_c for c < i), M~ = K M. Row i of K M is rho_i M_i + beta_i
+ * sum_{c<i} q_c M_c, one sweep with a running sum: O(k^2), an update of the inverse factor, so no
+ * differences of large numbers. @return 0 if S - z z' is not safely positive definite (M is
+ * left as it was).
+ */
+static int downdate(ismpc_qps_t *w, const double *z)
+{
+    const int k = w->k;
+    double *q = w->wv, *beta = w->r, *rho = w->dx, *run = w->tmp, alpha, norm2 = 0.0, gamma = 1.0;
+    int i, c;
+    apply_m(w, z, q);
+    for (i = 0; i < k; ++i)
+        norm2 += q[i] * q[i];
+    if (!(1.0 - norm2 > CARRY_MIN_MARGIN))
+        return 0;
+    alpha = sqrt(1.0 - norm2);
+    for (i = 0; i < k; ++i)
+        q[i] /= alpha;
+    for (i = k - 1; i >= 0; --i) {
+        const double eps = gamma * q[i], h = sqrt(1.0 + eps * eps);
+        rho[i] = h;
+        beta[i] = eps / h * gamma;
+        gamma /= h;
+    }
+    memset(run, 0, (size_t)k * sizeof(double));
+    for (i = 0; i < k; ++i) {
+        double *Mi = mrow(w, i);
+        const double qi = q[i], ri = rho[i], bi = beta[i];
+        for (c = 0; c < i; ++c) {
+            const double m = Mi[c];
+            Mi[c] = ri * m + bi * run[c];
+            run[c] += qi * m;
+        }
+        run[i] = qi * Mi[i];
+        Mi[i] *= ri;
+    }
+    return 1;
+}
+
+/* Append an equality row with zero multiplier; @return 0 if it is (nearly) dependent. As in
+ * append_rows(), the textbook pivot is accurate enough when it is not small (WARM_PIVOT). */
+static int append_equality(ismpc_qps_t *w, const ismpc_qps_problem_t *p, int row, int sign)
+{
+    const double nn = prepare_candidate(w, p, &p->eq[row], sign);
+    double pivot = nn;
+    int j;
+    apply_m(w, w->v, w->wv);
+    for (j = 0; j < w->k; ++j)
+        pivot -= w->wv[j] * w->wv[j];
+    if (w->k >= w->k_max || !(pivot > WARM_PIVOT * nn))
+        return 0;
+    apply_mt(w, w->wv, w->r);
+    ws_append(w, KIND_EQ, row, sign, 0.0, pivot);
+    return 1;
+}
+
+/* M S M' g = g for g = (1, ..., 1), to CARRY_MAX_DRIFT: S y from the rows (N y through the prefix
+ * sums), O(k^2 + C n_profiles). Leaves Q holding the prefix sums of x again. */
+static int carried_factor_holds(ismpc_qps_t *w, const ismpc_qps_problem_t *p)
+{
+    const int C = p->dims.C, nf = p->dims.nf;
+    double worst = 0.0;
+    int j;
+    for (j = 0; j < w->k; ++j)
+        w->wv[j] = 1.0;
+    apply_mt(w, w->wv, w->r); /* y = M' g */
+    memset(w->dx, 0, (2u * (size_t)C + (size_t)nf) * sizeof(double));
+    add_rows(w, p, w->r, NULL, 0.0, w->dx);
+    for (j = 0; j < 2 * C; ++j)
+        w->dx[j] /= p->h_ramp;
+    for (j = 0; j < nf; ++j)
+        w->dx[2 * C + j] /= p->h_free[j];
+    update_prefix(w, p, w->dx);
+    for (j = 0; j < w->k; ++j)
+        w->tmp[j] = w->ws_sign[j] * row_value(w, p, &p->in[w->ws_row[j]], w->dx); /* S y */
+    apply_m(w, w->tmp, w->wv);
+    for (j = 0; j < w->k; ++j)
+        worst = fabs(w->wv[j] - 1.0) > worst ? fabs(w->wv[j] - 1.0) : worst;
+    update_prefix(w, p, w->x);
+    return worst <= CARRY_MAX_DRIFT;
+}
+
+/* Does old entry e, moved by the shift, equal row a of the new problem? (See carry().) */
+static int entry_matches(const ismpc_qps_t *w, const ismpc_qps_problem_t *p, int e,
+                         const ismpc_qps_row_t *a, const int *prefix_ok)
+{
+    const int len0 = w->old_len[e], end = a->sp_begin + a->sp_count;
+    int t, q = a->sp_begin;
+    if (w->old_sp_n[e] < 0)
+        return 0;
+    if (len0 == 0) {
+        if (a->len != 0)
+            return 0;
+    } else if (a->len != len0 - w->shift || a->len < 1 || a->profile != w->old_prof[e]
+               || a->len > prefix_ok[a->profile] || a->c[0] != w->old_c[2 * e]
+               || a->c[1] != w->old_c[2 * e + 1]) {
+        return 0;
+    }
+    for (t = 0; t < w->old_sp_n[e]; ++t) {
+        const int v = w->free_map[w->old_sp_idx[CARRY_SP * e + t]];
+        if (v < 0)
+            continue;
+        if (q >= end || p->sp_idx[q] != v || p->sp_val[q] != w->old_sp_val[CARRY_SP * e + t])
+            return 0;
+        q++;
+    }
+    return q == end;
+}
+
+/* Give up a partly carried working set: k = 0 and in_ws clear, as for a fresh solve. */
+static int carry_abandon(ismpc_qps_t *w)
+{
+    int j;
+    for (j = 0; j < w->k; ++j)
+        if (w->ws_kind[j] == KIND_IN && w->ws_row[j] >= 0)
+            w->in_ws[w->ws_row[j]] = 0;
+    w->k = 0;
+    w->k_eq = 0;
+    return 0;
+}
+
+/*
+ * The warm start from the last solve's factor, when the caller announced a time shift
+ * (ismpc_qps_set_shift()): each carried inequality row is the old one without its first `shift`
+ * ramp samples and without the free variables that left, everything else unchanged (checked here
+ * exactly, row by row; a row that differs is dropped from the factor and re-added the usual way).
+ * With G' the new profile Gram sums, G'[L - s] = G[L] - sum_{l<s} p[l] p[l] for the shifted
+ * profiles, so S loses 2 s rank-one terms (one per ramp block and sample), and one more per free
+ * variable that left: a few O(k^2) downdates instead of re-adding k rows at O(k^2) each. The old
+ * equality rows are dropped from the factor and the new ones appended at the end. Multipliers
+ * are zero: warm_start() solves for them. @return 1 with the working set in place, 0 (k = 0) when
+ * the factor cannot be carried.
+ */
+static int carry(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t *st)
+{
+    const int C = p->dims.C, np = p->dims.n_profiles, nf = p->dims.nf, shift = w->shift;
+    int prefix_ok[ISMPC_QPS_MAX_PROFILES];
+    int e, j, a, t, failed = 0, k_old;
+    double rs, *z = w->z;
+    if (shift < 0 || !w->carry_ok || C != w->old_C || np != w->old_np
+        || (C > 0 && p->h_ramp != w->old_h_ramp))
+        return 0;
+    rs = C > 0 ? 1.0 / sqrt(p->h_ramp) : 0.0;
+    for (j = 0; j < nf; ++j)
+        w->mark[j] = 0;
+    for (e = 0; e < w->old_nf; ++e) {
+        const int v = w->free_map[e];
+        if (v < 0)
+            continue;
+        if (v >= nf || w->mark[v] || p->h_free[v] != w->old_h_free[e])
+            return 0;
+        w->mark[v] = 1;
+    }
+    for (a = 0; a < np; ++a) {
+        int l = 0;
+        while (l + shift < C && p->profile[(size_t)a * C + l]
+                                    == w->old_profile[(size_t)a * C + l + shift])
+            ++l;
+        prefix_ok[a] = l;
+    }
+    /* the last factor, without its equalities */
+    w->k = w->carry_k;
+    w->k_eq = w->carry_keq;
+    for (j = w->k - 1; j >= 0; --j)
+        if (w->ws_kind[j] == KIND_EQ)
+            ws_drop(w, j, 0);
+    k_old = w->k; /* entry j is old entry j */
+    if (k_old != w->old_k)
+        return carry_abandon(w);
+    for (e = 0; e < k_old; ++e) {
+        const int nr = w->carry_row[e], side = w->ws_sign[e];
+        if (nr < 0 || nr >= p->dims.min || w->in_ws[nr] != 0 || w->row_norm[nr] == 0.0
+            || !isfinite(side > 0 ? p->ub[nr] : p->lb[nr])
+            || !entry_matches(w, p, e, &p->in[nr], prefix_ok)) {
+            w->ws_row[e] = -1;
+            failed++;
+            continue;
+        }
+        w->ws_row[e] = nr;
+        w->in_ws[nr] = side;
+    }
+    if (4 * failed > k_old + 8) /* dropping them would cost more than re-adding everything */
+        return carry_abandon(w);
+    for (e = 0; e < k_old; ++e)
+        w->carry_row[e] = e; /* from here: the old entry of each factor row */
+    for (j = k_old - 1; j >= 0; --j) {
+        if (w->ws_row[j] >= 0)
+            continue;
+        ws_drop(w, j, 0);
+        memmove(w->carry_row + j, w->carry_row + j + 1, (size_t)(w->k - j) * sizeof(int));
+    }
+    /* the ramp samples that left: one downdate per block and sample */
+    for (t = 0; t < shift && C > 0; ++t) {
+        int b;
+        for (b = 0; b < 2; ++b) {
+            int any = 0;
+            for (j = 0; j < w->k; ++j) {
+                const int eo = w->carry_row[j];
+                z[j] = w->old_len[eo] > 0 ? w->ws_sign[j] * w->old_c[2 * eo + b] * rs
+                                                * w->old_profile[(size_t)w->old_prof[eo] * C + t]
+                                          : 0.0;
+                any |= z[j] != 0.0;
+            }
+            if (any && !downdate(w, z))
+                return carry_abandon(w);
+        }
+    }
+    /* the free variables that left */
+    for (e = 0; e < w->old_nf; ++e) {
+        int any = 0;
+        if (w->free_map[e] >= 0)
+            continue;
+        for (j = 0; j < w->k; ++j) {
+            const int eo = w->carry_row[j];
+            double sum = 0.0;
+            for (t = 0; t < w->old_sp_n[eo]; ++t)
+                if (w->old_sp_idx[CARRY_SP * eo + t] == e)
+                    sum += w->old_sp_val[CARRY_SP * eo + t];
+            z[j] = w->ws_sign[j] * sum / sqrt(w->old_h_free[e]);
+            any |= z[j] != 0.0;
+        }
+        if (any && !downdate(w, z))
+            return carry_abandon(w);
+    }
+    /* rounding accumulates over the ticks a row is carried: M S M' = I, checked on one probe */
+    if (!carried_factor_holds(w, p))
+        return carry_abandon(w);
+    for (j = 0; j < w->k; ++j)
+        w->mu[j] = 0.0;
+    /* the new equalities, at the end (run() adds them with dual steps when nothing is carried) */
+    for (j = 0; j < p->dims.meq; ++j) {
+        const double r = row_value(w, p, &p->eq[j], w->x) - p->beq[j];
+        if (!append_equality(w, p, j, r >= 0.0 ? 1 : -1))
+            return carry_abandon(w);
+        st->iterations++;
+    }
+    return 1;
+}
+
 /* Rebuild rounds of the warm start before wrong signs are dropped one at a time. */
 #define WARM_REBUILDS 3
 
@@ -804,12 +1171,13 @@ static int append_rows(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t
         if (st->iterations >= w->settings.max_iterations)
             break;
         nn = prepare_candidate(w, p, &p->in[row], side);
-        solve_lower(w, w->v, w->wv);
+        apply_m(w, w->v, w->wv);
         pivot = nn;
         for (j = 0; j < w->k; ++j)
             pivot -= w->wv[j] * w->wv[j];
         if (w->k >= w->k_max || !(pivot > WARM_PIVOT * nn))
             continue;
+        apply_mt(w, w->wv, w->r);
         ws_append(w, KIND_IN, row, side, 0.0, pivot);
         st->iterations += counted;
         added++;
@@ -825,20 +1193,27 @@ static int append_rows(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t
  * it valid), up to WARM_REBUILDS times, before the one-by-one repair finishes the job. A rebuild
  * counts its dropped rows as iterations (the kept rows were counted when first added).
  */
-static int warm_start(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t *st)
+static int warm_start(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t *st, int carried)
 {
-    int round, j;
-    if (append_rows(w, p, st, w->saved_row, w->saved_side, w->n_saved, 1) == 0)
+    int round, j, mu_solved = 0;
+    if (append_rows(w, p, st, w->saved_row, w->saved_side, w->n_saved, 1) == 0 && !carried)
         return 1;
     for (round = 0; round < WARM_REBUILDS; ++round) {
-        int wrong = 0, kept = 0;
+        int wrong = 0, kept = 0, n_eq = 0;
         solve_working_set(w, p);
-        for (j = w->k_eq; j < w->k; ++j)
-            wrong += w->mu[j] < 0.0;
+        mu_solved = 1;
+        for (j = 0; j < w->k; ++j)
+            wrong += w->ws_kind[j] == KIND_IN && w->mu[j] < 0.0;
         if (wrong <= 1)
             break;
-        /* the rows to keep, in order (saved_row/saved_side are free scratch now) */
-        for (j = w->k_eq; j < w->k; ++j) {
+        mu_solved = 0;
+        /* the rows to keep, in order (saved_row/saved_side are free scratch now); the equalities
+         * (carry_row: scratch too) are kept in front, where truncating the factor keeps them */
+        for (j = 0; j < w->k; ++j) {
+            if (w->ws_kind[j] == KIND_EQ) {
+                w->carry_row[n_eq++] = j;
+                continue;
+            }
             if (w->mu[j] >= 0.0) {
                 w->saved_row[kept] = w->ws_row[j];
                 w->saved_side[kept] = w->ws_sign[j];
@@ -846,13 +1221,25 @@ static int warm_start(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t 
             }
             w->in_ws[w->ws_row[j]] = 0;
         }
+        if (n_eq > 0 && w->carry_row[n_eq - 1] != n_eq - 1) {
+            /* equalities at the end (a carried factor): add them again in front */
+            w->k = 0;
+            w->k_eq = 0;
+            for (j = 0; j < n_eq; ++j) {
+                const int e = w->carry_row[j];
+                if (!append_equality(w, p, w->ws_row[e], w->ws_sign[e])) {
+                    st->status = ISMPC_QP_INFEASIBLE; /* independent before: cannot happen */
+                    return 0;
+                }
+            }
+        }
         w->k = w->k_eq;
         st->iterations += wrong;
         w->n_saved = kept;
         append_rows(w, p, st, w->saved_row, w->saved_side, kept, 0); /* already counted */
     }
     w->n_saved = 0;
-    return drop_wrong_signs(w, p, st);
+    return drop_wrong_signs(w, p, st, mu_solved);
 }
 
 /*
@@ -865,8 +1252,8 @@ static void refine(ismpc_qps_t *w, const ismpc_qps_problem_t *p)
     const int C = p->dims.C, nf = p->dims.nf;
     int j;
     ws_residuals(w, p, w->x, w->tmp);
-    solve_lower(w, w->tmp, w->r);
-    solve_upper(w, w->r, w->r);
+    apply_m(w, w->tmp, w->wv);
+    apply_mt(w, w->wv, w->r);
     memset(w->dx, 0, (2u * (size_t)C + (size_t)nf) * sizeof(double));
     add_rows(w, p, w->r, NULL, 0.0, w->dx);
     for (j = 0; j < 2 * C; ++j)
@@ -875,7 +1262,7 @@ static void refine(ismpc_qps_t *w, const ismpc_qps_problem_t *p)
         w->x[2 * C + j] -= w->dx[2 * C + j] / p->h_free[j];
     for (j = 0; j < w->k; ++j) {
         w->mu[j] += w->r[j];
-        if (j >= w->k_eq && w->mu[j] < 0.0)
+        if (w->ws_kind[j] == KIND_IN && w->mu[j] < 0.0)
             w->mu[j] = 0.0; /* a weakly active row: rounding, not a wrong sign */
     }
     update_prefix(w, p, w->x);
@@ -900,7 +1287,7 @@ static double working_set_residual(ismpc_qps_t *w, const ismpc_qps_problem_t *p)
 static void run(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t *st)
 {
     const double tol = w->settings.feas_tol;
-    int i, sign = 0;
+    int i, sign = 0, carried;
     for (i = 0; i < p->dims.min; ++i) {
         /* a zero row cannot be repaired by any x */
         if (w->row_norm[i] == 0.0 && (p->lb[i] > tol || p->ub[i] < -tol)) {
@@ -908,12 +1295,13 @@ static void run(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t *st)
             return;
         }
     }
-    for (i = 0; i < p->dims.meq; ++i) {
+    carried = w->settings.warm_start && carry(w, p, st);
+    for (i = 0; i < p->dims.meq && !carried; ++i) {
         const double r = row_value(w, p, &p->eq[i], w->x) - p->beq[i];
         if (!add_row(w, p, st, KIND_EQ, i, r >= 0.0 ? 1 : -1))
             return;
     }
-    if (w->settings.warm_start && !warm_start(w, p, st))
+    if (w->settings.warm_start && !warm_start(w, p, st, carried))
         return;
     for (;;) {
         i = pick_violated(w, p, &sign);
@@ -929,7 +1317,7 @@ static void run(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t *st)
                     return;
                 }
                 st->refreshed = 1;
-                if (!drop_wrong_signs(w, p, st))
+                if (!drop_wrong_signs(w, p, st, 0))
                     return;
                 continue;
             }
@@ -947,6 +1335,44 @@ static void run(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t *st)
 /* ---------------------------------------------------------------------------------------------
  * Solve, expansion
  * ------------------------------------------------------------------------------------------- */
+
+/* Keep what carry() needs of a solved problem: the factor stays in M. */
+static void keep_for_carry(ismpc_qps_t *w, const ismpc_qps_problem_t *p, const run_state_t *st)
+{
+    const int C = p->dims.C, np = p->dims.n_profiles, nf = p->dims.nf;
+    int j, e = 0;
+    w->carry_ok = st->status == ISMPC_QP_SOLVED && !st->pend.active;
+    if (!w->carry_ok)
+        return;
+    w->carry_k = w->k;
+    w->carry_keq = w->k_eq;
+    for (j = 0; j < w->k; ++j) {
+        const ismpc_qps_row_t *a;
+        int t;
+        if (w->ws_kind[j] != KIND_IN)
+            continue;
+        a = &p->in[w->ws_row[j]];
+        w->old_len[e] = a->len;
+        w->old_prof[e] = a->len > 0 ? a->profile : 0;
+        w->old_c[2 * e] = a->c[0];
+        w->old_c[2 * e + 1] = a->c[1];
+        w->old_sp_n[e] = a->sp_count <= CARRY_SP ? a->sp_count : -1;
+        for (t = 0; t < a->sp_count && t < CARRY_SP; ++t) {
+            w->old_sp_idx[CARRY_SP * e + t] = p->sp_idx[a->sp_begin + t];
+            w->old_sp_val[CARRY_SP * e + t] = p->sp_val[a->sp_begin + t];
+        }
+        e++;
+    }
+    w->old_k = e;
+    w->old_C = C;
+    w->old_np = np;
+    w->old_nf = nf;
+    w->old_h_ramp = p->h_ramp;
+    if (C > 0 && np > 0)
+        memcpy(w->old_profile, p->profile, (size_t)np * (size_t)C * sizeof(double));
+    if (nf > 0)
+        memcpy(w->old_h_free, p->h_free, (size_t)nf * sizeof(double));
+}
 
 static void report(ismpc_qps_t *w, const ismpc_qps_problem_t *p, const run_state_t *st,
                    double *x, double *y_eq, double *y_in, ismpc_qp_info_t *info)
@@ -1035,8 +1461,10 @@ ismpc_status ismpc_qps_solve(ismpc_qps_t *qp, const ismpc_qps_problem_t *prob, d
     memset(&st, 0, sizeof(st));
     st.status = ISMPC_QP_SOLVED;
     run(qp, prob, &st);
+    qp->shift = -1; /* announced for this solve only */
     update_prefix(qp, prob, qp->x);
     report(qp, prob, &st, x, y_eq, y_in, info);
+    keep_for_carry(qp, prob, &st);
     return ISMPC_OK;
 }
 

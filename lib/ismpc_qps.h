@@ -25,10 +25,11 @@
  * Method: the dual active-set method of ismpc_qp.h (Goldfarb-Idnani family, same choice of the most
  * violated row, same steps) in range-space form. With D = H it keeps the oriented working-set rows
  * N (n_k = s_k a_k, s_k = +1 at the upper bound and for an equality oriented so, -1 at the lower
- * bound) and the Cholesky factor of S = N' D^{-1} N (k x k), and never forms a dense row: dot
- * products under D^{-1}, row values and the iterate x = -D^{-1}(f + N mu) come from prefix sums of
- * the profiles. Cost per iteration (one add or drop): O(C * n_profiles + min + nnz + k^2), i.e.
- * O(n + k^2) for the IS-MPC rows; once per solve O(C * n_profiles^2 + min + nnz) for the profile
+ * bound) and the inverse L^{-1} of the Cholesky factor of S = N' D^{-1} N (k x k), and never forms
+ * a dense row: dot products under D^{-1}, row values and the iterate x = -D^{-1}(f + N mu) come
+ * from prefix sums of the profiles. Cost per iteration: an addition O(C * n_profiles + min + nnz +
+ * k^2), i.e. O(n + k^2) for the IS-MPC rows; a drop within an addition O(k (k - j)) for working-set
+ * entry j (O(k) for the last one); once per solve O(C * n_profiles^2 + min + nnz) for the profile
  * Gram prefix sums and the row norms. Nothing is O(n * m) or O(n^2).
  *
  * Conventions shared with ismpc_qp.h: the multiplier signs (H x + f + Aeq' y_eq + A' y_in = 0,
@@ -56,8 +57,11 @@
  *   feas_tol (times its norm), the multipliers are solved for afresh once; if that does not hold
  *   either (multipliers running away on a nearly infeasible problem) the verdict is
  *   ISMPC_QP_INFEASIBLE: no point meeting every row to feas_tol can be found in double precision.
- * - There is no factorisation reuse across solves: the factor is rebuilt from the warm-start rows
- *   (O(n + k^2) each, counted as iterations as in ismpc_qp).
+ * - Factorisation reuse across solves is for an MPC time shift the caller announces
+ *   (ismpc_qps_set_shift()): the rows of the last working set that are the old ones moved on in
+ *   time (checked exactly) keep their factor, updated by a few rank-one downdates in O(k^2), and
+ *   are not counted as iterations; the equality rows and every other warm-start row are added
+ *   again (O(n + k^2) each, counted as iterations as in ismpc_qp).
  * - On ISMPC_QP_ITERATION_LIMIT and ISMPC_QP_INFEASIBLE the returned x and multipliers are the last
  *   iterate, including the partial multiplier of the row being added, so that they satisfy
  *   H x + f + Aeq' y_eq + A' y_in = 0; the stored working set is the one reached (a warm start
@@ -67,7 +71,7 @@
  *
  * Memory: the working set holds up to k_max = min(2C + nf, meq + min) rows (no working set needs
  * more: a nearly infeasible problem may fill it before the dependent row that proves
- * infeasibility comes), and its packed Cholesky factor takes k_max(k_max + 1)/2 doubles, e.g.
+ * infeasibility comes), and its packed inverse Cholesky factor takes k_max(k_max + 1)/2 doubles, e.g.
  * 1.7 MB for C = 320, nf = 12 and 10.7 MB for C = 800, nf = 32; everything else is
  * O(C n_profiles^2 + nf + min). Only the leading k rows are touched.
  */
@@ -203,6 +207,25 @@ ISMPC_EXPORT int ismpc_qps_active_set(const ismpc_qps_t *qp, int *rows, int *sid
  */
 ISMPC_EXPORT ismpc_status ismpc_qps_set_active_set(ismpc_qps_t *qp, const int *rows,
                                                    const int *sides, int count);
+
+/**
+ * Announce that the next problem is the last one moved on in time, so that the next warm start can
+ * carry the last solve's factor instead of re-adding its rows (call after the last solve, with
+ * ismpc_qps_set_active_set() for the rows themselves). Entry e of the last working set (the order
+ * of ismpc_qps_active_set()) is row @p new_row[e] of the next problem (-1: not in it), whose ramp
+ * part is the old one without its first @p ramp_shift samples; old free variable i is the next
+ * problem's free variable @p free_map[i] (-1: gone). The solver checks every carried row against
+ * the next problem exactly and re-adds the rows that differ the usual way, so a wrong
+ * announcement costs time, never accuracy. Ignored (ISMPC_OK) when the last solve did not end
+ * solved, @p count or @p nf_old differ from the last solve's, or @p ramp_shift is above 4; it
+ * applies to the next solve only.
+ * @param new_row  [count] next row of each entry, or -1
+ * @param free_map [nf_old] next index of each old free variable, or -1 (may be NULL if nf_old = 0)
+ * @return ISMPC_ERR_ARG for a NULL @p qp, negative counts or shift, NULL arrays that are needed;
+ *         ISMPC_ERR_DIMS if @p count or @p nf_old exceed the workspace.
+ */
+ISMPC_EXPORT ismpc_status ismpc_qps_set_shift(ismpc_qps_t *qp, int ramp_shift, const int *new_row,
+                                              int count, const int *free_map, int nf_old);
 
 /** Forget the stored working set: the next solve starts cold. NULL is ignored. */
 ISMPC_EXPORT void ismpc_qps_reset(ismpc_qps_t *qp);

@@ -1005,6 +1005,77 @@ START_TEST(test_warm_start_shifted_and_garbage)
 }
 END_TEST
 
+START_TEST(test_carried_factor_announcements)
+{
+    /* ismpc_qps_set_shift(): a true announcement (the same problem, shift 0) carries the whole
+     * factor; false ones (shift 1 on the same problem, garbage rows, a wrong free-variable map)
+     * are caught row by row. Every answer is the cold one. */
+    sqp_t q;
+    gen_spec_t g = spec(80, 12, 2);
+    qps_solver_t s;
+    double *x0, *x, *yeq, *yin;
+    ismpc_qp_info_t info, cold;
+    rng_t r;
+    int rows[256], sides[256], new_row[256], free_map[12], t, k, n0, min;
+    generate(&q, &g, 8081u);
+    min = q.prob.dims.min;
+    x0 = xcalloc((size_t)q.n, sizeof(double));
+    x = xcalloc((size_t)q.n, sizeof(double));
+    yeq = xcalloc(2, sizeof(double));
+    yin = xcalloc((size_t)min, sizeof(double));
+    qps_open(&s, &q.prob.dims, NULL);
+    ck_assert_int_eq(ismpc_qps_solve(s.qp, &q.prob, x0, yeq, yin, &cold), ISMPC_OK);
+    ck_assert_int_eq(cold.status, ISMPC_QP_SOLVED);
+    n0 = ismpc_qps_active_set(s.qp, rows, sides, 256);
+    ck_assert_int_gt(n0, 3);
+    for (k = 0; k < 12; ++k)
+        free_map[k] = k;
+
+    /* bad arguments */
+    ck_assert_int_eq(ismpc_qps_set_shift(NULL, 0, rows, n0, free_map, 12), ISMPC_ERR_ARG);
+    ck_assert_int_eq(ismpc_qps_set_shift(s.qp, -1, rows, n0, free_map, 12), ISMPC_ERR_ARG);
+    ck_assert_int_eq(ismpc_qps_set_shift(s.qp, 0, NULL, n0, free_map, 12), ISMPC_ERR_ARG);
+    ck_assert_int_eq(ismpc_qps_set_shift(s.qp, 0, rows, n0, NULL, 12), ISMPC_ERR_ARG);
+    ck_assert_int_eq(ismpc_qps_set_shift(s.qp, 0, rows, -1, free_map, 12), ISMPC_ERR_ARG);
+    ck_assert_int_eq(ismpc_qps_set_shift(s.qp, 0, rows, 2 * g.C + 13, free_map, 12),
+                     ISMPC_ERR_DIMS);
+    /* a count that is not the last working set's is ignored */
+    ck_assert_int_eq(ismpc_qps_set_shift(s.qp, 0, rows, n0 - 1, free_map, 12), ISMPC_OK);
+
+    /* true: the same problem again; only the two equalities are added */
+    ck_assert_int_eq(ismpc_qps_set_active_set(s.qp, rows, sides, n0), ISMPC_OK);
+    ck_assert_int_eq(ismpc_qps_set_shift(s.qp, 0, rows, n0, free_map, 12), ISMPC_OK);
+    ck_assert_int_eq(ismpc_qps_solve(s.qp, &q.prob, x, yeq, yin, &info), ISMPC_OK);
+    ck_assert_int_eq(info.status, ISMPC_QP_SOLVED);
+    ck_assert_int_eq(info.iterations, 2);
+    ck_assert_msg(max_abs_diff(x, x0, q.n) <= 1e-9, "%.3e", max_abs_diff(x, x0, q.n));
+    assert_kkt(&q, x, yeq, yin, kkt_tol(&q));
+
+    r.s = 7u;
+    for (t = 0; t < 12; ++t) {
+        int count = ismpc_qps_active_set(s.qp, rows, sides, 256);
+        for (k = 0; k < count; ++k)
+            new_row[k] = t % 3 == 0 ? rng_int(&r, min + 2) - 1 : rows[k];
+        for (k = 0; k < 12; ++k)
+            free_map[k] = t % 3 == 2 ? (k + 1) % 12 : k;
+        ck_assert_int_eq(ismpc_qps_set_active_set(s.qp, rows, sides, count), ISMPC_OK);
+        ck_assert_int_eq(ismpc_qps_set_shift(s.qp, t % 3 == 1 ? 1 : 0, new_row, count, free_map,
+                                             12), ISMPC_OK);
+        ck_assert_int_eq(ismpc_qps_solve(s.qp, &q.prob, x, yeq, yin, &info), ISMPC_OK);
+        ck_assert_int_eq(info.status, ISMPC_QP_SOLVED);
+        ck_assert_msg(max_abs_diff(x, x0, q.n) <= 1e-9, "trial %d: %.3e", t,
+                      max_abs_diff(x, x0, q.n));
+        assert_kkt(&q, x, yeq, yin, kkt_tol(&q));
+    }
+    free(x0);
+    free(x);
+    free(yeq);
+    free(yin);
+    qps_close(&s);
+    sqp_free(&q);
+}
+END_TEST
+
 /* ---------------------------------------------------------------------------------------------
  * Failure paths
  * ------------------------------------------------------------------------------------------- */
@@ -1604,6 +1675,51 @@ START_TEST(test_mpc_qps)
 }
 END_TEST
 
+/* Every tick of a gait run (footstep variables entering and leaving, the factor carried through
+ * the time shift): the MPC's warm answer equals a cold solve of the same QP. */
+static void compare_cold_tick(const ismpc_runner_t *r, const ismpc_runner_record_t *rec, void *vctx)
+{
+    mpc_ctx_t *ctx = vctx;
+    const ismpc_mpc_t *m = ismpc_runner_mpc(r);
+    const ismpc_qps_problem_t *sp = ismpc_mpc_last_structured_qp(m);
+    const double *xw, *yeq, *yin;
+    qps_solver_t s;
+    ismpc_qps_settings_t set = ismpc_qps_settings_default();
+    ismpc_qp_info_t is;
+    double *x;
+    if (rec->mpc.qp.status != ISMPC_QP_SOLVED || rec->mpc.fallback)
+        return;
+    ck_assert_int_eq(ismpc_mpc_last_solution(m, &xw, &yeq, &yin), ISMPC_OK);
+    x = xcalloc((size_t)(2 * sp->dims.C + sp->dims.nf), sizeof(double));
+    set.warm_start = 0;
+    qps_open(&s, &sp->dims, &set);
+    ck_assert_int_eq(ismpc_qps_solve(s.qp, sp, x, NULL, NULL, &is), ISMPC_OK);
+    ck_assert_int_eq(is.status, ISMPC_QP_SOLVED);
+    ck_assert_msg(max_abs_diff(x, xw, 2 * sp->dims.C + sp->dims.nf) <= 1e-10,
+                  "tick %ld: |x_warm - x_cold| = %.3e", rec->tick,
+                  max_abs_diff(x, xw, 2 * sp->dims.C + sp->dims.nf));
+    ctx->compared++;
+    free(x);
+    qps_close(&s);
+}
+
+START_TEST(test_mpc_carried_equals_cold)
+{
+    ismpc_scenario_t *sc = malloc(sizeof *sc);
+    mpc_ctx_t ctx = {0, 0};
+    tu_run_t run;
+    ck_assert_ptr_nonnull(sc);
+    tu_load_scenario(sc, "scenarios/hrp4_speedup.scn");
+    sc->params.qp_solver = ISMPC_QP_SOLVER_STRUCTURED;
+    sc->params.delta = 0.005;
+    sc->duration = 2.6; /* the end of the initial double support and two footsteps entering */
+    tu_run(sc, &run, compare_cold_tick, &ctx);
+    ck_assert_int_eq(run.run_state, ISMPC_RUN_DONE);
+    ck_assert_int_gt(ctx.compared, 500);
+    free(sc);
+}
+END_TEST
+
 static Suite *qps_suite(void)
 {
     Suite *s = suite_create("qps");
@@ -1630,6 +1746,7 @@ static Suite *qps_suite(void)
     tcase_set_timeout(warm, 120);
     tcase_add_test(warm, test_warm_start_perturbed);
     tcase_add_test(warm, test_warm_start_shifted_and_garbage);
+    tcase_add_test(warm, test_carried_factor_announcements);
     suite_add_tcase(s, warm);
 
     tcase_add_test(fail, test_infeasible_ramp);
@@ -1642,6 +1759,7 @@ static Suite *qps_suite(void)
 
     tcase_set_timeout(mpc, 120);
     tcase_add_test(mpc, test_mpc_qps);
+    tcase_add_test(mpc, test_mpc_carried_equals_cold);
     suite_add_tcase(s, mpc);
     return s;
 }

@@ -14,7 +14,9 @@
  * 3. How the structured tick grows with the control horizon: HRP-4 at 200 Hz with C = 50 .. 800.
  *
  * Absolute times on shared machines are noisy; compare ratios and iteration counts across runs.
- * `--quick` shortens every run (a smoke test of the tool itself).
+ * Options: `--quick` shortens every run (a smoke test of the tool itself); `--only TEXT` runs only
+ * the runs whose name contains TEXT; `--structured` leaves out the timed dense runs (the dense path
+ * takes most of the time at C = 320) and `--no-check` the dense check of the structured runs.
  */
 #include <math.h>
 #include <stdio.h>
@@ -165,20 +167,54 @@ static void print_row(const char *name, int C, const char *path, const run_stats
     fflush(stdout);
 }
 
+static struct {
+    int quick;
+    const char *only;    /* run only the runs whose name contains this (NULL: all) */
+    int structured_only; /* no timed dense runs */
+    int no_check;        /* no dense check of the structured runs */
+} opt;
+
+static int selected(const char *name)
+{
+    return opt.only == NULL || strstr(name, opt.only) != NULL;
+}
+
+static void print_check(const run_stats_t *st)
+{
+    printf(" %ld QPs checked against the dense solver: max |dx| %.1e, max rel. d(objective) %.1e, "
+           "max KKT residual %.1e, %ld verdicts differ\n", st->checked, st->max_dx, st->max_dobj,
+           st->max_kkt, st->status_mismatch);
+    fflush(stdout);
+}
+
 /* Both paths on one scenario, with the dense check along the structured run. */
 static int compare_paths(const char *name, const ismpc_scenario_t *sc)
 {
     run_stats_t st, de;
     const int C = ismpc_params_control_ticks(&sc->params);
-    if (run(sc, ISMPC_QP_SOLVER_STRUCTURED, 1, &st) != 0 || run(sc, ISMPC_QP_SOLVER_DENSE, 0, &de) != 0)
+    if (!selected(name))
+        return 0;
+    if (opt.structured_only) {
+        if (run(sc, ISMPC_QP_SOLVER_STRUCTURED, !opt.no_check, &st) != 0)
+            return -1;
+        print_row(name, C, "structured", &st);
+        if (!opt.no_check)
+            print_check(&st);
+        stats_free(&st);
+        return 0;
+    }
+    if (run(sc, ISMPC_QP_SOLVER_STRUCTURED, !opt.no_check, &st) != 0
+        || run(sc, ISMPC_QP_SOLVER_DENSE, 0, &de) != 0)
         return -1;
     print_row(name, C, "structured", &st);
     print_row(name, C, "dense", &de);
-    printf("%-28s      dense/structured: qp p50 %.1fx, tick p50 %.1fx; %ld QPs checked against the dense "
-           "solver: max |dx| %.1e, max rel. d(objective) %.1e, max KKT residual %.1e, %ld verdicts differ\n",
-           "", ismpc_samples_percentile(&de.qp, 50) / ismpc_samples_percentile(&st.qp, 50),
-           ismpc_samples_percentile(&de.tick, 50) / ismpc_samples_percentile(&st.tick, 50), st.checked,
-           st.max_dx, st.max_dobj, st.max_kkt, st.status_mismatch);
+    printf("%-28s      dense/structured: qp p50 %.1fx, tick p50 %.1fx;", "",
+           ismpc_samples_percentile(&de.qp, 50) / ismpc_samples_percentile(&st.qp, 50),
+           ismpc_samples_percentile(&de.tick, 50) / ismpc_samples_percentile(&st.tick, 50));
+    if (!opt.no_check)
+        print_check(&st);
+    else
+        printf("\n");
     fflush(stdout);
     stats_free(&st);
     stats_free(&de);
@@ -233,8 +269,24 @@ int main(int argc, char **argv)
 {
     static ismpc_scenario_t sc;
     static const int horizons[] = {50, 100, 200, 400, 800};
-    const int quick = argc > 1 && strcmp(argv[1], "--quick") == 0;
+    int quick, a;
     size_t i;
+
+    for (a = 1; a < argc; a++) {
+        if (strcmp(argv[a], "--quick") == 0) {
+            opt.quick = 1;
+        } else if (strcmp(argv[a], "--structured") == 0) {
+            opt.structured_only = 1;
+        } else if (strcmp(argv[a], "--no-check") == 0) {
+            opt.no_check = 1;
+        } else if (strcmp(argv[a], "--only") == 0 && a + 1 < argc) {
+            opt.only = argv[++a];
+        } else {
+            fprintf(stderr, "usage: ismpc-bench [--quick] [--structured] [--no-check] [--only TEXT]\n");
+            return 2;
+        }
+    }
+    quick = opt.quick;
 
     printf("IS-MPC on the LIP, closed loop, anticipative tail (position form). Times in us "
            "(monotonic clock).\n\n1. The gait generator from velocity commands, beta 1e4 "
@@ -293,6 +345,8 @@ int main(int argc, char **argv)
         sc.params.max_footsteps = 32;
         sc.duration = quick ? 1.5 : 6.0;
         snprintf(name, sizeof name, "gait hrp4 200Hz Tc %.2f s", sc.params.Tc);
+        if (!selected(name))
+            continue;
         if (run(&sc, ISMPC_QP_SOLVER_STRUCTURED, 0, &st) != 0)
             return 1;
         print_row(name, horizons[i], "structured", &st);
