@@ -70,12 +70,9 @@ if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay)
   # 4. ismpcd killed mid-walk and restarted; simd waits and republishes
   ismpc_daemon_test(daemon_restart 7737 120 test_restart.sh)
 
-  # 5. real time, 20 s each, alone on the machine. HRP-4 at 200 Hz does not meet its 5 ms
-  #    deadline on this class of machine yet (the structured QP's worst ticks take several ms, see
-  #    the README), so that run carries the label `bench` instead: `make test` leaves it out
-  #    (ctest -LE bench) and `make bench` runs it and prints its verdict and tick times.
+  # 5. real time, 20 s each, alone on the machine (RUN_SERIAL): NAO at 100 Hz, HRP-4 at 200 Hz
+  #    (its worst tick 2.3-3.4 ms of the 5 ms period on the idle machine, see the README).
   ismpc_daemon_test(daemon_timing_nao 7738 120 test_timing.sh --robot nao --seconds 20)
   ismpc_daemon_test(daemon_timing_hrp4 7739 120 test_timing.sh --robot hrp4 --seconds 20)
   set_tests_properties(daemon_timing_nao daemon_timing_hrp4 PROPERTIES RUN_SERIAL ON)
-  set_tests_properties(daemon_timing_hrp4 PROPERTIES LABELS "daemons;bench")
 endif()
