@@ -20,7 +20,8 @@
 #   sim_ode_<scenario>       the ODE robots in closed loop (ismpcd on the measured CoM through
 #                            its state observer, --observer-gain 0.1, and simd --com-integrator
 #                            0.5 HRP-4 / 0.3 NAO, --com-integrator-dcm 0 HRP-4 / 0.5 NAO and
-#                            --foot-force-control 0.03: run_closed_loop.sh),
+#                            --foot-force-control 0.03, NAO --dcm-feedback 1.3:
+#                            run_closed_loop.sh),
 #                            and the push tests sim_ode_push_<robot>.
 # Label `known_failing` (left out of `make test`, run by `make report`): the closed-loop ODE
 # runs that do not pass yet (sim_ode_closed_failing: falls, or soft-fallback QPs) and the
@@ -51,7 +52,7 @@ if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay)
   # the open-loop ODE runs that do not pass yet
   set(sim_ode_open_failing hrp4_cusp hrp4_l hrp4_speedup)
   # the closed-loop ODE runs that do not pass yet
-  set(sim_ode_closed_failing nao_rotate hrp4_rotate hrp4_speedup)
+  set(sim_ode_closed_failing hrp4_rotate hrp4_speedup)
 
   # one test per scenario and set; the timeout: 60 s plus 20 s per second of robot time (the LIP
   # runs at ~10 x real time for HRP-4, ~40 x for NAO; the ODE plant at ~4-6 x)

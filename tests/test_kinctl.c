@@ -15,6 +15,7 @@
 
 #include "kin_model.h"
 #include "kinctl.h"
+#include "dcm_feedback.h"
 #include "foot_force.h"
 #include "alloc_counter.h"
 
@@ -1036,6 +1037,109 @@ START_TEST(test_nao_mimic)
 END_TEST
 
 
+/* DCM feedback (dcm_feedback.h) -------------------------------------------------------------- */
+
+static dcm_feedback_config_t df_config(void)
+{
+    dcm_feedback_config_t c;
+    c.period = 0.01;
+    c.omega = 6.1;     /* 1/s, NAO */
+    c.gain = 2.0;
+    c.max_shift = 0.02;  /* m */
+    c.max_offset = 0.05; /* m */
+    c.filter_tc = 0.0;
+    return c;
+}
+
+/* The robot on its CoM reference (plan: standing at 0), so the measured DCM error is the
+   offset's own DCM, plus a disturbance of 5 mm over the first 0.1 s: the offset's LIP, unstable
+   alone, is stabilised by the feedback (poles -omega and -omega (gain - 1)) and returns to 0. */
+START_TEST(test_dcm_feedback_takes_a_disturbance)
+{
+    const dcm_feedback_config_t c = df_config();
+    dcm_feedback_t df = {{0.0, 0.0}, {0.0, 0.0}, {0.0, 0.0}, {0.0, 0.0}};
+    const double w = c.omega, d = 0.005;
+    double peak = 0.0;
+    int k, a;
+    for (k = 0; k < 300; k++) {
+        double err[2];
+        for (a = 0; a < 2; a++)
+            err[a] = df.offset[a] + df.offset_vel[a] / w + (k < 10 ? (a ? -d : d) : 0.0);
+        dcm_feedback_update(&df, &c, err, 1);
+        peak = fmax(peak, fabs(df.offset[0]));
+        ck_assert_double_lt(fabs(df.shift[0]), c.max_shift);
+        ck_assert_double_eq_tol(df.shift[1], -df.shift[0], 1e-15);
+        if (k == 0)
+            ck_assert_double_eq_tol(df.shift[0], c.gain * d, 1e-15);
+    }
+    ck_assert_double_gt(peak, 1e-4); /* the reference did move */
+    for (a = 0; a < 2; a++) { /* 3 s: back at rest */
+        ck_assert_double_lt(fabs(df.offset[a]), 1e-6);
+        ck_assert_double_lt(fabs(df.offset_vel[a]), 1e-5);
+    }
+}
+END_TEST
+
+/* Inactive (the plan stands), with the filter on: a large measured error is ignored, and an offset
+   left from walking returns to zero. */
+START_TEST(test_dcm_feedback_inactive_returns_home)
+{
+    dcm_feedback_config_t c = df_config();
+    dcm_feedback_t df = {{0.004, -0.003}, {0.01, 0.0}, {0.0, 0.0}, {0.0, 0.0}};
+    const double big[2] = {0.05, 0.05};
+    int k, a;
+    c.filter_tc = 0.05;
+    for (k = 0; k < 400; k++) {
+        dcm_feedback_update(&df, &c, big, 0);
+        for (a = 0; a < 2; a++)
+            ck_assert_double_le(fabs(df.offset[a]), 0.01);
+    }
+    for (a = 0; a < 2; a++) {
+        ck_assert_double_lt(fabs(df.offset[a]), 1e-6);
+        ck_assert_double_lt(fabs(df.offset_vel[a]), 1e-5);
+    }
+}
+END_TEST
+
+START_TEST(test_dcm_feedback_bounds_and_bad_settings)
+{
+    dcm_feedback_config_t c = df_config();
+    dcm_feedback_t df = {{0.0, 0.0}, {0.0, 0.0}, {0.0, 0.0}, {0.0, 0.0}};
+    const double big[2] = {1.0, -1.0}, nan_err[2] = {NAN, 0.0};
+    int k;
+    ck_assert_int_eq(dcm_feedback_check(&c), 0);
+    for (k = 0; k < 200; k++) {
+        dcm_feedback_update(&df, &c, big, 1);
+        ck_assert_double_eq(df.shift[0], c.max_shift);
+        ck_assert_double_eq(df.shift[1], -c.max_shift);
+        ck_assert_double_le(fabs(df.offset[0]), c.max_offset);
+        ck_assert_double_le(fabs(df.offset[1]), c.max_offset);
+    }
+    {
+        const dcm_feedback_t before = df;
+        dcm_feedback_update(&df, &c, nan_err, 1);
+        ck_assert_mem_eq(&df, &before, sizeof df);
+    }
+    c.period = 0.0;
+    ck_assert_int_eq(dcm_feedback_check(&c), -1);
+    c = df_config();
+    c.omega = NAN;
+    ck_assert_int_eq(dcm_feedback_check(&c), -2);
+    c = df_config();
+    c.gain = -1.0;
+    ck_assert_int_eq(dcm_feedback_check(&c), -3);
+    c = df_config();
+    c.max_shift = 0.0;
+    ck_assert_int_eq(dcm_feedback_check(&c), -4);
+    c = df_config();
+    c.max_offset = INFINITY;
+    ck_assert_int_eq(dcm_feedback_check(&c), -5);
+    c = df_config();
+    c.filter_tc = -0.01;
+    ck_assert_int_eq(dcm_feedback_check(&c), -6);
+}
+END_TEST
+
 /* Foot force difference control (foot_force.h) ------------------------------------------------ */
 
 static foot_force_config_t ff_config(void)
@@ -1226,6 +1330,9 @@ int main(void)
     tcase_add_test(ctl, test_foot_force_unloads_the_sole_that_lifts);
     tcase_add_test(ctl, test_foot_force_never_presses_a_sole_down);
     tcase_add_test(ctl, test_foot_force_bounds_and_bad_settings);
+    tcase_add_test(ctl, test_dcm_feedback_takes_a_disturbance);
+    tcase_add_test(ctl, test_dcm_feedback_inactive_returns_home);
+    tcase_add_test(ctl, test_dcm_feedback_bounds_and_bad_settings);
     tcase_add_test(robots, test_nao_mimic);
     tcase_add_test(robots, test_nao);
     tcase_add_test(robots, test_hrp4);

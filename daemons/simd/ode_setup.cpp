@@ -29,6 +29,7 @@ namespace {
 
 const double MU = 0.7;
 const double SOLE_SINK = 0.5e-3;    // m, static sink of one sole under the robot's weight
+const double DCM_FEEDBACK_MAX_OFFSET = 0.05; // m, bound of the DCM feedback's CoM offset (safety)
 const double FOOT_FORCE_MAX_OFFSET = 10.0 * SOLE_SINK; // m, bound of the soles' height offset:
                                                        // ten times what moves the whole weight
 const double DAMPING_RATIO = 1.0;   // of the vertical contact mode in single support
@@ -140,6 +141,8 @@ ismpc_status ode_plant_build_world(OdePlant *p, char *err, size_t errlen)
     p->com_int_valid = 0;
     p->ff.offset[0] = p->ff.offset[1] = 0.0;
     p->ff.left_share = 0.5;
+    p->df = dcm_feedback_t{{0.0, 0.0}, {0.0, 0.0}, {0.0, 0.0}, {0.0, 0.0}};
+    p->dcm_ref_valid = 0;
     p->n_push = 0;
     p->pushed_last_step = 0;
     p->fallen = 0;
@@ -172,6 +175,13 @@ static void contact_surface(OdePlant *p)
     p->ff_cfg.max_offset = FOOT_FORCE_MAX_OFFSET;
     p->ff_cfg.zmp_half[0] = 0.5 * p->opt.params.d_zx;
     p->ff_cfg.zmp_half[1] = 0.5 * p->opt.params.d_zy;
+    // the DCM feedback's offset is bounded like the CoM integrator's
+    p->df_cfg.period = p->opt.period;
+    p->df_cfg.omega = std::sqrt(p->opt.params.g / p->opt.params.h_c);
+    p->df_cfg.gain = p->opt.dcm_fb_gain;
+    p->df_cfg.max_shift = p->opt.dcm_fb_max;
+    p->df_cfg.max_offset = DCM_FEEDBACK_MAX_OFFSET;
+    p->df_cfg.filter_tc = p->opt.dcm_fb_filter;
 }
 
 ismpc_status ode_plant_check_options(const simd_plant_options_t *opt, char *err, size_t errlen)
@@ -207,6 +217,21 @@ ismpc_status ode_plant_check_options(const simd_plant_options_t *opt, char *err,
     if (!(opt->foot_force_tc >= 0.0) || !std::isfinite(opt->foot_force_tc)) {
         ode_plant_say(err, errlen, "ode plant: foot force control time constant %g s (--foot-force-control): "
             "must be >= 0", opt->foot_force_tc);
+        return ISMPC_ERR_PARAM;
+    }
+    if (!(opt->dcm_fb_gain == 0.0 || (opt->dcm_fb_gain > 1.0 && std::isfinite(opt->dcm_fb_gain)))) {
+        ode_plant_say(err, errlen, "ode plant: DCM feedback gain %g (--dcm-feedback): must be 0 (off) or > 1",
+            opt->dcm_fb_gain);
+        return ISMPC_ERR_PARAM;
+    }
+    if (opt->dcm_fb_gain > 0.0 && (!(opt->dcm_fb_max > 0.0) || !std::isfinite(opt->dcm_fb_max))) {
+        ode_plant_say(err, errlen, "ode plant: DCM feedback bound %g m (--dcm-feedback-max): must be > 0",
+            opt->dcm_fb_max);
+        return ISMPC_ERR_PARAM;
+    }
+    if (opt->dcm_fb_gain > 0.0 && (!(opt->dcm_fb_filter >= 0.0) || !std::isfinite(opt->dcm_fb_filter))) {
+        ode_plant_say(err, errlen, "ode plant: DCM feedback filter %g s (--dcm-feedback-filter): must be >= 0",
+            opt->dcm_fb_filter);
         return ISMPC_ERR_PARAM;
     }
     if (!(opt->servo_gain > 0.0) || !std::isfinite(opt->servo_gain)) {

@@ -55,6 +55,19 @@
  * raises the reference of the sole that lifts (at most 5 mm) while it carries more than the
  * share of the plan's ZMP; it is for closed-loop walking (run_closed_loop.sh gives TAU = 0.03 s).
  *
+ * DCM feedback (--dcm-feedback K, default 0: off; dcm_feedback.h): the MPC keeps its ZMP inside
+ * the d_z box (NAO +-15 mm around the sole centre, the sole itself is 0.160 x 0.088 m), and in
+ * a long single support at the box's inner edge, so a DCM error towards the swing side is left
+ * to the landing footstep, where it has grown by e^(omega T_ss) (x100 in NAO's turn in place).
+ * The feedback asks for a ZMP shift K (xi_meas - xi_ref) beyond the plan's (bounded by
+ * --dcm-feedback-max, 20 mm per world axis: NAO's box edge plus 20 mm is 9 mm inside the sole) and
+ * realises it by moving kinctl's CoM target along the LIP driven by the shift; the error is
+ * low-pass filtered (--dcm-feedback-filter, 0.05 s: NAO's CoM velocity rings at 4-5 Hz by
+ * several mm/s, which an unfiltered gain excites), and while the plan stands the offset returns to
+ * zero. The reference the CoM integrator holds the robot to includes the offset.
+ * run_closed_loop.sh gives K = 1.3 for NAO (nao_rotate then walks; 2 and unfiltered made
+ * nao_circle fall); HRP-4 keeps 0 (hrp4_rotate still falls with it).
+ *
  * A fall: a link other than the soles touches the ground, the torso frame drops below 50 % of
  * its standing height, or tilts more than 45 degrees from upright, or the state goes non-finite.
  *
@@ -216,7 +229,28 @@ ismpc_status ode_apply_plan(void *self, const ismpc_plan_t *plan)
     // measured CoM's error against the previous plan's reference for now (t_k), at gain
     // com_int_gain per period, so that the physical CoM, not only kinctl's model, meets the plan
     // (kinctl's model leads the robot: servo lag, contact compliance). See the top of the file.
-    double lead[3] = {0.0, 0.0, 0.0};
+    double lead[3] = {0.0, 0.0, 0.0}, lead_vel[3] = {0.0, 0.0, 0.0};
+    if (p->opt.dcm_fb_gain > 0.0) {
+        // DCM feedback (dcm_feedback.h): the measured DCM's error against the previous plan's
+        // reference for now shifts the ZMP, through an offset of the CoM reference along the
+        // LIP; while the plan stands the offset returns to zero
+        double mcom[3], mvel[3], err[2] = {0.0, 0.0};
+        ode_robot_com(&p->robot, mcom, mvel);
+        const double omega = p->df_cfg.omega;
+        for (int a = 0; a < 2; a++) {
+            if (p->dcm_ref_valid)
+                err[a] = mcom[a] + mvel[a] / omega - p->dcm_ref_prev[a];
+            p->dcm_ref_prev[a] = plan->com_pos[a] + plan->com_vel[a] / omega;
+        }
+        if (p->dcm_ref_valid)
+            dcm_feedback_update(&p->df, &p->df_cfg, err,
+                                plan->gait_mode != ISMPC_PLAN_T_GAIT_STANDING);
+        p->dcm_ref_valid = 1;
+        for (int a = 0; a < 2; a++) {
+            lead[a] = p->df.offset[a];
+            lead_vel[a] = p->df.offset_vel[a];
+        }
+    }
     if (p->opt.com_int_gain > 0.0) {
         double mcom[3], mvel[3];
         ode_robot_com(&p->robot, mcom, mvel);
@@ -227,15 +261,16 @@ ismpc_status ode_apply_plan(void *self, const ismpc_plan_t *plan)
                 p->com_int[a] = std::clamp(p->com_int[a] + p->opt.com_int_gain * (p->com_ref_prev[a] - mcom[a] +
                                                                                   tv * (p->com_vel_prev[a] - mvel[a])),
                                            -COM_INT_MAX, COM_INT_MAX);
-            p->com_ref_prev[a] = plan->com_pos[a];
-            p->com_vel_prev[a] = plan->com_vel[a];
-            lead[a] = p->com_int[a];
+            // the reference the integrator holds the robot to includes the DCM feedback's offset
+            p->com_ref_prev[a] = plan->com_pos[a] + lead[a];
+            p->com_vel_prev[a] = plan->com_vel[a] + lead_vel[a];
+            lead[a] += p->com_int[a];
         }
         p->com_int_valid = 1;
     }
     for (int a = 0; a < 3; a++) {
         ref.com[a] = plan->com_pos[a] + lead[a];
-        ref.com_vel[a] = plan->com_vel[a];
+        ref.com_vel[a] = plan->com_vel[a] + lead_vel[a];
         ref.foot_pos[0][a] = plan->lfoot_pos[a];
         ref.foot_pos[1][a] = plan->rfoot_pos[a];
         ref.foot_vel[0][a] = plan->lfoot_vel[a];

@@ -59,6 +59,13 @@ void simd_usage(FILE *out)
             "                             difference to the share the plan's ZMP asks for (the sole\n"
             "                             about to lift unloaded before it lifts), error time\n"
             "                             constant TAU s (default 0: off; closed-loop walking: 0.03)\n"
+            "      --dcm-feedback K       ode: ZMP shift K (xi - xi_ref) (K > 1; DCM xi = c + v / omega),\n"
+            "                             realised by moving kinctl's CoM target along the LIP;\n"
+            "                             off while the plan stands (default 0: off; closed-loop\n"
+            "                             walking, NAO: 1.3)\n"
+            "      --dcm-feedback-max M   ode: bound on that ZMP shift per axis, m (default 0.02)\n"
+            "      --dcm-feedback-filter TAU  ode: low-pass time constant of the DCM error, s\n"
+            "                             (default 0.05)\n"
             "      --duration SEC         robot time to stop at (default: the scenario's, else none)\n"
             "      --lockstep-timeout-ms N  lockstep: fault when no answer within N ms (default 10000)\n"
             "      --start-timeout-ms N   lockstep: wait N ms for ismpcd READY (default 30000)\n"
@@ -126,7 +133,8 @@ enum {
     OPT_ROBOT = 256, OPT_PLANT, OPT_SCENARIO, OPT_CONFIG, OPT_PREFIX, OPT_LOCKSTEP, OPT_PERIOD,
     OPT_DT, OPT_ZMP_LAG, OPT_DURATION, OPT_LOCKSTEP_TIMEOUT, OPT_START_TIMEOUT, OPT_RT_FACTOR,
     OPT_STATS_INTERVAL, OPT_EXIT_ON_FAULT, OPT_VERSION, OPT_MODEL, OPT_POSTURE, OPT_STEPPER,
-    OPT_QUICK_ITERATIONS, OPT_SERVO_GAIN, OPT_COM_INTEGRATOR, OPT_COM_INTEGRATOR_DCM, OPT_FOOT_FORCE
+    OPT_QUICK_ITERATIONS, OPT_SERVO_GAIN, OPT_COM_INTEGRATOR, OPT_COM_INTEGRATOR_DCM, OPT_FOOT_FORCE,
+    OPT_DCM_FEEDBACK, OPT_DCM_FEEDBACK_MAX, OPT_DCM_FEEDBACK_FILTER
 };
 
 int simd_parse_args(int argc, char **argv, simd_options_t *o)
@@ -150,6 +158,9 @@ int simd_parse_args(int argc, char **argv, simd_options_t *o)
         {"com-integrator", required_argument, NULL, OPT_COM_INTEGRATOR},
         {"com-integrator-dcm", required_argument, NULL, OPT_COM_INTEGRATOR_DCM},
         {"foot-force-control", required_argument, NULL, OPT_FOOT_FORCE},
+        {"dcm-feedback", required_argument, NULL, OPT_DCM_FEEDBACK},
+        {"dcm-feedback-max", required_argument, NULL, OPT_DCM_FEEDBACK_MAX},
+        {"dcm-feedback-filter", required_argument, NULL, OPT_DCM_FEEDBACK_FILTER},
         {"duration", required_argument, NULL, OPT_DURATION},
         {"lockstep-timeout-ms", required_argument, NULL, OPT_LOCKSTEP_TIMEOUT},
         {"start-timeout-ms", required_argument, NULL, OPT_START_TIMEOUT},
@@ -178,6 +189,9 @@ int simd_parse_args(int argc, char **argv, simd_options_t *o)
     o->com_int_gain = 0.0;
     o->foot_force_tc = 0.0;
     o->com_int_dcm = 0.0;
+    o->dcm_fb_gain = 0.0;
+    o->dcm_fb_max = 0.02;
+    o->dcm_fb_filter = 0.05;
     o->duration = -1.0;
     o->lockstep_timeout_ms = 10000;
     o->start_timeout_ms = 30000;
@@ -244,6 +258,15 @@ int simd_parse_args(int argc, char **argv, simd_options_t *o)
             break;
         case OPT_FOOT_FORCE:
             bad = parse_double("foot-force-control", optarg, 0.0, 0, 10.0, &o->foot_force_tc) != 0;
+            break;
+        case OPT_DCM_FEEDBACK:
+            bad = parse_double("dcm-feedback", optarg, 0.0, 0, 100.0, &o->dcm_fb_gain) != 0;
+            break;
+        case OPT_DCM_FEEDBACK_MAX:
+            bad = parse_double("dcm-feedback-max", optarg, 0.0, 1, 0.2, &o->dcm_fb_max) != 0;
+            break;
+        case OPT_DCM_FEEDBACK_FILTER:
+            bad = parse_double("dcm-feedback-filter", optarg, 0.0, 0, 10.0, &o->dcm_fb_filter) != 0;
             break;
         case OPT_DURATION:
             bad = parse_double("duration", optarg, 0.0, 1, 1e7, &o->duration) != 0;
@@ -439,6 +462,9 @@ int simd_load_setup(const simd_options_t *o, const char *scenario_path, simd_set
     po->com_int_gain = o->com_int_gain;
     po->foot_force_tc = o->foot_force_tc;
     po->com_int_dcm = o->com_int_dcm;
+    po->dcm_fb_gain = o->dcm_fb_gain;
+    po->dcm_fb_max = o->dcm_fb_max;
+    po->dcm_fb_filter = o->dcm_fb_filter;
     po->period = o->period > 0.0 ? o->period : (strcmp(po->params.robot, "hrp4") == 0 ? 0.005 : 0.01);
     po->dt = o->dt;
     po->zmp_lag = o->zmp_lag;

@@ -41,6 +41,9 @@ typedef struct {
     double com_int_gain;       /**< --com-integrator */
     double foot_force_tc;      /**< --foot-force-control */
     double com_int_dcm;        /**< --com-integrator-dcm */
+    double dcm_fb_gain;        /**< --dcm-feedback */
+    double dcm_fb_max;         /**< m, --dcm-feedback-max */
+    double dcm_fb_filter;      /**< s, --dcm-feedback-filter */
     double duration;           /**< s, robot time to stop at; < 0: scenario's or none */
     int lockstep_timeout_ms;   /**< ms */
     int start_timeout_ms;      /**< ms */

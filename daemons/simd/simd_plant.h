@@ -65,6 +65,10 @@ typedef struct {
                                     ODE plant only (plant_ode.cpp) */
     double com_int_dcm;        /**< in [0, 1]: the CoM integrator takes the error of
                                     c + com_int_dcm v / omega (0: the CoM position); ODE only */
+    double dcm_fb_gain;        /**< ZMP shift per DCM error of the DCM feedback
+                                    (daemons/kinctl/dcm_feedback.h), 0: off, else > 1; ODE only */
+    double dcm_fb_max;         /**< m, bound on the DCM feedback's ZMP shift per axis, > 0 */
+    double dcm_fb_filter;      /**< s, time constant of the DCM feedback's error filter, >= 0 */
     double foot_force_tc;      /**< s, time constant of the foot force difference control
                                     (daemons/kinctl/foot_force.h), >= 0 (0: off); ODE plant only */
     double period;             /**< s, control period: one step(), > 0 */

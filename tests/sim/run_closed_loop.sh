@@ -21,9 +21,10 @@
 # --com-integrator 0.5 for HRP-4, 0.3 for NAO (CoM tracking of the whole-body controller; the
 # light NAO rings at higher gains) with --com-integrator-dcm 0.5 for NAO, 0 for HRP-4 (the
 # integrator on c + 0.5 v / omega: NAO's lift-off velocity errors), and simd
-# --foot-force-control 0.03 (the sole about to lift unloaded in double support); see ismpcd.c
-# and plant_ode.cpp for why. Override with CL_OBSERVER_GAIN / CL_COM_INTEGRATOR /
-# CL_COM_INTEGRATOR_DCM / CL_FOOT_FORCE (0: off).
+# --foot-force-control 0.03 (the sole about to lift unloaded in double support), and for NAO
+# --dcm-feedback 1.3 (a ZMP shift beyond the MPC's box against DCM errors; HRP-4: off); see
+# ismpcd.c and plant_ode.cpp for why. Override with CL_OBSERVER_GAIN / CL_COM_INTEGRATOR /
+# CL_COM_INTEGRATOR_DCM / CL_FOOT_FORCE / CL_DCM_FEEDBACK (0: off).
 # COMMON-OPTIONS: see tests/daemons/lib.sh. Run inside tools/netns-run; exit 0 pass, 1 fail,
 # 2 set-up error.
 . "$(dirname "$0")/../daemons/lib.sh"
@@ -75,10 +76,11 @@ CONFIG_OPT=(${CONFIG:+--config "$CONFIG"})
 ISMPCD_CL=() SIMD_CL=()
 if [ "$PLANT" = ode ] && [ ${#OPEN_LOOP[@]} = 0 ]; then
     ISMPCD_CL=(--observer-gain "${CL_OBSERVER_GAIN:-0.1}")
-    case "$ROBOT" in hrp4) com_int=0.5 com_dcm=0 ;; *) com_int=0.3 com_dcm=0.5 ;; esac
+    case "$ROBOT" in hrp4) com_int=0.5 com_dcm=0 dcm_fb=0 ;; *) com_int=0.3 com_dcm=0.5 dcm_fb=1.3 ;; esac
     SIMD_CL=(--com-integrator "${CL_COM_INTEGRATOR:-$com_int}"
              --com-integrator-dcm "${CL_COM_INTEGRATOR_DCM:-$com_dcm}"
              --foot-force-control "${CL_FOOT_FORCE:-0.03}")
+    SIMD_CL+=(--dcm-feedback "${CL_DCM_FEEDBACK:-$dcm_fb}")
 fi
 # ismpcd's bound is past simd's (its --duration counts from the first state; simd's last state
 # is one period before its own); it is stopped by SIGINT. Integer seconds for ismpcd.
