@@ -230,12 +230,14 @@ ismpc_status ode_apply_plan(void *self, const ismpc_plan_t *plan)
     // com_int_gain per period, so that the physical CoM, not only kinctl's model, meets the plan
     // (kinctl's model leads the robot: servo lag, contact compliance). See the top of the file.
     double lead[3] = {0.0, 0.0, 0.0}, lead_vel[3] = {0.0, 0.0, 0.0};
+    double mcom[3] = {0.0, 0.0, 0.0}, mvel[3] = {0.0, 0.0, 0.0};  // the measured CoM, once
+    if (p->opt.dcm_fb_gain > 0.0 || p->opt.com_int_gain > 0.0)
+        ode_robot_com(&p->robot, mcom, mvel);
     if (p->opt.dcm_fb_gain > 0.0) {
         // DCM feedback (dcm_feedback.h): the measured DCM's error against the previous plan's
         // reference for now shifts the ZMP, through an offset of the CoM reference along the
         // LIP; while the plan stands the offset returns to zero
-        double mcom[3], mvel[3], err[2] = {0.0, 0.0};
-        ode_robot_com(&p->robot, mcom, mvel);
+        double err[2] = {0.0, 0.0};
         const double omega = p->df_cfg.omega;
         for (int a = 0; a < 2; a++) {
             if (p->dcm_ref_valid)
@@ -252,8 +254,6 @@ ismpc_status ode_apply_plan(void *self, const ismpc_plan_t *plan)
         }
     }
     if (p->opt.com_int_gain > 0.0) {
-        double mcom[3], mvel[3];
-        ode_robot_com(&p->robot, mcom, mvel);
         // with --com-integrator-dcm K the error is that of c + K v / omega (K = 1: the DCM)
         const double tv = p->opt.com_int_dcm / std::sqrt(p->opt.params.g / p->opt.params.h_c);
         for (int a = 0; a < 2; a++) {
