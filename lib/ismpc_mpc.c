@@ -778,6 +778,51 @@ static ismpc_status run_solver(ismpc_mpc_t *w, ismpc_mpc_result_t *res)
     return st;
 }
 
+/*
+ * The pullback of ismpc_mpc_solve(): the hard QP from s is infeasible; solve it again from the
+ * last solve's prediction for t_k (its CoM position and velocity, the ZMP of s). By (18),
+ * beq = kappa (x_u - x_z) + rho x_z - (footstep terms) is linear in the DCM x_u, so only beq
+ * changes, by -kappa d with d = x_u(s) - x_u(prediction) per axis; the warm start is the last
+ * tick's working set again. Leaves res->qp infeasible, and beq that of s, when there is no
+ * prediction for t_k, when it would leave out more than pullback_max of DCM, or when that QP is
+ * not solved either.
+ */
+static ismpc_status pull_back(ismpc_mpc_t *w, long tick, const ismpc_mpc_state_t *s,
+                              ismpc_mpc_result_t *res)
+{
+    const ismpc_qp_info_t infeasible = res->qp;
+    double d[2], gap;
+    int axis;
+    ismpc_status st;
+    if (!w->have_pred || w->saved_tick != tick - 1)
+        return ISMPC_OK;
+    for (axis = 0; axis < 2; axis++) {
+        const double *given = axis == 0 ? s->x : s->y;
+        const double *pr = w->pred[axis] + 3; /* the last solve's state at t_k */
+        d[axis] = ismpc_lip_dcm(w->lip.eta, given[0], given[1]) - ismpc_lip_dcm(w->lip.eta, pr[0], pr[1]);
+    }
+    gap = hypot(d[0], d[1]);
+    if (!(gap > 1e-12) || !(gap <= w->p.pullback_max))
+        return ISMPC_OK; /* s is the prediction, or too far from it (or not finite) */
+    w->beq[0] -= w->kappa * d[0];
+    w->beq[1] -= w->kappa * d[1];
+    restore_working_set(w);
+    st = run_solver(w, res);
+    if ((st == ISMPC_OK || st == ISMPC_ERR_NUMERIC) && res->qp.status == ISMPC_QP_SOLVED) {
+        res->pulled_back = 1;
+        res->pullback_dcm = gap;
+        for (axis = 0; axis < 2; axis++) {
+            res->state.x[axis] = w->pred[0][3 + axis];
+            res->state.y[axis] = w->pred[1][3 + axis];
+        }
+        return ISMPC_OK;
+    }
+    w->beq[0] += w->kappa * d[0];
+    w->beq[1] += w->kappa * d[1];
+    res->qp = infeasible;
+    return st == ISMPC_ERR_NUMERIC ? ISMPC_OK : st;
+}
+
 ismpc_status ismpc_mpc_solve(ismpc_mpc_t *w, long tick, const ismpc_mpc_state_t *s,
                              const ismpc_footplan_t *plan, ismpc_mpc_result_t *res)
 {
@@ -801,6 +846,13 @@ ismpc_status ismpc_mpc_solve(ismpc_mpc_t *w, long tick, const ismpc_mpc_state_t 
     if (st != ISMPC_OK && st != ISMPC_ERR_NUMERIC)
         return st;
     res->hard_status = res->qp.status;
+    res->state = *s;
+    if (res->qp.status == ISMPC_QP_INFEASIBLE && w->p.pullback == ISMPC_PULLBACK_PREDICTION &&
+        w->prob.dims.meq > 0) {
+        st = pull_back(w, tick, s, res);
+        if (st != ISMPC_OK)
+            return st;
+    }
     if (res->qp.status == ISMPC_QP_INFEASIBLE && w->p.fallback == ISMPC_FALLBACK_SOFT &&
         w->prob.dims.meq > 0) {
         /* warm start the soft problem from the previous tick's working set too: its inequality
@@ -828,7 +880,7 @@ ismpc_status ismpc_mpc_solve(ismpc_mpc_t *w, long tick, const ismpc_mpc_state_t 
         res->step_x[i] = w->x[2 * w->C + i];
         res->step_y[i] = w->x[2 * w->C + w->n_free + i];
     }
-    predict(w, s);
+    predict(w, &res->state);
     return ISMPC_OK;
 }
 
@@ -845,10 +897,10 @@ ismpc_status ismpc_mpc_iterate(ismpc_mpc_t *w, long tick, const ismpc_mpc_state_
     if (st != ISMPC_OK || res->qp.status != ISMPC_QP_SOLVED)
         return st;
     /* apply the first input and integrate (4) over [t_k, t_{k+1}] (Sec. VI-B, steps 2-3) */
-    ismpc_lip_evolve(w->lip.eta, s->x, res->zmp_velocity[0], accel ? accel[0] : 0.0, w->p.delta,
-                     out.x, &ax);
-    ismpc_lip_evolve(w->lip.eta, s->y, res->zmp_velocity[1], accel ? accel[1] : 0.0, w->p.delta,
-                     out.y, &ay);
+    ismpc_lip_evolve(w->lip.eta, res->state.x, res->zmp_velocity[0], accel ? accel[0] : 0.0,
+                     w->p.delta, out.x, &ax);
+    ismpc_lip_evolve(w->lip.eta, res->state.y, res->zmp_velocity[1], accel ? accel[1] : 0.0,
+                     w->p.delta, out.y, &ay);
     *next = out;
     if (com_acc) {
         com_acc[0] = ax;

@@ -78,6 +78,12 @@ typedef struct {
     double qp_us;                /**< us, time in the QP solver (0 without a clock) */
     int fallback;                /**< 1: the QP was infeasible and the soft fallback solved it */
     ismpc_qp_result_t hard_status; /**< verdict on the QP with the hard stability constraint */
+    int pulled_back;             /**< 1: that verdict was infeasible, and the hard QP was solved from
+                                      the MPC's own prediction instead (see ismpc_mpc_solve()) */
+    double pullback_dcm;         /**< m, DCM distance (x-y) between the given state and the
+                                      prediction, left out when pulled back */
+    ismpc_mpc_state_t state;     /**< the state the solution starts from: the given one, or the
+                                      prediction's CoM position and velocity when pulled back */
 } ismpc_mpc_result_t;
 
 /** Monotonic clock in microseconds, supplied by the caller (the library has no clock of its own). */
@@ -98,6 +104,15 @@ ISMPC_EXPORT ismpc_status ismpc_mpc_init(ismpc_mpc_t **mpc, void *mem, size_t me
 
 /**
  * Build and solve the QP at tick @p tick (t_k = tick * delta) from the state @p s.
+ *
+ * An infeasible hard QP is handled in this order (both off by default, see ismpc_params_t):
+ * - pullback = prediction, and the last solve was at tick - 1: its prediction for t_k (the last
+ *   plan shifted on, feasible by recursive feasibility, Sec. VII) replaces the CoM position and
+ *   velocity of @p s, if their DCM is at most pullback_max away from it, and the hard QP is solved
+ *   from there: res->pulled_back, res->state, res->pullback_dcm. In closed loop this is the
+ *   measurement's correction (a fraction of a mm of DCM) that a plan with its ZMP at the edge of
+ *   its region cannot take; the robot's own stabilisation is left it.
+ * - fallback = soft: the stability constraint as a penalty (res->fallback), from @p s.
  * @param plan  footsteps: those down at t_k with their actual positions, the others with their
  *              candidate positions (the targets of the beta term)
  * @return ISMPC_OK when a QP was solved or found infeasible (see res->qp.status);

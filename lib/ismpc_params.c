@@ -23,6 +23,7 @@ static const char *const tail_words[] = {"truncated", "periodic", "anticipative"
 static const char *const form_words[] = {"position", "velocity", NULL};
 static const char *const residual_words[] = {"truncated", "periodic", NULL};
 static const char *const fallback_words[] = {"none", "soft", NULL};
+static const char *const pullback_words[] = {"none", "prediction", NULL};
 static const char *const solver_words[] = {"structured", "dense", NULL};
 
 #define DBL(name) {#name, FIELD_DOUBLE, offsetof(ismpc_params_t, name), NULL}
@@ -38,6 +39,8 @@ static const field_t fields[] = {
     {"qp_max_iterations", FIELD_INT, offsetof(ismpc_params_t, qp_max_iterations), NULL},
     {"fallback", FIELD_ENUM, offsetof(ismpc_params_t, fallback), fallback_words},
     DBL(fallback_weight),
+    {"pullback", FIELD_ENUM, offsetof(ismpc_params_t, pullback), pullback_words},
+    DBL(pullback_max),
     {"qp_solver", FIELD_ENUM, offsetof(ismpc_params_t, qp_solver), solver_words},
     DBL(swing_height),
 };
@@ -63,6 +66,8 @@ static void common_defaults(ismpc_params_t *p)
     p->qp_max_iterations = 2000;
     p->fallback = ISMPC_FALLBACK_NONE;
     p->fallback_weight = 1e6;
+    p->pullback = ISMPC_PULLBACK_NONE;
+    p->pullback_max = 0.002;
     p->qp_solver = ISMPC_QP_SOLVER_STRUCTURED;
     p->swing_height = 0.04; /* = ISMPC_SWING_DEFAULT_APEX_HEIGHT */
 }
@@ -224,9 +229,10 @@ ismpc_status ismpc_params_validate(const ismpc_params_t *p, char *err, size_t er
     if ((unsigned)p->controller > ISMPC_CONTROLLER_STANDARD || (unsigned)p->tail > ISMPC_TAIL_ANTICIPATIVE ||
         (unsigned)p->tail_form > ISMPC_TAIL_FORM_VELOCITY ||
         (unsigned)p->tail_residual > ISMPC_RESIDUAL_PERIODIC ||
-        (unsigned)p->fallback > ISMPC_FALLBACK_SOFT || (unsigned)p->qp_solver > ISMPC_QP_SOLVER_DENSE) {
-        ismpc_internal_msg(err, errlen, "controller, tail, tail_form, tail_residual, fallback or qp_solver holds an "
-                                        "unknown value");
+        (unsigned)p->fallback > ISMPC_FALLBACK_SOFT || (unsigned)p->pullback > ISMPC_PULLBACK_PREDICTION ||
+        (unsigned)p->qp_solver > ISMPC_QP_SOLVER_DENSE) {
+        ismpc_internal_msg(err, errlen, "controller, tail, tail_form, tail_residual, fallback, pullback or qp_solver "
+                                        "holds an unknown value");
         return ISMPC_ERR_PARAM;
     }
     RANGE(delta, 0.0, 1, 1.0, 0);
@@ -273,6 +279,7 @@ ismpc_status ismpc_params_validate(const ismpc_params_t *p, char *err, size_t er
     RANGE(T_init_ds, 0.0, 1, 100.0, 0);
     RANGE(fallback_weight, 0.0, 1, 1e12, 0);
     RANGE(swing_height, 0.0, 1, 1.0, 0);
+    RANGE(pullback_max, 0.0, 0, 1.0, 0);
     if (p->max_footsteps < 1 || p->max_footsteps > 64) {
         ismpc_internal_msg(err, errlen, "max_footsteps = %d is out of range: must be in [1, 64]",
                 p->max_footsteps);

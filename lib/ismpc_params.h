@@ -54,6 +54,14 @@ typedef enum {
                                   fallback_weight: always feasible, flagged and counted */
 } ismpc_fallback_t;
 
+/** What the MPC does when its QP is infeasible from a state that is not its own prediction (closed
+ *  loop), before the fallback. */
+typedef enum {
+    ISMPC_PULLBACK_NONE = 0,      /**< nothing: the fallback */
+    ISMPC_PULLBACK_PREDICTION     /**< solve from the last solve's prediction for this tick, when the
+                                       state's DCM is within pullback_max of it; flagged, counted */
+} ismpc_pullback_t;
+
 /** Which QP solver the IS-MPC runs on (the standard MPC's dense jerk cost always uses the dense
  *  one). */
 typedef enum {
@@ -95,6 +103,9 @@ typedef struct {
     int qp_max_iterations; /**< QP iteration cap per tick, > 0 */
     ismpc_fallback_t fallback; /**< infeasible QP: none (default) or soft stability constraint */
     double fallback_weight;    /**< weight of the softened stability constraint, > 0 */
+    ismpc_pullback_t pullback; /**< infeasible QP from a state off the MPC's own prediction: none
+                                    (default) or solve from the prediction (ismpc_mpc_solve()) */
+    double pullback_max;       /**< m, the largest DCM distance the pullback may leave out, >= 0 */
     ismpc_qp_solver_t qp_solver; /**< structured (default) or dense */
     double swing_height;       /**< m, apex height of the swing foot above the ground at mid-swing,
                                     in (0, 1] (default 0.04; NAO 0.02: its knee speed limits a
@@ -108,6 +119,7 @@ ISMPC_EXPORT ismpc_status ismpc_params_preset(ismpc_params_t *p, const char *nam
  * Set the field named @p key from the text @p value (numbers, `inf`, or the enum words of the
  * scenario format: controller ismpc|standard, tail truncated|periodic|anticipative,
  * tail_form position|velocity, tail_residual truncated|periodic, fallback none|soft,
+ * pullback none|prediction,
  * qp_solver structured|dense). The key
  * `robot` is refused
  * here: a preset is chosen with ismpc_params_preset().

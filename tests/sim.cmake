@@ -52,7 +52,7 @@ if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay)
   # the open-loop ODE runs that do not pass yet
   set(sim_ode_open_failing hrp4_cusp hrp4_l hrp4_speedup)
   # the closed-loop ODE runs that do not pass yet
-  set(sim_ode_closed_failing hrp4_rotate hrp4_speedup)
+  set(sim_ode_closed_failing hrp4_speedup)
 
   # one test per scenario and set; the timeout: 60 s plus 20 s per second of robot time (the LIP
   # runs at ~10 x real time for HRP-4, ~40 x for NAO; the ODE plant at ~4-6 x)

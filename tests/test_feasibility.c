@@ -176,6 +176,103 @@ START_TEST(interval_unsupported_cases)
 }
 END_TEST
 
+/* A fresh MPC with @p p solved (iterated) at @p tick from @p s: its prediction for tick + 1. */
+static ismpc_mpc_t *mpc_after(const ismpc_params_t *p, void **mem, const fixture_t *f,
+                              ismpc_mpc_state_t *next)
+{
+    ismpc_mpc_t *m;
+    ismpc_mpc_result_t res;
+    char err[256];
+    const size_t need = ismpc_mpc_work_size(p);
+    *mem = malloc(need);
+    ck_assert_int_eq(ismpc_mpc_init(&m, *mem, need, p, err, sizeof err), ISMPC_OK);
+    ck_assert_int_eq(ismpc_mpc_iterate(m, f->tick, &f->state, &f->plan, NULL, next, NULL, &res), ISMPC_OK);
+    ck_assert_int_eq(res.qp.status, ISMPC_QP_SOLVED);
+    ck_assert_int_eq(res.pulled_back, 0);
+    return m;
+}
+
+/* pullback = prediction: a state just outside the exact feasible interval of the next tick is
+ * solved from the last solve's prediction instead, flagged, with the DCM it left out; beyond
+ * pullback_max, without a prediction for the tick, or with pullback = none it stays infeasible;
+ * a feasible state is solved as given. */
+START_TEST(pullback_to_the_prediction)
+{
+    fixture_t *f = setup(249);
+    const double eta = ismpc_params_eta(&f->sc.params);
+    ismpc_params_t p = f->sc.params;
+    ismpc_mpc_state_t pred, pred2, out, next, next_ref;
+    ismpc_mpc_result_t res, ref;
+    ismpc_mpc_t *m, *probe;
+    void *mem, *mem_probe;
+    double lo, hi, gap;
+    int i;
+    p.pullback = ISMPC_PULLBACK_PREDICTION;
+    p.pullback_max = 1.0; /* the prediction may be anywhere inside the interval */
+    m = mpc_after(&p, &mem, f, &pred);
+    /* the interval at tick 250, and the solution from the prediction, on the default (no pullback) */
+    probe = mpc_after(&f->sc.params, &mem_probe, f, &pred2);
+    ck_assert_int_eq(ismpc_mpc_iterate(probe, 250, &pred, &f->plan, NULL, &next_ref, NULL, &ref), ISMPC_OK);
+    ck_assert_int_eq(ref.qp.status, ISMPC_QP_SOLVED);
+    ck_assert_int_eq(ismpc_feasibility_sampled_interval(probe, 1, pred.y[2], &lo, &hi), ISMPC_OK);
+    out = pred;
+    set_dcm(&out, 1, hi + 5e-4, eta);
+    gap = hi + 5e-4 - ismpc_lip_dcm(eta, pred.y[0], pred.y[1]);
+    ck_assert(gap > 5e-4 && gap < p.pullback_max);
+    /* pullback none: infeasible */
+    ismpc_mpc_reset(probe);
+    ck_assert_int_eq(ismpc_mpc_solve(probe, 250, &out, &f->plan, &res), ISMPC_OK);
+    ck_assert_int_eq(res.qp.status, ISMPC_QP_INFEASIBLE);
+    ck_assert_int_eq(res.pulled_back, 0);
+    /* no prediction: a workspace that has not solved yet */
+    {
+        void *mem0;
+        ismpc_mpc_t *m0;
+        char err[256];
+        const size_t need = ismpc_mpc_work_size(&p);
+        mem0 = malloc(need);
+        ck_assert_int_eq(ismpc_mpc_init(&m0, mem0, need, &p, err, sizeof err), ISMPC_OK);
+        ck_assert_int_eq(ismpc_mpc_solve(m0, 250, &out, &f->plan, &res), ISMPC_OK);
+        ck_assert_int_eq(res.qp.status, ISMPC_QP_INFEASIBLE);
+        ck_assert_int_eq(res.pulled_back, 0);
+        free(mem0);
+    }
+    /* tick 250: pulled back, the solution from the prediction, next integrated from it */
+    ck_assert_int_eq(ismpc_mpc_iterate(m, 250, &out, &f->plan, NULL, &next, NULL, &res), ISMPC_OK);
+    ck_assert_int_eq(res.hard_status, ISMPC_QP_INFEASIBLE);
+    ck_assert_int_eq(res.qp.status, ISMPC_QP_SOLVED);
+    ck_assert_int_eq(res.pulled_back, 1);
+    ck_assert_int_eq(res.fallback, 0);
+    ck_assert_double_eq_tol(res.pullback_dcm, gap, 1e-12);
+    for (i = 0; i < 3; i++) {
+        ck_assert_double_eq_tol(res.state.x[i], pred.x[i], 1e-15);
+        ck_assert_double_eq_tol(res.state.y[i], pred.y[i], 1e-15);
+        ck_assert_double_eq_tol(next.x[i], next_ref.x[i], 1e-9);
+        ck_assert_double_eq_tol(next.y[i], next_ref.y[i], 1e-9);
+    }
+    ck_assert_double_eq_tol(res.zmp_velocity[1], ref.zmp_velocity[1], 1e-9);
+    free(mem);
+    /* pullback_max below the gap: infeasible */
+    p.pullback_max = 0.5 * gap;
+    m = mpc_after(&p, &mem, f, &pred);
+    ck_assert_int_eq(ismpc_mpc_solve(m, 250, &out, &f->plan, &res), ISMPC_OK);
+    ck_assert_int_eq(res.qp.status, ISMPC_QP_INFEASIBLE);
+    ck_assert_int_eq(res.pulled_back, 0);
+    /* a feasible state off the prediction: solved from it as given */
+    out = pred;
+    set_dcm(&out, 1, lo + 0.3 * (hi - lo), eta);
+    ck_assert_int_eq(ismpc_mpc_solve(m, 250, &out, &f->plan, &res), ISMPC_OK);
+    ck_assert_int_eq(res.qp.status, ISMPC_QP_SOLVED);
+    ck_assert_int_eq(res.pulled_back, 0);
+    ck_assert_double_eq(res.pullback_dcm, 0.0);
+    for (i = 0; i < 3; i++)
+        ck_assert_double_eq(res.state.y[i], out.y[i]);
+    free(mem);
+    free(mem_probe);
+    teardown(f);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("feasibility");
@@ -185,6 +282,7 @@ int main(void)
     tcase_add_test(tc, max_center_speed_of_the_plan);
     tcase_add_test(tc, sampled_interval_matches_the_solver);
     tcase_add_test(tc, interval_unsupported_cases);
+    tcase_add_test(tc, pullback_to_the_prediction);
     suite_add_tcase(s, tc);
     return tu_run_suite(s);
 }

@@ -59,6 +59,13 @@ START_TEST(test_set_parses_values_and_names_bad_ones)
     ck_assert_int_eq(p.tail_form, ISMPC_TAIL_FORM_VELOCITY);
     ck_assert_int_eq(ismpc_params_set(&p, "fallback", "soft", err, sizeof err), ISMPC_OK);
     ck_assert_int_eq(p.fallback, ISMPC_FALLBACK_SOFT);
+    ck_assert_int_eq(p.pullback, ISMPC_PULLBACK_NONE); /* the default */
+    ck_assert_int_eq(ismpc_params_set(&p, "pullback", "prediction", err, sizeof err), ISMPC_OK);
+    ck_assert_int_eq(p.pullback, ISMPC_PULLBACK_PREDICTION);
+    ck_assert_int_eq(ismpc_params_set(&p, "pullback", "soft", err, sizeof err), ISMPC_ERR_PARSE);
+    ck_assert_ptr_nonnull(strstr(err, "pullback"));
+    ck_assert_int_eq(ismpc_params_set(&p, "pullback_max", "0.005", err, sizeof err), ISMPC_OK);
+    ck_assert_double_eq(p.pullback_max, 0.005);
     ck_assert_int_eq(ismpc_params_set(&p, "swing_height", "0.015", err, sizeof err), ISMPC_OK);
     ck_assert_double_eq(p.swing_height, 0.015);
     ck_assert_int_eq(ismpc_params_set(&p, "controller", "standard", err, sizeof err), ISMPC_OK);
@@ -110,6 +117,7 @@ START_TEST(test_validation_names_the_field)
     expect_invalid("qp_max_iterations", "0", "qp_max_iterations");
     expect_invalid("Tp", "inf", "Tp");
     expect_invalid("fallback_weight", "0", "fallback_weight");
+    expect_invalid("pullback_max", "-0.001", "pullback_max");
 }
 END_TEST
 

@@ -121,6 +121,7 @@ static const field_t plan_fields[] = {
     PLAN_FIELD(qp_us, F_F64, 1, 0),        /* timing */
     PLAN_FIELD(tick_us, F_F64, 1, 0),      /* timing */
     PLAN_FIELD(feasibility_margin, F_F64, 1, 1),
+    PLAN_FIELD(pullback_dcm, F_F64, 1, 1),
     PLAN_FIELD(com_pos, F_F64, 3, 1),
     PLAN_FIELD(com_vel, F_F64, 3, 1),
     PLAN_FIELD(com_acc, F_F64, 3, 1),

@@ -436,7 +436,7 @@ class LogFacts:
 
     def __init__(self, path, types):
         self.error = None
-        self.states = self.plans = self.not_solved = self.fallbacks = 0
+        self.states = self.plans = self.not_solved = self.fallbacks = self.pullbacks = 0
         self.t_last, self.fallen_at, self.num_joints = None, None, None
         self.qp_us, self.last_status = [], {}
         if not os.path.isfile(path) or os.path.getsize(path) == 0:
@@ -470,6 +470,7 @@ class LogFacts:
             self.qp_us.append(p.qp_us)
             self.not_solved += p.qp_status != types.plan_t.QP_SOLVED
             self.fallbacks += bool(p.fallback)
+            self.pullbacks += p.pullback_dcm > 0.0
         elif "STATUS_" in channel:
             st = types.status_t.decode(data)
             self.last_status[st.name] = st
@@ -482,6 +483,8 @@ class LogFacts:
             text += f"; fell at t = {self.fallen_at:.2f} s"
         if self.not_solved or self.fallbacks:
             text += f"; {self.not_solved} QPs not solved, {self.fallbacks} on the soft fallback"
+        if self.pullbacks:
+            text += f"; {self.pullbacks} pulled back to the model's prediction"
         for name, st in sorted(self.last_status.items()):
             faults = {k: st.fault_count[v] for k, v in vars(type(st)).items()
                       if k.startswith("FAULT_") and isinstance(v, int) and 0 < v < len(st.fault_count)

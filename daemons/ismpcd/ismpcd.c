@@ -18,6 +18,11 @@
  * footsteps drift to their bounds and the QP infeasible. L = 0.1 at delta = 5 ms is a 50 ms
  * time constant (10 ticks), well under the LIP's 1/omega = 0.28 s (HRP-4), so the measurement still
  * drives the MPC (a push is taken in within about 0.1 s) while one-tick disturbances are filtered.
+ * An infeasible hard QP: first the pullback (pullback = prediction, set here; ismpc_mpc_solve()):
+ * the hard QP solved from the model's own prediction when the state's DCM is within pullback_max of
+ * it, reported in the plan (pullback_dcm) and counted in the status (pullbacks); else the soft
+ * fallback (fallback = soft, also set here), flagged and counted, with the QP_INFEASIBLE fault. A
+ * config file can turn either off (pullback = none, fallback = none).
  *
  * Nothing is allocated and nothing is printed inside a tick: plans and statuses are encoded into
  * buffers allocated at start-up and handed to lcm_publish(); the generated *_publish() (which
@@ -111,7 +116,7 @@ typedef struct {
     int64_t fault_count[N_FAULTS];
     int32_t last_fault;
     int64_t last_fault_utime;
-    int64_t ticks, deadline_misses, fallbacks, msgs_rx, msgs_dropped, open_loop_ticks;
+    int64_t ticks, deadline_misses, fallbacks, pullbacks, msgs_rx, msgs_dropped, open_loop_ticks;
     double tick_us[TICK_RING];
     int ring_n, ring_pos;
     int failed;              /* the generator returned an error: exit with EXIT_FAULT */
@@ -191,6 +196,7 @@ static void publish_status(ismpcd_t *d)
     }
     s.deadline_misses = d->deadline_misses;
     s.fallbacks = d->fallbacks;
+    s.pullbacks = d->pullbacks;
     s.msgs_rx = d->msgs_rx;
     s.msgs_dropped = d->msgs_dropped;
     s.last_cmd_age = d->have_cmd ? robot_time(d) - d->cmd_rx_time : -1.0;
@@ -365,6 +371,8 @@ static void run_tick(ismpcd_t *d, const ismpc_robot_state_t *st)
     }
     solved = rc == ISMPC_OK && out.mpc.qp.status == ISMPC_QP_SOLVED;
     if (rc == ISMPC_OK) {
+        if (out.mpc.pulled_back)
+            d->pullbacks++;
         if (out.mpc.fallback) {
             d->fallbacks++;
             raise_fault(d, ISMPC_STATUS_T_FAULT_QP_INFEASIBLE);
@@ -612,6 +620,7 @@ static int load_params(ismpcd_t *d)
         d->p.delta = 0.005; /* HRP-4's control rate is 200 Hz */
     d->p.beta = 1e4;                        /* footstep adaptation on */
     d->p.fallback = ISMPC_FALLBACK_SOFT;    /* documented fallback, reported in plan and status */
+    d->p.pullback = ISMPC_PULLBACK_PREDICTION; /* before it, in closed loop (ismpc_mpc_solve()) */
     if (d->config) {
         char *text = NULL;
         long n;

@@ -135,6 +135,7 @@ void ismpcd_fill_plan(const ismpcd_tick_t *t, ismpc_plan_t *m)
     m->fallback = out->mpc.fallback ? 1 : 0;
     m->qp_iterations = out->mpc.qp.iterations;
     m->feasibility_margin = NAN; /* not computed by the daemon yet */
+    m->pullback_dcm = out->mpc.pulled_back ? out->mpc.pullback_dcm : 0.0;
     if (t->solved) {
         m->com_pos[0] = t->next->x[0];
         m->com_pos[1] = t->next->y[0];

@@ -427,6 +427,9 @@ def main():
     fallen = [run.t[q] for q in run.seqs if run.states[q].flags & ismpc.robot_state_t.FLAG_FALLEN]
     qp_bad = sum(1 for p in log.plans() if p.qp_status != P.QP_SOLVED)
     qp_fallback = sum(1 for p in log.plans() if p.fallback)
+    # ismpcd's pullback (the hard QP solved from the model's prediction when the observed state's
+    # DCM makes it infeasible, within pullback_max): hard-feasible plans, reported, not failed
+    pulled = [p.pullback_dcm for p in log.plans() if p.pullback_dcm > 0.0]
     # survival from simd itself (its exit status, its own tick count, its fall fault), so that a
     # message lcm-logger lost cannot turn a walk into a fall; the log's completeness is checked
     # by check_lockstep above
@@ -437,7 +440,11 @@ def main():
     result["survived"] = survived
     m.update({"ticks": n, "simd_ticks": sim_ticks, "period": period,
               "fallen_at": fallen[0] if fallen else None, "qp_not_solved": qp_bad,
-              "qp_fallback": qp_fallback})
+              "qp_fallback": qp_fallback, "qp_pullback": len(pulled),
+              "pullback_dcm_max": max(pulled) if pulled else 0.0})
+    isd = log.last_status("ismpcd")
+    c.info(f"pullback ticks: {len(pulled)} in the log ({isd.pullbacks if isd is not None else '?'} by ismpcd's "
+           f"status), DCM left out max {1e3 * max(pulled) if pulled else 0.0:.3g} mm")
     lcmtest.check_never_fallen(c, log)
     c.check("simd exited 0 (no fall, no fault)", args.simd_rc == "0", args.simd_rc or "?", "0")
     c.check("simd ran its whole --duration (its status' ticks)", sim_ticks == ticks, f"{sim_ticks} ticks",
