@@ -52,8 +52,10 @@ bench: build
 	@cd $(RELEASE) && ctest -R daemon_timing_hrp4 -V 2>&1 | grep -E 'ok |FAIL|info ' || true
 	@echo; echo "== simulation: real-time factor and physics step (ODE plant, lockstep, ismpcd in the loop)"
 	@tests/sim/bench_sim.sh $(RELEASE)
-	@echo; echo "== push recovery: largest push survived (LIP plant; the ODE robots do not walk closed loop yet)"
-	@.venv/bin/python tests/sim/push_recovery.py --build $(RELEASE) --plant lip
+	@echo; echo "== push recovery: largest push survived (LIP plant)"
+	@.venv/bin/python tests/sim/push_recovery.py --build $(RELEASE) --plant lip --out $(RELEASE)/push-recovery-lip
+	@echo; echo "== push recovery: largest push survived (ODE robots, closed loop)"
+	@.venv/bin/python tests/sim/push_recovery.py --build $(RELEASE) --plant ode --out $(RELEASE)/push-recovery-ode
 
 demo: build
 	@mkdir -p $(DEMO)

@@ -806,6 +806,8 @@ static ismpc_status pull_back(ismpc_mpc_t *w, long tick, const ismpc_mpc_state_t
         return ISMPC_OK; /* s is the prediction, or too far from it (or not finite) */
     w->beq[0] -= w->kappa * d[0];
     w->beq[1] -= w->kappa * d[1];
+    if (w->structured)
+        ismpc_qps_restore_factor(w->qps); /* the factor the failed solve started from */
     restore_working_set(w);
     st = run_solver(w, res);
     if ((st == ISMPC_OK || st == ISMPC_ERR_NUMERIC) && res->qp.status == ISMPC_QP_SOLVED) {
@@ -838,6 +840,8 @@ ismpc_status ismpc_mpc_solve(ismpc_mpc_t *w, long tick, const ismpc_mpc_state_t 
     if (st != ISMPC_OK)
         return st;
     restore_working_set(w);
+    if (w->structured && w->p.pullback == ISMPC_PULLBACK_PREDICTION)
+        ismpc_qps_keep_factor(w->qps); /* for the pullback's solve if this one fails */
     st = run_solver(w, res);
     res->first_free = w->first_free;
     res->n_free = w->n_free;

@@ -82,6 +82,10 @@ struct ismpc_qps {
     int *free_map;         /* [nf] new index of each old free variable, -1: gone */
     int *mark;             /* [nf] scratch */
     double *z;             /* [k_max] downdate vector */
+    /* a copy of the carry state (ismpc_qps_keep_factor()): factor, working set, sizes */
+    double *kept_M;        /* [k_max(k_max+1)/2] */
+    int *kept_kind, *kept_row, *kept_sign; /* [k_max] */
+    int kept_k, kept_keq, have_kept;
 };
 
 /* A row being added: its multiplier is not in mu yet but is part of the iterate. */
@@ -133,13 +137,15 @@ static size_t layout(const ismpc_qps_dims_t *d, ismpc_qps_t *w, unsigned char *b
     const size_t nf = (size_t)d->nf;
     double **dptr[] = {&w->M, &w->mu, &w->v, &w->wv, &w->r, &w->tmp, &w->row_norm, &w->x, &w->x0,
                        &w->dx, &w->G, &w->Q, &w->acc, &w->scat, &w->old_c, &w->old_sp_val,
-                       &w->old_profile, &w->old_h_free, &w->z};
+                       &w->old_profile, &w->old_h_free, &w->z, &w->kept_M};
     const size_t dlen[] = {k * (k + 1u) / 2u, k, k, k, k, k, m, n, n, n, np * np * c1, np * 2u * c1,
-                           np * 2u * c1, nf, 2u * k, CARRY_SP * k, np * (size_t)d->C, nf, k};
+                           np * 2u * c1, nf, 2u * k, CARRY_SP * k, np * (size_t)d->C, nf, k,
+                           k * (k + 1u) / 2u};
     int **iptr[] = {&w->ws_kind, &w->ws_row, &w->ws_sign, &w->saved_row, &w->saved_side,
                     &w->in_ws, &w->old_len, &w->old_prof, &w->old_sp_n, &w->old_sp_idx,
-                    &w->carry_row, &w->free_map, &w->mark};
-    const size_t ilen[] = {k, k, k, k, k, m, k, k, k, CARRY_SP * k, k, nf, nf};
+                    &w->carry_row, &w->free_map, &w->mark, &w->kept_kind, &w->kept_row,
+                    &w->kept_sign};
+    const size_t ilen[] = {k, k, k, k, k, m, k, k, k, CARRY_SP * k, k, nf, nf, k, k, k};
     size_t off = round_up(sizeof(struct ismpc_qps)), i;
     for (i = 0; i < sizeof dlen / sizeof dlen[0]; ++i) {
         *dptr[i] = base != NULL ? (double *)(void *)(base + off) : NULL;
@@ -277,8 +283,42 @@ void ismpc_qps_reset(ismpc_qps_t *qp)
     if (qp != NULL) {
         qp->n_saved = 0;
         qp->carry_ok = 0;
+        qp->have_kept = 0;
         qp->shift = -1;
     }
+}
+
+void ismpc_qps_keep_factor(ismpc_qps_t *qp)
+{
+    size_t k;
+    if (qp == NULL)
+        return;
+    qp->have_kept = qp->carry_ok;
+    if (!qp->carry_ok)
+        return;
+    k = (size_t)qp->carry_k;
+    memcpy(qp->kept_M, qp->M, k * (k + 1u) / 2u * sizeof(double));
+    memcpy(qp->kept_kind, qp->ws_kind, k * sizeof(int));
+    memcpy(qp->kept_row, qp->ws_row, k * sizeof(int));
+    memcpy(qp->kept_sign, qp->ws_sign, k * sizeof(int));
+    qp->kept_k = qp->carry_k;
+    qp->kept_keq = qp->carry_keq;
+}
+
+int ismpc_qps_restore_factor(ismpc_qps_t *qp)
+{
+    size_t k;
+    if (qp == NULL || !qp->have_kept)
+        return 0;
+    k = (size_t)qp->kept_k;
+    memcpy(qp->M, qp->kept_M, k * (k + 1u) / 2u * sizeof(double));
+    memcpy(qp->ws_kind, qp->kept_kind, k * sizeof(int));
+    memcpy(qp->ws_row, qp->kept_row, k * sizeof(int));
+    memcpy(qp->ws_sign, qp->kept_sign, k * sizeof(int));
+    qp->carry_k = qp->kept_k;
+    qp->carry_keq = qp->kept_keq;
+    qp->carry_ok = 1; /* the rows' data (old_*) are still those of that solve */
+    return 1;
 }
 
 /* ---------------------------------------------------------------------------------------------
@@ -1343,7 +1383,8 @@ static void keep_for_carry(ismpc_qps_t *w, const ismpc_qps_problem_t *p, const r
     int j, e = 0;
     w->carry_ok = st->status == ISMPC_QP_SOLVED && !st->pend.active;
     if (!w->carry_ok)
-        return;
+        return; /* the rows' data stay those of the last solved problem (ismpc_qps_restore_factor()) */
+    w->have_kept = 0; /* a kept copy belongs to an older solve */
     w->carry_k = w->k;
     w->carry_keq = w->k_eq;
     for (j = 0; j < w->k; ++j) {

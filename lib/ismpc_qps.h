@@ -72,8 +72,8 @@
  * Memory: the working set holds up to k_max = min(2C + nf, meq + min) rows (no working set needs
  * more: a nearly infeasible problem may fill it before the dependent row that proves
  * infeasibility comes), and its packed inverse Cholesky factor takes k_max(k_max + 1)/2 doubles, e.g.
- * 1.7 MB for C = 320, nf = 12 and 10.7 MB for C = 800, nf = 32; everything else is
- * O(C n_profiles^2 + nf + min). Only the leading k rows are touched.
+ * 1.7 MB for C = 320, nf = 12 and 10.7 MB for C = 800, nf = 32, twice over with the copy of
+ * ismpc_qps_keep_factor(); everything else is O(C n_profiles^2 + nf + min). Only the leading k rows are touched.
  */
 #ifndef ISMPC_QPS_H
 #define ISMPC_QPS_H
@@ -229,6 +229,21 @@ ISMPC_EXPORT ismpc_status ismpc_qps_set_shift(ismpc_qps_t *qp, int ramp_shift, c
 
 /** Forget the stored working set: the next solve starts cold. NULL is ignored. */
 ISMPC_EXPORT void ismpc_qps_reset(ismpc_qps_t *qp);
+
+/**
+ * Keep a copy of the last solve's factor and working set (what a time shift carries), so that a
+ * solve that fails after it (infeasible, iteration cap) need not lose it: O(k^2) copy of the
+ * k(k+1)/2 factor entries. Nothing is kept when the last solve did not end solved. NULL is ignored.
+ */
+ISMPC_EXPORT void ismpc_qps_keep_factor(ismpc_qps_t *qp);
+
+/**
+ * Put the copy of ismpc_qps_keep_factor() back, as if the solves since had not run, so that
+ * ismpc_qps_set_shift() can carry it again (e.g. the same tick solved again with other right-hand
+ * sides). Valid only while no solve has ended solved since the copy (a solved one drops it).
+ * @return 1 if restored, 0 if there is no valid copy (NULL too)
+ */
+ISMPC_EXPORT int ismpc_qps_restore_factor(ismpc_qps_t *qp);
 
 /**
  * Dense expansion of @p prob in the layout of ismpc_qp_problem_t (row-major, n = 2C + nf): with
