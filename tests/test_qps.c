@@ -1076,6 +1076,30 @@ START_TEST(test_carried_factor_announcements)
 }
 END_TEST
 
+/* Solve @p q again on the same rows, announced as a shift of 0 from (rows, sides, n0), with the
+ * iteration cap @p cap; the first equality's right-hand side moved by @p dbeq for this solve. */
+static ismpc_qp_info_t solve_same_rows(qps_solver_t *s, sqp_t *q, const int *rows, const int *sides,
+                                       int n0, int cap, double dbeq, double *x, double *yeq,
+                                       double *yin)
+{
+    ismpc_qps_settings_t set = ismpc_qps_settings_default();
+    ismpc_qp_info_t info;
+    int free_map[64], k;
+    for (k = 0; k < q->prob.dims.nf; ++k)
+        free_map[k] = k;
+    if (cap > 0)
+        set.max_iterations = cap;
+    q->beq[0] += dbeq;
+    ck_assert_int_eq(ismpc_qps_set_settings(s->qp, &set), ISMPC_OK);
+    ck_assert_int_eq(ismpc_qps_set_active_set(s->qp, rows, sides, n0), ISMPC_OK);
+    ck_assert_int_eq(ismpc_qps_set_shift(s->qp, 0, rows, n0, free_map, q->prob.dims.nf), ISMPC_OK);
+    ck_assert_int_eq(ismpc_qps_solve(s->qp, &q->prob, x, yeq, yin, &info), ISMPC_OK);
+    q->beq[0] -= dbeq;
+    set = ismpc_qps_settings_default();
+    ck_assert_int_eq(ismpc_qps_set_settings(s->qp, &set), ISMPC_OK);
+    return info;
+}
+
 START_TEST(test_kept_factor_survives_a_failed_solve)
 {
     /* ismpc_qps_keep_factor() / ismpc_qps_restore_factor(): a solve of the same rows that fails
@@ -1085,61 +1109,38 @@ START_TEST(test_kept_factor_survives_a_failed_solve)
     sqp_t q;
     gen_spec_t g = spec(80, 12, 2);
     qps_solver_t s;
-    double *x0, *x, *yeq, *yin, beq0;
-    ismpc_qps_settings_t capped = ismpc_qps_settings_default(), normal = capped;
+    double *x0, *x, *yeq, *yin;
     ismpc_qp_info_t info;
-    int rows[256], sides[256], free_map[12], k, n0;
+    int rows[256], sides[256], n0;
     generate(&q, &g, 8081u);
     x0 = xcalloc((size_t)q.n, sizeof(double));
     x = xcalloc((size_t)q.n, sizeof(double));
     yeq = xcalloc(2, sizeof(double));
     yin = xcalloc((size_t)q.prob.dims.min, sizeof(double));
-    for (k = 0; k < 12; ++k)
-        free_map[k] = k;
     qps_open(&s, &q.prob.dims, NULL);
     ck_assert_int_eq(ismpc_qps_restore_factor(s.qp), 0); /* nothing kept yet */
     ck_assert_int_eq(ismpc_qps_solve(s.qp, &q.prob, x0, yeq, yin, &info), ISMPC_OK);
     ck_assert_int_eq(info.status, ISMPC_QP_SOLVED);
     n0 = ismpc_qps_active_set(s.qp, rows, sides, 256);
     ck_assert_int_gt(n0, 3);
+
+    /* without the copy: the failed solve's factor is not carried, the rows are added again */
     ismpc_qps_keep_factor(s.qp);
-
-    /* the same rows, the first equality moved, not solved within the cap */
-    capped.max_iterations = 3;
-    beq0 = q.beq[0];
-    q.beq[0] = beq0 + 1.0;
-    ck_assert_int_eq(ismpc_qps_set_settings(s.qp, &capped), ISMPC_OK);
-    ck_assert_int_eq(ismpc_qps_set_active_set(s.qp, rows, sides, n0), ISMPC_OK);
-    ck_assert_int_eq(ismpc_qps_set_shift(s.qp, 0, rows, n0, free_map, 12), ISMPC_OK);
-    ck_assert_int_eq(ismpc_qps_solve(s.qp, &q.prob, x, yeq, yin, &info), ISMPC_OK);
+    info = solve_same_rows(&s, &q, rows, sides, n0, 3, 1.0, x, yeq, yin);
     ck_assert_int_eq(info.status, ISMPC_QP_ITERATION_LIMIT);
-    ck_assert_int_eq(ismpc_qps_set_settings(s.qp, &normal), ISMPC_OK);
-    q.beq[0] = beq0;
-
-    /* without the copy the announcement is ignored: the rows are added again */
-    ck_assert_int_eq(ismpc_qps_set_active_set(s.qp, rows, sides, n0), ISMPC_OK);
-    ck_assert_int_eq(ismpc_qps_set_shift(s.qp, 0, rows, n0, free_map, 12), ISMPC_OK);
-    ck_assert_int_eq(ismpc_qps_solve(s.qp, &q.prob, x, yeq, yin, &info), ISMPC_OK);
+    info = solve_same_rows(&s, &q, rows, sides, n0, 0, 0.0, x, yeq, yin);
     ck_assert_int_eq(info.status, ISMPC_QP_SOLVED);
     ck_assert_int_gt(info.iterations, n0 / 2);
     /* that solve ended solved: the copy is gone */
     ck_assert_int_eq(ismpc_qps_restore_factor(s.qp), 0);
 
-    /* again with the copy: fail, restore, carry */
+    /* with it: fail, restore, carry */
     ismpc_qps_keep_factor(s.qp);
     n0 = ismpc_qps_active_set(s.qp, rows, sides, 256);
-    q.beq[0] = beq0 + 1.0;
-    ck_assert_int_eq(ismpc_qps_set_settings(s.qp, &capped), ISMPC_OK);
-    ck_assert_int_eq(ismpc_qps_set_active_set(s.qp, rows, sides, n0), ISMPC_OK);
-    ck_assert_int_eq(ismpc_qps_set_shift(s.qp, 0, rows, n0, free_map, 12), ISMPC_OK);
-    ck_assert_int_eq(ismpc_qps_solve(s.qp, &q.prob, x, yeq, yin, &info), ISMPC_OK);
+    info = solve_same_rows(&s, &q, rows, sides, n0, 3, 1.0, x, yeq, yin);
     ck_assert_int_eq(info.status, ISMPC_QP_ITERATION_LIMIT);
-    ck_assert_int_eq(ismpc_qps_set_settings(s.qp, &normal), ISMPC_OK);
-    q.beq[0] = beq0;
     ck_assert_int_eq(ismpc_qps_restore_factor(s.qp), 1);
-    ck_assert_int_eq(ismpc_qps_set_active_set(s.qp, rows, sides, n0), ISMPC_OK);
-    ck_assert_int_eq(ismpc_qps_set_shift(s.qp, 0, rows, n0, free_map, 12), ISMPC_OK);
-    ck_assert_int_eq(ismpc_qps_solve(s.qp, &q.prob, x, yeq, yin, &info), ISMPC_OK);
+    info = solve_same_rows(&s, &q, rows, sides, n0, 0, 0.0, x, yeq, yin);
     ck_assert_int_eq(info.status, ISMPC_QP_SOLVED);
     ck_assert_int_eq(info.iterations, 2);
     ck_assert_msg(max_abs_diff(x, x0, q.n) <= 1e-9, "%.3e", max_abs_diff(x, x0, q.n));
