@@ -173,6 +173,19 @@ int ismpc_footsteps_capacity(const ismpc_footsteps_t *fs)
 
 /* ---- velocity profile and template model ------------------------------------------------- */
 
+double ismpc_footsteps_double_support(const ismpc_params_t *p, double T_s)
+{
+    double split, room;
+    if (!p || !(T_s > 0.0))
+        return NAN;
+    /* the paper's split (Sec. VIII: 60/40; computed as before T_ss_min existed, so that
+       T_ss_min = 0 gives the same ticks to the last bit), shortened so that the single support
+       lasts at least T_ss_min */
+    split = (1.0 - p->ss_fraction) * T_s;
+    room = T_s > p->T_ss_min ? T_s - p->T_ss_min : 0.0;
+    return split < room ? split : room;
+}
+
 double ismpc_footsteps_step_duration(const ismpc_params_t *p, double v)
 {
     if (!p || !(v >= 0.0))
@@ -554,7 +567,7 @@ ismpc_status ismpc_footsteps_generate(ismpc_footsteps_t *fs, const ismpc_footste
         c->foot = fs->side[j] > 0 ? ISMPC_FOOT_LEFT : ISMPC_FOOT_RIGHT;
         c->t_ss = fs->t_s[j];
         c->T_s = fs->T_s[j];
-        c->t_land = c->t_ss - (1.0 - fs->p.ss_fraction) * c->T_s;
+        c->t_land = c->t_ss - ismpc_footsteps_double_support(&fs->p, c->T_s);
         c->path[0] = fs->path[3 * j];
         c->path[1] = fs->path[3 * j + 1];
         c->path[2] = fs->path[3 * j + 2];

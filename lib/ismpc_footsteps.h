@@ -21,9 +21,12 @@
  * duration is "taken from the start of the single support phase to the next"). Step j runs from
  * t_s^{j-1} to t_s^j and lasts T_s^j = t_s^j - t_s^{j-1} (the paper's "duration of the step
  * between the (j-1)th and the jth footstep"; its later formula T_s^j = t_s^{j+1} - t_s^j is off by
- * one from that sentence). Step j is a single support on footstep j-1 for ss_fraction * T_s^j
- * followed by a double support for (1 - ss_fraction) * T_s^j, so footstep j touches down at
- * t_land^j = t_s^j - (1 - ss_fraction) T_s^j.
+ * one from that sentence). Step j is a single support on footstep j-1 for T_ss^j = ss_fraction *
+ * T_s^j followed by a double support for T_s^j - T_ss^j, so footstep j touches down at
+ * t_land^j = t_s^j - (T_s^j - T_ss^j). With T_ss_min > 0 (not in the paper) the single support
+ * is at least T_ss_min, at most the whole step: T_ss^j = max(ss_fraction T_s^j, min(T_ss_min,
+ * T_s^j)) (ismpc_footsteps_double_support()), so that fast steps leave a swing leg time to follow
+ * its reference (the joint speed limits of a robot model); slower steps keep the split.
  *
  * **Reference path (2).** The template model xdot = cos(th) vx - sin(th) vy, ydot = sin(th) vx +
  * cos(th) vy, thdot = omega is integrated from the template pose at t_now, exactly on each
@@ -114,7 +117,7 @@ typedef struct {
     double theta;      /**< rad, orientation (final: the MPC does not change it) */
     int foot;          /**< ismpc_foot_t; alternates starting from the opposite of the support */
     double t_ss;       /**< s, t_s^j: start of single support on this footstep */
-    double t_land;     /**< s, touchdown: t_ss - (1 - ss_fraction) * T_s */
+    double t_land;     /**< s, touchdown: t_ss - ismpc_footsteps_double_support(T_s) */
     double T_s;        /**< s, duration of step j: t_s^j - t_s^{j-1}, rule (1) at t_s^{j-1} */
     double path[3];    /**< reference path pose at t_ss: x m, y m, theta rad (unwrapped) */
 } ismpc_footsteps_candidate_t;
@@ -136,6 +139,16 @@ typedef struct ismpc_footsteps ismpc_footsteps_t;
  * @return s, Ts_bar (alpha + v_bar) / (alpha + v); NAN for a NULL @p p or a negative or NaN @p v.
  */
 ISMPC_EXPORT double ismpc_footsteps_step_duration(const ismpc_params_t *p, double v);
+
+/**
+ * Double-support duration of a generated step of duration @p T_s: the ss_fraction split,
+ * shortened so that the single support (the rest of the step) lasts at least T_ss_min; zero when
+ * T_s <= T_ss_min.
+ * @param T_s  s, step duration, > 0
+ * @return s, min((1 - ss_fraction) T_s, max(T_s - T_ss_min, 0)); NAN for a NULL @p p or a @p T_s
+ *         that is not > 0.
+ */
+ISMPC_EXPORT double ismpc_footsteps_double_support(const ismpc_params_t *p, double T_s);
 
 /**
  * Reference velocity at time @p t (see the file comment for the profile's semantics).

@@ -34,7 +34,7 @@ static const field_t fields[] = {
     {"tail_residual", FIELD_ENUM, offsetof(ismpc_params_t, tail_residual), residual_words},
     DBL(delta), DBL(Tc), DBL(Tp), DBL(beta), DBL(h_c), DBL(g), DBL(mass),
     DBL(d_zx), DBL(d_zy), DBL(d_ax), DBL(d_ay), DBL(ell), DBL(theta_max),
-    DBL(Ts_bar), DBL(Ls_bar), DBL(v_bar), DBL(alpha), DBL(ss_fraction), DBL(T_ds), DBL(T_init_ds),
+    DBL(Ts_bar), DBL(Ls_bar), DBL(v_bar), DBL(alpha), DBL(ss_fraction), DBL(T_ss_min), DBL(T_ds), DBL(T_init_ds),
     {"max_footsteps", FIELD_INT, offsetof(ismpc_params_t, max_footsteps), NULL},
     {"qp_max_iterations", FIELD_INT, offsetof(ismpc_params_t, qp_max_iterations), NULL},
     {"fallback", FIELD_ENUM, offsetof(ismpc_params_t, fallback), fallback_words},
@@ -60,6 +60,7 @@ static void common_defaults(ismpc_params_t *p)
     p->alpha = 0.1;
     p->v_bar = 0.15;
     p->ss_fraction = 0.6;
+    p->T_ss_min = 0.0; /* the paper's split alone */
     p->T_ds = 0.1;
     p->T_init_ds = 1.0;
     p->max_footsteps = 16;
@@ -275,6 +276,7 @@ ismpc_status ismpc_params_validate(const ismpc_params_t *p, char *err, size_t er
     RANGE(v_bar, 0.0, 1, big, 0);
     RANGE(alpha, 0.0, 1, big, 0);
     RANGE(ss_fraction, 0.0, 1, 1.0, 1);
+    RANGE(T_ss_min, 0.0, 0, 100.0, 0);
     RANGE(T_ds, 0.0, 0, 100.0, 0);
     RANGE(T_init_ds, 0.0, 1, 100.0, 0);
     RANGE(fallback_weight, 0.0, 1, 1e12, 0);

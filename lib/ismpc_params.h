@@ -97,6 +97,9 @@ typedef struct {
     double v_bar;       /**< m/s, cruise velocity of rule (1), > 0 */
     double alpha;       /**< m/s, rule (1) slope parameter, > 0 */
     double ss_fraction; /**< single-support share of each generated step, in (0, 1) */
+    double T_ss_min;    /**< s, shortest single support of a generated step, >= 0 (default 0: the
+                             ss_fraction split alone); a step of T_s <= T_ss_min has no double
+                             support */
     double T_ds;        /**< s, double support after each explicit footstep lands, >= 0 */
     double T_init_ds;   /**< s, initial double support on both starting feet, > 0 */
     int max_footsteps;  /**< footstep variables the MPC workspace is sized for, in [1, 64] */

@@ -25,7 +25,7 @@
 #                            and the push tests sim_ode_push_<robot>.
 # Label `known_failing` (left out of `make test`, run by `make report`): the closed-loop ODE
 # runs that do not pass yet (sim_ode_closed_failing: falls, or soft-fallback QPs) and the
-# open-loop runs that fall or land outside the bounds (hrp4_cusp, hrp4_l, hrp4_speedup).
+# open-loop runs that fall or land outside the bounds (hrp4_cusp, hrp4_l).
 
 if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay)
   set(sim_src ${CMAKE_CURRENT_SOURCE_DIR}/tests/sim)
@@ -50,9 +50,9 @@ if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay)
   endfunction()
 
   # the open-loop ODE runs that do not pass yet
-  set(sim_ode_open_failing hrp4_cusp hrp4_l hrp4_speedup)
+  set(sim_ode_open_failing hrp4_cusp hrp4_l)
   # the closed-loop ODE runs that do not pass yet
-  set(sim_ode_closed_failing hrp4_speedup)
+  set(sim_ode_closed_failing) # none: all 14 walk
 
   # one test per scenario and set; the timeout: 60 s plus 20 s per second of robot time (the LIP
   # runs at ~10 x real time for HRP-4, ~40 x for NAO; the ODE plant at ~4-6 x)

@@ -17,16 +17,22 @@ typedef struct {
     ismpc_footsteps_t *fs;
 } gen_t;
 
-static void gen_open(gen_t *g, const char *preset)
+/* A generator for g->p as it is. */
+static void gen_init(gen_t *g)
 {
     char err[256] = "";
     size_t size;
-    ck_assert_int_eq(ismpc_params_preset(&g->p, preset), ISMPC_OK);
     size = ismpc_footsteps_work_size(&g->p);
     ck_assert(size > 0);
     g->mem = malloc(size);
     ck_assert_ptr_nonnull(g->mem);
     ck_assert_msg(ismpc_footsteps_init(&g->fs, g->mem, size, &g->p, err, sizeof err) == ISMPC_OK, "%s", err);
+}
+
+static void gen_open(gen_t *g, const char *preset)
+{
+    ck_assert_int_eq(ismpc_params_preset(&g->p, preset), ISMPC_OK);
+    gen_init(g);
 }
 
 static void gen_close(gen_t *g)
@@ -84,7 +90,7 @@ static void check_invariants(const ismpc_params_t *p, const ismpc_footsteps_requ
         const double cp = cos(prev_th), sp = sin(prev_th), h = 0.5 * p->ell;
         const double dx = c[j].x - prev_x, dy = c[j].y - prev_y;
         const double lx = cp * dx + sp * dy, ly = -sp * dx + cp * dy;
-        double T, path[3], tx, ty, bx, by, w;
+        double T, T_ss, path[3], tx, ty, bx, by, w;
         ck_assert_int_ne(c[j].foot, prev_foot);
         ck_assert(c[j].foot == ISMPC_FOOT_LEFT || c[j].foot == ISMPC_FOOT_RIGHT);
         /* timing */
@@ -92,7 +98,10 @@ static void check_invariants(const ismpc_params_t *p, const ismpc_footsteps_requ
         T = p->Ts_bar * (p->alpha + p->v_bar) / (p->alpha + sqrt(vel[0] * vel[0] + vel[1] * vel[1]));
         ck_assert_double_eq_tol(c[j].T_s, T, 1e-12);
         ck_assert_double_eq_tol(c[j].t_ss, prev_t + T, 1e-9);
-        ck_assert_double_eq_tol(c[j].t_land, c[j].t_ss - (1.0 - p->ss_fraction) * T, 1e-12);
+        /* single support: the ss_fraction split, at least T_ss_min, at most the step */
+        T_ss = fmax(p->ss_fraction * T, fmin(p->T_ss_min, T));
+        ck_assert_double_eq_tol(c[j].t_land, c[j].t_ss - (T - T_ss), 1e-12);
+        ck_assert(c[j].t_land <= c[j].t_ss && c[j].t_land > prev_t);
         ck_assert(c[j].t_ss <= r->t_now + p->Tp + ISMPC_FOOTSTEPS_TIME_TOL);
         /* kinematic constraint (7) */
         ck_assert_msg(lx >= -0.5 * p->d_ax - 1e-9 && lx <= 0.5 * p->d_ax + 1e-9, "step %d: x %g in frame", j + 1, lx);
@@ -159,6 +168,57 @@ START_TEST(test_rule_1_values)
     ismpc_params_preset(&p, "hrp4");
     ck_assert_int_eq(ismpc_footsteps_max_count(&p), 20);
     ck_assert_int_eq(ismpc_footsteps_max_count(NULL), 0);
+}
+END_TEST
+
+/* T_ss_min lengthens the single support of short steps only (ss_fraction 0.6 of the preset). */
+START_TEST(test_single_support_floor)
+{
+    /* 0.1 m/s (T_s 1.0 s), then 0.3 m/s (0.5 s), then 0.5 m/s (1/3 s, shorter than T_ss_min) */
+    const ismpc_velocity_segment_t seg[3] = {{0.0, 0.1, 0.0, 0.0}, {2.0, 0.3, 0.0, 0.0}, {3.5, 0.5, 0.0, 0.0}};
+    ismpc_footsteps_candidate_t c[CAP];
+    ismpc_footsteps_info_t info;
+    ismpc_footsteps_request_t r;
+    ismpc_params_t p;
+    gen_t g;
+    int j, F, seen_long = 0, seen_short = 0, seen_none = 0;
+    ismpc_params_preset(&p, "hrp4");
+    ck_assert_double_eq(p.T_ss_min, 0.0); /* the presets keep the paper's split */
+    /* T_ss_min = 0: the split, bit for bit as (1 - ss_fraction) T_s */
+    ck_assert(ismpc_footsteps_double_support(&p, 0.5) == (1.0 - p.ss_fraction) * 0.5);
+    ck_assert(ismpc_footsteps_double_support(&p, 0.8) == (1.0 - p.ss_fraction) * 0.8);
+    p.T_ss_min = 0.4;
+    ck_assert_double_eq_tol(ismpc_footsteps_double_support(&p, 1.0), 0.4, 1e-15); /* split */
+    ck_assert_double_eq_tol(ismpc_footsteps_double_support(&p, 2.0 / 3.0), 0.8 / 3.0, 1e-15);
+    ck_assert_double_eq_tol(ismpc_footsteps_double_support(&p, 0.5), 0.1, 1e-15); /* Sec. V */
+    ck_assert_double_eq(ismpc_footsteps_double_support(&p, 0.4), 0.0);
+    ck_assert_double_eq(ismpc_footsteps_double_support(&p, 0.3), 0.0); /* all single support */
+    ck_assert(isnan(ismpc_footsteps_double_support(NULL, 0.5)));
+    ck_assert(isnan(ismpc_footsteps_double_support(&p, 0.0)));
+    ck_assert(isnan(ismpc_footsteps_double_support(&p, NAN)));
+
+    ismpc_params_preset(&g.p, "hrp4");
+    g.p.T_ss_min = 0.4;
+    gen_init(&g);
+    request_at(&r, &g.p, seg, 3, ISMPC_FOOT_RIGHT, 0.0);
+    r.t_now = 1.0; /* the preview (3.2 s) reaches into the 0.5 m/s segment */
+    F = run(&g, &r, c, &info); /* the invariants check every t_land */
+    for (j = 0; j < F; j++) {
+        const double ds = c[j].t_ss - c[j].t_land;
+        if (fabs(c[j].T_s - 1.0) < 1e-12) {
+            ck_assert_double_eq_tol(ds, 0.4, 1e-12);
+            seen_long++;
+        } else if (fabs(c[j].T_s - 0.5) < 1e-12) {
+            ck_assert_double_eq_tol(ds, 0.1, 1e-12);
+            seen_short++;
+        } else {
+            ck_assert_double_eq_tol(c[j].T_s, 0.8 * 0.25 / 0.6, 1e-12);
+            ck_assert_double_eq_tol(ds, 0.0, 1e-12);
+            seen_none++;
+        }
+    }
+    ck_assert(seen_long > 0 && seen_short > 0 && seen_none > 0);
+    gen_close(&g);
 }
 END_TEST
 
@@ -692,6 +752,7 @@ int main(void)
     Suite *s = suite_create("footsteps");
     TCase *tc = tcase_create("footsteps");
     tcase_add_test(tc, test_rule_1_values);
+    tcase_add_test(tc, test_single_support_floor);
     tcase_add_test(tc, test_velocity_profile);
     tcase_add_test(tc, test_template_model_is_integrated_exactly);
     tcase_add_test(tc, test_timestamps_iterate_and_stop_at_the_preview);

@@ -68,6 +68,8 @@ START_TEST(test_set_parses_values_and_names_bad_ones)
     ck_assert_double_eq(p.pullback_max, 0.005);
     ck_assert_int_eq(ismpc_params_set(&p, "swing_height", "0.015", err, sizeof err), ISMPC_OK);
     ck_assert_double_eq(p.swing_height, 0.015);
+    ck_assert_int_eq(ismpc_params_set(&p, "T_ss_min", "0.4", err, sizeof err), ISMPC_OK);
+    ck_assert_double_eq(p.T_ss_min, 0.4);
     ck_assert_int_eq(ismpc_params_set(&p, "controller", "standard", err, sizeof err), ISMPC_OK);
     ck_assert_int_eq(p.controller, ISMPC_CONTROLLER_STANDARD);
 
@@ -110,6 +112,7 @@ START_TEST(test_validation_names_the_field)
     expect_invalid("d_ay", "-0.1", "d_ay");
     expect_invalid("theta_max", "3.5", "theta_max");
     expect_invalid("ss_fraction", "1", "ss_fraction");
+    expect_invalid("T_ss_min", "-0.1", "T_ss_min = -0.1 is out of range");
     expect_invalid("beta", "0", "beta");
     expect_invalid("g", "0", "g");
     expect_invalid("T_init_ds", "0", "T_init_ds");
