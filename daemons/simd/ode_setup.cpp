@@ -309,6 +309,17 @@ ismpc_status ode_plant_load(OdePlant *p, char *err, size_t errlen)
         p->substeps = 1;
     p->h = p->opt.period / p->substeps;
     contact_surface(p);
+    // the controllers' settings as derived from the options and the model
+    if (p->opt.foot_force_tc > 0.0 && foot_force_check(&p->ff_cfg) != 0) {
+        ode_plant_say(err, errlen, "ode plant: foot force control: setting %d of foot_force.h out of range "
+            "(model mass %g kg, period %g s)", -foot_force_check(&p->ff_cfg), p->mass, p->opt.period);
+        return ISMPC_ERR_PARAM;
+    }
+    if (p->opt.dcm_fb_gain > 0.0 && dcm_feedback_check(&p->df_cfg) != 0) {
+        ode_plant_say(err, errlen, "ode plant: DCM feedback: setting %d of dcm_feedback.h out of range "
+            "(period %g s, h_c %g m)", -dcm_feedback_check(&p->df_cfg), p->opt.period, p->opt.params.h_c);
+        return ISMPC_ERR_PARAM;
+    }
     return ISMPC_OK;
 }
 

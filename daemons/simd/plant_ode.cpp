@@ -66,7 +66,8 @@
  * several mm/s, which an unfiltered gain excites), and while the plan stands the offset returns to
  * zero. The reference the CoM integrator holds the robot to includes the offset.
  * run_closed_loop.sh gives K = 1.3 for NAO (nao_rotate then walks; 2 and unfiltered made
- * nao_circle fall); HRP-4 keeps 0 (hrp4_rotate still falls with it).
+ * nao_circle fall); HRP-4 keeps 0 (hrp4_rotate fell with it at K 1.3-3; it walks with ismpcd's
+ * pullback instead, lib/ismpc_mpc.h).
  *
  * A fall: a link other than the soles touches the ground, the torso frame drops below 50 % of
  * its standing height, or tilts more than 45 degrees from upright, or the state goes non-finite.
@@ -255,7 +256,7 @@ ismpc_status ode_apply_plan(void *self, const ismpc_plan_t *plan)
     }
     if (p->opt.com_int_gain > 0.0) {
         // with --com-integrator-dcm K the error is that of c + K v / omega (K = 1: the DCM)
-        const double tv = p->opt.com_int_dcm / std::sqrt(p->opt.params.g / p->opt.params.h_c);
+        const double tv = p->opt.com_int_dcm / p->df_cfg.omega; // omega = sqrt(g / h_c)
         for (int a = 0; a < 2; a++) {
             if (p->com_int_valid)
                 p->com_int[a] = std::clamp(p->com_int[a] + p->opt.com_int_gain * (p->com_ref_prev[a] - mcom[a] +

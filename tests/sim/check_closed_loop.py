@@ -429,7 +429,8 @@ def main():
     qp_fallback = sum(1 for p in log.plans() if p.fallback)
     # ismpcd's pullback (the hard QP solved from the model's prediction when the observed state's
     # DCM makes it infeasible, within pullback_max): hard-feasible plans, reported, not failed
-    pulled = [p.pullback_dcm for p in log.plans() if p.pullback_dcm > 0.0]
+    pulled_plans = [p for p in log.plans() if p.pullback_dcm > 0.0]
+    pulled = [p.pullback_dcm for p in pulled_plans]
     # survival from simd itself (its exit status, its own tick count, its fall fault), so that a
     # message lcm-logger lost cannot turn a walk into a fall; the log's completeness is checked
     # by check_lockstep above
@@ -443,8 +444,15 @@ def main():
               "qp_fallback": qp_fallback, "qp_pullback": len(pulled),
               "pullback_dcm_max": max(pulled) if pulled else 0.0})
     isd = log.last_status("ismpcd")
-    c.info(f"pullback ticks: {len(pulled)} in the log ({isd.pullbacks if isd is not None else '?'} by ismpcd's "
-           f"status), DCM left out max {1e3 * max(pulled) if pulled else 0.0:.3g} mm")
+    text = (f"pullback ticks: {len(pulled)} in the log ({isd.pullbacks if isd is not None else '?'} by ismpcd's "
+            f"status), DCM left out max {1e3 * max(pulled) if pulled else 0.0:.3g} mm")
+    if pulled_plans:
+        tick_us = np.array([p.tick_us for p in pulled_plans])
+        text += (f"; their ticks p50 {np.median(tick_us):.0f}, p99 {np.percentile(tick_us, 99):.0f}, "
+                 f"max {tick_us.max():.0f} us, re-solve iterations p50 "
+                 f"{np.median([p.qp_iterations for p in pulled_plans]):.0f}, DCM left out p50 "
+                 f"{1e3 * np.median(pulled):.3g} mm")
+    c.info(text)
     lcmtest.check_never_fallen(c, log)
     c.check("simd exited 0 (no fall, no fault)", args.simd_rc == "0", args.simd_rc or "?", "0")
     c.check("simd ran its whole --duration (its status' ticks)", sim_ticks == ticks, f"{sim_ticks} ticks",
