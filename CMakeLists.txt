@@ -81,7 +81,7 @@ target_compile_definitions(ismpc-bench PRIVATE ISMPC_SOURCE_DIR="${CMAKE_CURRENT
 
 # LCM types, daemons and the LCM tools ---------------------------------------------------------
 include(lcmtypes/lcmtypes.cmake)
-foreach(part daemons/ismpcd.cmake daemons/kinctl.cmake daemons/simd.cmake tools/lcmtools.cmake
+foreach(part daemons/common.cmake daemons/ismpcd.cmake daemons/kinctl.cmake daemons/simd.cmake tools/lcmtools.cmake
              tools/render.cmake)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part})
     include(${part})

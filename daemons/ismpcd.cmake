@@ -5,4 +5,4 @@ target_link_libraries(ismpcd_core PUBLIC ismpc ismpc_lcmtypes)
 
 add_executable(ismpcd daemons/ismpcd/ismpcd.c)
 target_compile_definitions(ismpcd PRIVATE _POSIX_C_SOURCE=200809L)
-target_link_libraries(ismpcd ismpcd_core ismpc_toolsupport)
+target_link_libraries(ismpcd ismpcd_core ismpc_common ismpc_toolsupport)

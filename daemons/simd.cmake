@@ -21,4 +21,4 @@ target_compile_definitions(simd PRIVATE _POSIX_C_SOURCE=200809L SIMD_VERSION="${
                            ISMPC_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_features(simd PRIVATE cxx_std_17)
 set_target_properties(simd PROPERTIES LINKER_LANGUAGE CXX)
-target_link_libraries(simd ismpc ismpc_lcmtypes ismpc_kinctl PkgConfig::ODE)
+target_link_libraries(simd ismpc ismpc_common ismpc_lcmtypes ismpc_kinctl PkgConfig::ODE)

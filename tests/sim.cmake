@@ -65,8 +65,7 @@ if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay)
     string(REGEX REPLACE "^[ \t]*duration[ \t]*=[ \t]*([0-9.]+).*" "\\1" dur "${dur}")
     string(REGEX REPLACE "\\..*" "" dur "${dur}")
     math(EXPR timeout "60 + 20 * ${dur}")
-    set(args --robot ${robot} --scenario ${sim_scn}/${scenario}.scn
-             --config ${CMAKE_CURRENT_SOURCE_DIR}/models/${robot}/gait.conf)
+    set(args --robot ${robot} --scenario ${sim_scn}/${scenario}.scn)
     ismpc_sim_test(sim_lip_${scenario} ${sim_port} ${timeout} "sim"
                    ${sim_src}/run_closed_loop.sh --out ${sim_out}/sim_lip_${scenario} ${sim_common}
                    ${args} --plant lip)

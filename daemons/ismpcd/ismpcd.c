@@ -53,6 +53,7 @@
 #include "ismpcd_input.h"
 #include "ismpcd_plan.h"
 #include "ismpc_qp_file.h"
+#include "ismpc_robot_conf.h"
 
 /** Most QPs --dump-qp writes. */
 #define ISMPCD_MAX_DUMPS 20
@@ -75,7 +76,8 @@ static void on_signal(int sig)
 
 typedef struct {
     /* options */
-    const char *lcm_url, *robot, *config, *prefix, *dump_dir;
+    const char *lcm_url, *robot, *config, *prefix, *dump_dir, *models;
+    int obs_gain_given; /* --observer-gain given: it overrides ismpcd.conf */
     int dumped; /* QPs written to dump_dir so far */
     ismpcd_swing_filter_t swing_filter;
     double obs_gain;
@@ -492,14 +494,17 @@ static void usage(FILE *f)
     fprintf(f,
             "usage: ismpcd [options]\n"
             "  -l, --lcm-url URL        LCM URL (default: $LCM_DEFAULT_URL or LCM's own default)\n"
-            "      --robot nao|hrp4     robot preset (default nao); HRP-4 runs at 200 Hz (delta 0.005)\n"
-            "      --config FILE        parameter overrides, `key = value` lines as in scenario files\n"
+            "      --robot nao|hrp4     the robot (default nao): its preset and its configuration\n"
+            "                           DIR/<robot>/{gait,robot,ismpcd}.conf (HRP-4: 200 Hz)\n"
+            "      --models DIR         the robots' folders (default $ISMPC_MODELS_DIR, else %s)\n"
+            "      --config FILE        overrides, `key = value` lines: parameters as in scenario\n"
+            "                           files and keys of the robot's .conf files\n"
             "      --channel-prefix P   channel prefix (default ISMPC_)\n"
             "      --lockstep           one tick per received state (default: real time at 1/delta)\n"
             "      --open-loop          run on the model's own state (default: measured CoM)\n"
             "      --observer-gain L    closed loop: start each tick from the model's prediction\n"
             "                           corrected by L x (measured - predicted) CoM position and\n"
-            "                           velocity, L in (0, 1] (default 1: the measured state)\n"
+            "                           velocity, L in (0, 1] (default: ismpcd.conf's observer_gain)\n"
             "      --cmd-timeout SEC    stop when no command came for SEC of robot time (default 1;\n"
             "                           0 disables)\n"
             "      --stats-interval SEC status period, wall clock (default 1)\n"
@@ -514,7 +519,7 @@ static void usage(FILE *f)
             "  -q, --quiet              no start-up line\n"
             "  -h, --help               this text\n"
             "exit codes: 0 stopped, 1 usage, 2 initialisation failed, 3 fault\n",
-            ISMPCD_MAX_DUMPS);
+            ismpc_models_dir(), ISMPCD_MAX_DUMPS);
 }
 
 static int parse_double(const char *opt, const char *s, double lo, double *out)
@@ -534,7 +539,7 @@ static int parse_double(const char *opt, const char *s, double lo, double *out)
 static int parse_options(ismpcd_t *d, int argc, char **argv)
 {
     enum { O_ROBOT = 256, O_CONFIG, O_PREFIX, O_LOCKSTEP, O_OPEN, O_TIMEOUT, O_STATS, O_DURATION,
-           O_EXITF, O_MLOCK, O_RTPRIO, O_DUMP, O_OBS };
+           O_EXITF, O_MLOCK, O_RTPRIO, O_DUMP, O_OBS, O_MODELS };
     static const struct option opts[] = {
         {"lcm-url", required_argument, 0, 'l'}, {"robot", required_argument, 0, O_ROBOT},
         {"config", required_argument, 0, O_CONFIG}, {"channel-prefix", required_argument, 0, O_PREFIX},
@@ -543,6 +548,7 @@ static int parse_options(ismpcd_t *d, int argc, char **argv)
         {"duration", required_argument, 0, O_DURATION}, {"exit-on-fault", no_argument, 0, O_EXITF},
         {"mlock", no_argument, 0, O_MLOCK}, {"rt-priority", required_argument, 0, O_RTPRIO},
         {"dump-qp", required_argument, 0, O_DUMP}, {"observer-gain", required_argument, 0, O_OBS},
+        {"models", required_argument, 0, O_MODELS},
         {"quiet", no_argument, 0, 'q'}, {"help", no_argument, 0, 'h'}, {0, 0, 0, 0}};
     int c;
     double v;
@@ -574,7 +580,9 @@ static int parse_options(ismpcd_t *d, int argc, char **argv)
         case O_EXITF: d->exit_on_fault = 1; break;
         case O_MLOCK: d->mlock = 1; break;
         case O_DUMP: d->dump_dir = optarg; break;
+        case O_MODELS: d->models = optarg; break;
         case O_OBS:
+            d->obs_gain_given = 1;
             if (parse_double("observer-gain", optarg, 0.0, &d->obs_gain) || d->obs_gain > 1.0 ||
                 d->obs_gain == 0.0) {
                 fprintf(stderr, "ismpcd: --observer-gain: must be in (0, 1]\n");
@@ -611,43 +619,51 @@ static int parse_options(ismpcd_t *d, int argc, char **argv)
     return 0;
 }
 
-/* Parameters: the preset, the daemon's rate for it, the overrides. */
+/* Parameters: the preset, the robot's configuration (models/<robot>/gait.conf, robot.conf,
+ * ismpcd.conf), then --config. The daemon's own defaults first: footstep adaptation on, the
+ * pullback and then the soft fallback for an infeasible hard QP (ismpc_mpc_solve()). */
 static int load_params(ismpcd_t *d)
 {
-    char err[320];
+    static const char *const robot_files[] = {"gait.conf", "robot.conf", "ismpcd.conf"};
+    ismpc_robot_figures_t fig;
+    ismpc_generator_conf_t gen;
+    const ismpc_conf_subject_t subjects[] = {
+        {ismpc_robot_figure_keys, ismpc_robot_figure_key_count, &fig},
+        {ismpc_generator_keys, ismpc_generator_key_count, &gen},
+        {ismpc_stabilizer_keys, ismpc_stabilizer_key_count, NULL}, /* simd's: skipped */
+    };
+    char err[400], path[1024];
+    size_t i;
     ismpc_params_preset(&d->p, d->robot);
-    if (!strcmp(d->robot, "hrp4"))
-        d->p.delta = 0.005; /* HRP-4's control rate is 200 Hz */
     d->p.beta = 1e4;                        /* footstep adaptation on */
     d->p.fallback = ISMPC_FALLBACK_SOFT;    /* documented fallback, reported in plan and status */
     d->p.pullback = ISMPC_PULLBACK_PREDICTION; /* before it, in closed loop (ismpc_mpc_solve()) */
-    if (d->config) {
-        char *text = NULL;
-        long n;
-        FILE *f = fopen(d->config, "rb");
-        if (!f) {
-            fprintf(stderr, "ismpcd: --config %s: %s\n", d->config, strerror(errno));
+    ismpc_conf_unset(ismpc_robot_figure_keys, ismpc_robot_figure_key_count, &fig);
+    gen.observer_gain = 1.0;
+    for (i = 0; i < sizeof robot_files / sizeof robot_files[0]; i++) {
+        if (!ismpc_robot_file(d->models, d->robot, robot_files[i], path, sizeof path)) {
+            fprintf(stderr, "ismpcd: --models %s: path too long\n", d->models ? d->models : "");
             return -1;
         }
-        if (fseek(f, 0, SEEK_END) == 0 && (n = ftell(f)) >= 0 && fseek(f, 0, SEEK_SET) == 0 &&
-            (text = malloc((size_t)n + 1)) != NULL && fread(text, 1, (size_t)n, f) == (size_t)n) {
-            text[n] = '\0';
-        } else {
-            free(text);
-            text = NULL;
-        }
-        fclose(f);
-        if (!text) {
-            fprintf(stderr, "ismpcd: --config %s: cannot read the file\n", d->config);
+        if (ismpc_conf_apply_file(path, &d->p, subjects, 3, err, sizeof err) != 0) {
+            fprintf(stderr, "ismpcd: robot configuration: %s\n", err);
             return -1;
         }
-        if (ismpc_scenario_parse_params(&d->p, text, d->config, err, sizeof err) != ISMPC_OK) {
-            fprintf(stderr, "ismpcd: %s\n", err);
-            free(text);
-            return -1;
-        }
-        free(text);
     }
+    if (d->config && ismpc_conf_apply_file(d->config, &d->p, subjects, 3, err, sizeof err) != 0) {
+        fprintf(stderr, "ismpcd: --config: %s\n", err);
+        return -1;
+    }
+    if (ismpc_conf_check_set(ismpc_robot_figure_keys, ismpc_robot_figure_key_count, &fig,
+                             "robot.conf", err, sizeof err) != 0) {
+        fprintf(stderr, "ismpcd: robot configuration of '%s': %s\n", d->robot, err);
+        return -1;
+    }
+    d->lim.vx_max = fig.vx_max;
+    d->lim.vy_max = fig.vy_max;
+    d->lim.omega_max = fig.omega_max;
+    if (!d->obs_gain_given)
+        d->obs_gain = gen.observer_gain;
     if (ismpc_params_validate(&d->p, err, sizeof err) != ISMPC_OK) {
         fprintf(stderr, "ismpcd: parameters: %s\n", err);
         return -1;

@@ -205,37 +205,37 @@ ismpc_status ode_plant_check_options(const simd_plant_options_t *opt, char *err,
         return ISMPC_ERR_PARAM;
     }
     if (!(opt->com_int_gain >= 0.0 && opt->com_int_gain <= 1.0)) {
-        ode_plant_say(err, errlen, "ode plant: CoM integrator gain %g (--com-integrator): must be in [0, 1]",
+        ode_plant_say(err, errlen, "ode plant: CoM integrator gain %g (stabilizer.conf com_integrator): must be in [0, 1]",
             opt->com_int_gain);
         return ISMPC_ERR_PARAM;
     }
     if (!(opt->com_int_dcm >= 0.0 && opt->com_int_dcm <= 1.0)) {
-        ode_plant_say(err, errlen, "ode plant: CoM integrator DCM share %g (--com-integrator-dcm): must be in [0, 1]",
+        ode_plant_say(err, errlen, "ode plant: CoM integrator DCM share %g (stabilizer.conf com_integrator_dcm): must be in [0, 1]",
             opt->com_int_dcm);
         return ISMPC_ERR_PARAM;
     }
     if (!(opt->foot_force_tc >= 0.0) || !std::isfinite(opt->foot_force_tc)) {
-        ode_plant_say(err, errlen, "ode plant: foot force control time constant %g s (--foot-force-control): "
+        ode_plant_say(err, errlen, "ode plant: foot force control time constant %g s (stabilizer.conf foot_force_tc): "
             "must be >= 0", opt->foot_force_tc);
         return ISMPC_ERR_PARAM;
     }
     if (!(opt->dcm_fb_gain == 0.0 || (opt->dcm_fb_gain > 1.0 && std::isfinite(opt->dcm_fb_gain)))) {
-        ode_plant_say(err, errlen, "ode plant: DCM feedback gain %g (--dcm-feedback): must be 0 (off) or > 1",
+        ode_plant_say(err, errlen, "ode plant: DCM feedback gain %g (stabilizer.conf dcm_feedback): must be 0 (off) or > 1",
             opt->dcm_fb_gain);
         return ISMPC_ERR_PARAM;
     }
     if (opt->dcm_fb_gain > 0.0 && (!(opt->dcm_fb_max > 0.0) || !std::isfinite(opt->dcm_fb_max))) {
-        ode_plant_say(err, errlen, "ode plant: DCM feedback bound %g m (--dcm-feedback-max): must be > 0",
+        ode_plant_say(err, errlen, "ode plant: DCM feedback bound %g m (stabilizer.conf dcm_feedback_max): must be > 0",
             opt->dcm_fb_max);
         return ISMPC_ERR_PARAM;
     }
     if (opt->dcm_fb_gain > 0.0 && (!(opt->dcm_fb_filter >= 0.0) || !std::isfinite(opt->dcm_fb_filter))) {
-        ode_plant_say(err, errlen, "ode plant: DCM feedback filter %g s (--dcm-feedback-filter): must be >= 0",
+        ode_plant_say(err, errlen, "ode plant: DCM feedback filter %g s (stabilizer.conf dcm_feedback_filter): must be >= 0",
             opt->dcm_fb_filter);
         return ISMPC_ERR_PARAM;
     }
     if (!(opt->servo_gain > 0.0) || !std::isfinite(opt->servo_gain)) {
-        ode_plant_say(err, errlen, "ode plant: servo gain %g 1/s (--servo-gain): must be > 0", opt->servo_gain);
+        ode_plant_say(err, errlen, "ode plant: servo gain %g 1/s (stabilizer.conf servo_gain): must be > 0", opt->servo_gain);
         return ISMPC_ERR_PARAM;
     }
     if (!(opt->params.h_c > 0.0) || !(opt->params.g > 0.0) || !std::isfinite(opt->params.h_c) ||

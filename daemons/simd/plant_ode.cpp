@@ -14,7 +14,7 @@
  * +-velocity limit), dParamFMax = the URDF effort limit, q_target the target at the start of the
  * step and qd_ff its mean velocity over the step. The velocity motor is implicit (a constraint
  * ODE solves with the contacts), so a stiff servo costs no stability; Kp only sets how fast a
- * tracking error decays, by (1 - h Kp) per step: Kp = 200/s (--servo-gain), a 5 ms time
+ * tracking error decays, by (1 - h Kp) per step: Kp = 200/s (servo_gain), a 5 ms time
  * constant, 0.2 of the deadbeat 1/h at h = 1 ms, well below the 2/h where the discrete loop
  * would go unstable (walking results did not change between 200/s and 1000/s). NAO's RHipYawPitch mimics
  * LHipYawPitch (one motor on the real robot): kinctl outputs the same target for both hinges,
@@ -28,24 +28,24 @@
  * start's static values: ZMP under the CoM, the weight shared equally. CoM and its velocity are
  * the mass-weighted sums over the ODE bodies at the end of the period.
  *
- * CoM integrator (--com-integrator G, default 0: off): kinctl's CoM target is the plan's plus
+ * CoM integrator (stabilizer.conf com_integrator G, 0: off): kinctl's CoM target is the plan's plus
  * I_k = I_{k-1} + G (c_ref(t_k) - c_meas(t_k)) per axis (x, y), c_ref(t_k) the previous plan's CoM
  * reference for now, bounded to +-COM_INT_MAX. kinctl solves on its own model, whose CoM leads the
  * simulated robot's (servo lag, contact compliance: mm, and more while the swing leg moves); the
  * closed-loop MPC re-anchors on the measured CoM every tick, so that lead reads as a disturbance
  * every tick and the footsteps drift to their bounds. With the integrator the measured CoM meets
- * the plan to tens of um per tick. It is for closed-loop walking (run_closed_loop.sh gives G =
+ * the plan to tens of um per tick. It is for closed-loop walking (models/<robot>/stabilizer.conf gives G =
  * 0.5 for HRP-4 and 0.3 for NAO, which rings at higher gains; 1 would deadbeat the error); against an open-loop plan, which ignores where the
  * robot is, it would hold the robot onto the LIP trajectory against the physics (the measured ZMP
- * differs from the LIP's by cm in single support) and is left off. --com-integrator-dcm K
+ * differs from the LIP's by cm in single support) and is left off. com_integrator_dcm K
  * (default 0) integrates the error of c + K v / omega instead, omega = sqrt(g / h_c) (K = 1: the
  * divergent component of motion): a velocity error, such as the 4-7 mm/s NAO's CoM gains at
  * lift-off, is then corrected before it shows as a position error, and before the MPC, which
- * re-anchors on the measured CoM, has to take it with the landing footstep. run_closed_loop.sh
+ * re-anchors on the measured CoM, has to take it with the landing footstep. models/<robot>/stabilizer.conf
  * gives K = 0.5 for NAO (nao_diagonal and nao_l then walk without a soft-fallback QP); HRP-4 keeps
  * 0 (at 0.2 its cusp walk needs the fallback, at 0.5 it falls).
  *
- * Foot force difference control (--foot-force-control TAU, default 0: off; foot_force.h): in
+ * Foot force difference control (stabilizer.conf foot_force_tc TAU, 0: off; foot_force.h): in
  * double support the robot's weight is shared between the soles as the contact compliance and
  * the legs' kinematics make it, not as the plan means: measured, the sole the plan lifts still
  * carries a quarter of the weight at lift-off (NAO 14 of 52 N, HRP-4 90 of 373 N) with the plan's
@@ -53,19 +53,19 @@
  * ZMP jumps 15-30 mm outwards and the CoM gains 10-20 mm/s towards the swing side, which the MPC
  * of a long single support cannot absorb. In the double support before a lift-off the control
  * raises the reference of the sole that lifts (at most 5 mm) while it carries more than the
- * share of the plan's ZMP; it is for closed-loop walking (run_closed_loop.sh gives TAU = 0.03 s).
+ * share of the plan's ZMP; it is for closed-loop walking (models/<robot>/stabilizer.conf gives TAU = 0.03 s).
  *
- * DCM feedback (--dcm-feedback K, default 0: off; dcm_feedback.h): the MPC keeps its ZMP inside
+ * DCM feedback (stabilizer.conf dcm_feedback K, 0: off; dcm_feedback.h): the MPC keeps its ZMP inside
  * the d_z box (NAO +-15 mm around the sole centre, the sole itself is 0.160 x 0.088 m), and in
  * a long single support at the box's inner edge, so a DCM error towards the swing side is left
  * to the landing footstep, where it has grown by e^(omega T_ss) (x100 in NAO's turn in place).
  * The feedback asks for a ZMP shift K (xi_meas - xi_ref) beyond the plan's (bounded by
- * --dcm-feedback-max, 20 mm per world axis: NAO's box edge plus 20 mm is 9 mm inside the sole) and
+ * dcm_feedback_max, 20 mm per world axis: NAO's box edge plus 20 mm is 9 mm inside the sole) and
  * realises it by moving kinctl's CoM target along the LIP driven by the shift; the error is
- * low-pass filtered (--dcm-feedback-filter, 0.05 s: NAO's CoM velocity rings at 4-5 Hz by
+ * low-pass filtered (dcm_feedback_filter, 0.05 s: NAO's CoM velocity rings at 4-5 Hz by
  * several mm/s, which an unfiltered gain excites), and while the plan stands the offset returns to
  * zero. The reference the CoM integrator holds the robot to includes the offset.
- * run_closed_loop.sh gives K = 1.3 for NAO (nao_rotate then walks; 2 and unfiltered made
+ * models/<robot>/stabilizer.conf gives K = 1.3 for NAO (nao_rotate then walks; 2 and unfiltered made
  * nao_circle fall); HRP-4 keeps 0 (hrp4_rotate fell with it at K 1.3-3; it walks with ismpcd's
  * pullback instead, lib/ismpc_mpc.h).
  *
@@ -255,7 +255,7 @@ ismpc_status ode_apply_plan(void *self, const ismpc_plan_t *plan)
         }
     }
     if (p->opt.com_int_gain > 0.0) {
-        // with --com-integrator-dcm K the error is that of c + K v / omega (K = 1: the DCM)
+        // with com_integrator_dcm K the error is that of c + K v / omega (K = 1: the DCM)
         const double tv = p->opt.com_int_dcm / p->df_cfg.omega; // omega = sqrt(g / h_c)
         for (int a = 0; a < 2; a++) {
             if (p->com_int_valid)

@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "ismpc_channels.h"
+#include "ismpc_robot_conf.h"
 
 #ifndef SIMD_VERSION
 #define SIMD_VERSION "unknown"
@@ -35,10 +36,14 @@ void simd_usage(FILE *out)
                 simd_plant_at(i)->description);
     fprintf(out,
             "      --scenario FILE        start (com, footsteps), pushes and duration of a scenario\n"
-            "      --config FILE          parameter overrides, 'key = value' lines (h_c, mass, ...)\n"
+            "      --config FILE          overrides, 'key = value' lines: parameters (h_c, mass, ...)\n"
+            "                             and keys of the robot's .conf files (stabilizer gains, ...)\n"
+            "      --models DIR           the robots' folders: the robot's configuration is\n"
+            "                             DIR/<robot>/{gait,robot,stabilizer}.conf (default\n"
+            "                             $ISMPC_MODELS_DIR, else the build's models/)\n"
             "      --channel-prefix STR   channel prefix (default ISMPC_)\n"
             "      --lockstep             wait for the plan answering each state (default: real time)\n"
-            "      --period SEC           control period (default 0.01 nao, 0.005 hrp4)\n"
+            "      --period SEC           control period (default: the robot's delta, gait.conf)\n"
             "      --dt SEC               physics substep (default 0.001; ode: the period is cut into\n"
             "                             ceil(period / dt) equal steps)\n"
             "      --zmp-lag SEC          lip: first-order lag of the actual ZMP (default 0: none)\n"
@@ -49,23 +54,6 @@ void simd_usage(FILE *out)
             "      --stepper world|quick  ode: dWorldStep (default; exact contact forces) or\n"
             "                             dWorldQuickStep (iterative, faster)\n"
             "      --quick-iterations N   ode: dWorldQuickStep iterations (default 50)\n"
-            "      --servo-gain KP        ode: joint position servo gain, 1/s (default 200)\n"
-            "      --com-integrator G     ode: integral of the measured CoM's error against the plan\n"
-            "                             added to kinctl's CoM target, gain G in [0, 1] per period\n"
-            "                             (default 0: none; for closed-loop walking, 0.3)\n"
-            "      --com-integrator-dcm K  ode: the integrator takes the error of c + K v / omega\n"
-            "                             (K in [0, 1]; 1: the DCM; default 0: the CoM position)\n"
-            "      --foot-force-control TAU  ode: in double support, drive the soles' normal-force\n"
-            "                             difference to the share the plan's ZMP asks for (the sole\n"
-            "                             about to lift unloaded before it lifts), error time\n"
-            "                             constant TAU s (default 0: off; closed-loop walking: 0.03)\n"
-            "      --dcm-feedback K       ode: ZMP shift K (xi - xi_ref) (K > 1; DCM xi = c + v / omega),\n"
-            "                             realised by moving kinctl's CoM target along the LIP;\n"
-            "                             off while the plan stands (default 0: off; closed-loop\n"
-            "                             walking, NAO: 1.3)\n"
-            "      --dcm-feedback-max M   ode: bound on that ZMP shift per axis, m (default 0.02)\n"
-            "      --dcm-feedback-filter TAU  ode: low-pass time constant of the DCM error, s\n"
-            "                             (default 0.05)\n"
             "      --duration SEC         robot time to stop at (default: the scenario's, else none)\n"
             "      --lockstep-timeout-ms N  lockstep: fault when no answer within N ms (default 10000)\n"
             "      --start-timeout-ms N   lockstep: wait N ms for ismpcd READY (default 30000)\n"
@@ -133,8 +121,7 @@ enum {
     OPT_ROBOT = 256, OPT_PLANT, OPT_SCENARIO, OPT_CONFIG, OPT_PREFIX, OPT_LOCKSTEP, OPT_PERIOD,
     OPT_DT, OPT_ZMP_LAG, OPT_DURATION, OPT_LOCKSTEP_TIMEOUT, OPT_START_TIMEOUT, OPT_RT_FACTOR,
     OPT_STATS_INTERVAL, OPT_EXIT_ON_FAULT, OPT_VERSION, OPT_MODEL, OPT_POSTURE, OPT_STEPPER,
-    OPT_QUICK_ITERATIONS, OPT_SERVO_GAIN, OPT_COM_INTEGRATOR, OPT_COM_INTEGRATOR_DCM, OPT_FOOT_FORCE,
-    OPT_DCM_FEEDBACK, OPT_DCM_FEEDBACK_MAX, OPT_DCM_FEEDBACK_FILTER
+    OPT_QUICK_ITERATIONS, OPT_MODELS
 };
 
 int simd_parse_args(int argc, char **argv, simd_options_t *o)
@@ -154,13 +141,7 @@ int simd_parse_args(int argc, char **argv, simd_options_t *o)
         {"posture", required_argument, NULL, OPT_POSTURE},
         {"stepper", required_argument, NULL, OPT_STEPPER},
         {"quick-iterations", required_argument, NULL, OPT_QUICK_ITERATIONS},
-        {"servo-gain", required_argument, NULL, OPT_SERVO_GAIN},
-        {"com-integrator", required_argument, NULL, OPT_COM_INTEGRATOR},
-        {"com-integrator-dcm", required_argument, NULL, OPT_COM_INTEGRATOR_DCM},
-        {"foot-force-control", required_argument, NULL, OPT_FOOT_FORCE},
-        {"dcm-feedback", required_argument, NULL, OPT_DCM_FEEDBACK},
-        {"dcm-feedback-max", required_argument, NULL, OPT_DCM_FEEDBACK_MAX},
-        {"dcm-feedback-filter", required_argument, NULL, OPT_DCM_FEEDBACK_FILTER},
+        {"models", required_argument, NULL, OPT_MODELS},
         {"duration", required_argument, NULL, OPT_DURATION},
         {"lockstep-timeout-ms", required_argument, NULL, OPT_LOCKSTEP_TIMEOUT},
         {"start-timeout-ms", required_argument, NULL, OPT_START_TIMEOUT},
@@ -185,13 +166,6 @@ int simd_parse_args(int argc, char **argv, simd_options_t *o)
     o->zmp_lag = 0.0;
     o->stepper = SIMD_STEPPER_WORLD;
     o->quick_iterations = SIMD_PLANT_QUICK_ITERATIONS_DEFAULT;
-    o->servo_gain = SIMD_PLANT_SERVO_GAIN_DEFAULT;
-    o->com_int_gain = 0.0;
-    o->foot_force_tc = 0.0;
-    o->com_int_dcm = 0.0;
-    o->dcm_fb_gain = 0.0;
-    o->dcm_fb_max = 0.02;
-    o->dcm_fb_filter = 0.05;
     o->duration = -1.0;
     o->lockstep_timeout_ms = 10000;
     o->start_timeout_ms = 30000;
@@ -247,27 +221,7 @@ int simd_parse_args(int argc, char **argv, simd_options_t *o)
         case OPT_QUICK_ITERATIONS:
             bad = parse_int("quick-iterations", optarg, 1, 100000L, &o->quick_iterations) != 0;
             break;
-        case OPT_SERVO_GAIN:
-            bad = parse_double("servo-gain", optarg, 0.0, 1, 1e6, &o->servo_gain) != 0;
-            break;
-        case OPT_COM_INTEGRATOR:
-            bad = parse_double("com-integrator", optarg, 0.0, 0, 1.0, &o->com_int_gain) != 0;
-            break;
-        case OPT_COM_INTEGRATOR_DCM:
-            bad = parse_double("com-integrator-dcm", optarg, 0.0, 0, 1.0, &o->com_int_dcm) != 0;
-            break;
-        case OPT_FOOT_FORCE:
-            bad = parse_double("foot-force-control", optarg, 0.0, 0, 10.0, &o->foot_force_tc) != 0;
-            break;
-        case OPT_DCM_FEEDBACK:
-            bad = parse_double("dcm-feedback", optarg, 0.0, 0, 100.0, &o->dcm_fb_gain) != 0;
-            break;
-        case OPT_DCM_FEEDBACK_MAX:
-            bad = parse_double("dcm-feedback-max", optarg, 0.0, 1, 0.2, &o->dcm_fb_max) != 0;
-            break;
-        case OPT_DCM_FEEDBACK_FILTER:
-            bad = parse_double("dcm-feedback-filter", optarg, 0.0, 0, 10.0, &o->dcm_fb_filter) != 0;
-            break;
+        case OPT_MODELS: o->models_dir = optarg; break;
         case OPT_DURATION:
             bad = parse_double("duration", optarg, 0.0, 1, 1e7, &o->duration) != 0;
             break;
@@ -367,6 +321,58 @@ static int start_from_footsteps(const ismpc_scenario_t *sc, const char *path, is
     return 0;
 }
 
+/* The robot's configuration (models/<robot>/gait.conf, robot.conf, stabilizer.conf), then
+ * --config, onto po->params (the preset or the scenario's): the stabilizer's gains and the sole
+ * size into the plant options. */
+static int load_robot_config(const simd_options_t *o, simd_plant_options_t *po, char *err,
+                             size_t errlen)
+{
+    static const char *const robot_files[] = {"gait.conf", "robot.conf", "stabilizer.conf"};
+    ismpc_robot_figures_t fig;
+    ismpc_stabilizer_conf_t stab;
+    const ismpc_conf_subject_t subjects[] = {
+        {ismpc_robot_figure_keys, ismpc_robot_figure_key_count, &fig},
+        {ismpc_stabilizer_keys, ismpc_stabilizer_key_count, &stab},
+        {ismpc_generator_keys, ismpc_generator_key_count, NULL}, /* ismpcd's: skipped */
+    };
+    char path[1024], why[400];
+    size_t i;
+    ismpc_conf_unset(ismpc_robot_figure_keys, ismpc_robot_figure_key_count, &fig);
+    ismpc_conf_unset(ismpc_stabilizer_keys, ismpc_stabilizer_key_count, &stab);
+    for (i = 0; i < sizeof robot_files / sizeof robot_files[0]; i++) {
+        if (!ismpc_robot_file(o->models_dir, po->params.robot, robot_files[i], path, sizeof path)) {
+            snprintf(err, errlen, "--models %s: path too long", o->models_dir ? o->models_dir : "");
+            return -1;
+        }
+        if (ismpc_conf_apply_file(path, &po->params, subjects, 3, why, sizeof why) != 0) {
+            snprintf(err, errlen, "robot configuration: %s", why);
+            return -1;
+        }
+    }
+    if (o->config_path &&
+        ismpc_conf_apply_file(o->config_path, &po->params, subjects, 3, why, sizeof why) != 0) {
+        snprintf(err, errlen, "--config: %s", why);
+        return -1;
+    }
+    if (ismpc_conf_check_set(ismpc_robot_figure_keys, ismpc_robot_figure_key_count, &fig,
+                             "robot.conf", why, sizeof why) != 0 ||
+        ismpc_conf_check_set(ismpc_stabilizer_keys, ismpc_stabilizer_key_count, &stab,
+                             "stabilizer.conf", why, sizeof why) != 0) {
+        snprintf(err, errlen, "robot configuration of '%s': %s", po->params.robot, why);
+        return -1;
+    }
+    po->sole_size[0] = fig.sole_length;
+    po->sole_size[1] = fig.sole_width;
+    po->servo_gain = stab.servo_gain;
+    po->com_int_gain = stab.com_integrator;
+    po->com_int_dcm = stab.com_integrator_dcm;
+    po->foot_force_tc = stab.foot_force_tc;
+    po->dcm_fb_gain = stab.dcm_feedback;
+    po->dcm_fb_max = stab.dcm_feedback_max;
+    po->dcm_fb_filter = stab.dcm_feedback_filter;
+    return 0;
+}
+
 int simd_load_setup(const simd_options_t *o, const char *scenario_path, simd_setup_t *setup,
                     char *err, size_t errlen)
 {
@@ -410,20 +416,9 @@ int simd_load_setup(const simd_options_t *o, const char *scenario_path, simd_set
         return SIMD_EXIT_USAGE;
     }
 
-    if (o->config_path) {
-        text = read_text_file("config", o->config_path, err, errlen);
-        if (!text) {
-            free(sc);
-            return SIMD_EXIT_INIT;
-        }
-        if (ismpc_scenario_parse_params(&po->params, text, o->config_path, why, sizeof why) !=
-            ISMPC_OK) {
-            snprintf(err, errlen, "%s", why);
-            free(text);
-            free(sc);
-            return SIMD_EXIT_INIT;
-        }
-        free(text);
+    if (load_robot_config(o, po, err, errlen) != 0) {
+        free(sc);
+        return SIMD_EXIT_INIT;
     }
 
     /* standing start: the scenario's first two footsteps, else the feet ell apart about the
@@ -458,14 +453,7 @@ int simd_load_setup(const simd_options_t *o, const char *scenario_path, simd_set
     po->posture_path = o->posture_path;
     po->stepper = o->stepper;
     po->quick_iterations = o->quick_iterations;
-    po->servo_gain = o->servo_gain;
-    po->com_int_gain = o->com_int_gain;
-    po->foot_force_tc = o->foot_force_tc;
-    po->com_int_dcm = o->com_int_dcm;
-    po->dcm_fb_gain = o->dcm_fb_gain;
-    po->dcm_fb_max = o->dcm_fb_max;
-    po->dcm_fb_filter = o->dcm_fb_filter;
-    po->period = o->period > 0.0 ? o->period : (strcmp(po->params.robot, "hrp4") == 0 ? 0.005 : 0.01);
+    po->period = o->period > 0.0 ? o->period : po->params.delta;
     po->dt = o->dt;
     po->zmp_lag = o->zmp_lag;
     if (po->dt > po->period * (1.0 + 1e-12)) {

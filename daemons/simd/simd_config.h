@@ -28,6 +28,7 @@ typedef struct {
     const char *plant;         /**< plant name */
     const char *scenario_path; /**< NULL: none */
     const char *config_path;   /**< NULL: none */
+    const char *models_dir;    /**< --models, NULL: ismpc_models_dir() */
     const char *prefix;        /**< channel prefix */
     int lockstep;              /**< 1: lockstep, 0: real time */
     double period;             /**< s, control period; 0 until resolved from the robot */
@@ -37,13 +38,6 @@ typedef struct {
     const char *posture_path;  /**< --posture, NULL: the robot's default posture (ODE plant) */
     int stepper;               /**< SIMD_STEPPER_* (--stepper) */
     int quick_iterations;      /**< --quick-iterations */
-    double servo_gain;         /**< 1/s, --servo-gain */
-    double com_int_gain;       /**< --com-integrator */
-    double foot_force_tc;      /**< --foot-force-control */
-    double com_int_dcm;        /**< --com-integrator-dcm */
-    double dcm_fb_gain;        /**< --dcm-feedback */
-    double dcm_fb_max;         /**< m, --dcm-feedback-max */
-    double dcm_fb_filter;      /**< s, --dcm-feedback-filter */
     double duration;           /**< s, robot time to stop at; < 0: scenario's or none */
     int lockstep_timeout_ms;   /**< ms */
     int start_timeout_ms;      /**< ms */

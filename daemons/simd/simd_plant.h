@@ -71,6 +71,8 @@ typedef struct {
     double dcm_fb_filter;      /**< s, time constant of the DCM feedback's error filter, >= 0 */
     double foot_force_tc;      /**< s, time constant of the foot force difference control
                                     (daemons/kinctl/foot_force.h), >= 0 (0: off); ODE plant only */
+    double sole_size[2];       /**< m, the sole rectangle (length, width: robot.conf); a physics
+                                    plant checks its model against it */
     double period;             /**< s, control period: one step(), > 0 */
     double dt;                 /**< s, physics substep, in (0, period] */
     double zmp_lag;            /**< s, first-order lag of the actual ZMP behind the commanded one,

@@ -9,7 +9,8 @@
 #          [--config FILE] [--duration SEC] [--push "T FX FY DT"]... [--expect-fall] [--open-loop]
 #   --robot      must match the scenario's `robot` (default: the scenario's)
 #   --plant      simd's plant (default lip)
-#   --config     parameter overrides given to both ismpcd and simd (models/<robot>/gait.conf)
+#   --config     overrides given to both ismpcd and simd on top of the robot's configuration
+#                (a push search's `beta = inf`, say)
 #   --duration   robot time simd runs (default: the scenario's `duration`)
 #   --push       a push on the torso (the CoM for the LIP plant): start T (s, robot time), force
 #                FX FY (N, world frame), for DT s; repeatable. Given to simd as `push` lines of a
@@ -17,14 +18,8 @@
 #   --expect-fall  a fall is the expected outcome (the push search probing past the limit): the
 #                run still fails, but a fall is not reported as simd misbehaving
 #   --open-loop  ismpcd --open-loop: the MPC runs on its own model, not on the measured CoM
-# Closed loop on the ODE plant: ismpcd --observer-gain 0.1 (the MPC's state observer) and simd
-# --com-integrator 0.5 for HRP-4, 0.3 for NAO (CoM tracking of the whole-body controller; the
-# light NAO rings at higher gains) with --com-integrator-dcm 0.5 for NAO, 0 for HRP-4 (the
-# integrator on c + 0.5 v / omega: NAO's lift-off velocity errors), and simd
-# --foot-force-control 0.03 (the sole about to lift unloaded in double support), and for NAO
-# --dcm-feedback 1.3 (a ZMP shift beyond the MPC's box against DCM errors; HRP-4: off); see
-# ismpcd.c and plant_ode.cpp for why. Override with CL_OBSERVER_GAIN / CL_COM_INTEGRATOR /
-# CL_COM_INTEGRATOR_DCM / CL_FOOT_FORCE / CL_DCM_FEEDBACK (0: off).
+# Both daemons load the robot's configuration (models/<robot>/*.conf) themselves, as a user's
+# `ismpcd --robot R` and `simd --robot R` do: this driver sets no gain or option of its own.
 # COMMON-OPTIONS: see tests/daemons/lib.sh. Run inside tools/netns-run; exit 0 pass, 1 fail,
 # 2 set-up error.
 . "$(dirname "$0")/../daemons/lib.sh"
@@ -73,15 +68,6 @@ SCN="$OUT/scenario.scn"
     for p in "${PUSHES[@]}"; do echo "push = $p"; done
 } >"$SCN"
 CONFIG_OPT=(${CONFIG:+--config "$CONFIG"})
-ISMPCD_CL=() SIMD_CL=()
-if [ "$PLANT" = ode ] && [ ${#OPEN_LOOP[@]} = 0 ]; then
-    ISMPCD_CL=(--observer-gain "${CL_OBSERVER_GAIN:-0.1}")
-    case "$ROBOT" in hrp4) com_int=0.5 com_dcm=0 dcm_fb=0 ;; *) com_int=0.3 com_dcm=0.5 dcm_fb=1.3 ;; esac
-    SIMD_CL=(--com-integrator "${CL_COM_INTEGRATOR:-$com_int}"
-             --com-integrator-dcm "${CL_COM_INTEGRATOR_DCM:-$com_dcm}"
-             --foot-force-control "${CL_FOOT_FORCE:-0.03}")
-    SIMD_CL+=(--dcm-feedback "${CL_DCM_FEEDBACK:-$dcm_fb}")
-fi
 # ismpcd's bound is past simd's (its --duration counts from the first state; simd's last state
 # is one period before its own); it is stopped by SIGINT. Integer seconds for ismpcd.
 GEN_DURATION=$(awk -v d="$DURATION" 'BEGIN { printf "%d", d + 2.999 }')
@@ -89,12 +75,12 @@ WALL=$(awk -v d="$DURATION" 'BEGIN { printf "%d", 60 + 10 * d }') # s wall, gene
 
 start_logger
 NICE=$LOCKSTEP_NICE start ismpcd "$WALL" "$ISMPCD" --lockstep "${OPEN_LOOP[@]}" --robot "$ROBOT" "${CONFIG_OPT[@]}" \
-    "${ISMPCD_CL[@]}" --duration "$GEN_DURATION"
+    --duration "$GEN_DURATION"
 wait_status ismpcd READY 10 && wait_logging 5 || exit 1
 # the player first: it only publishes on states, so it must be listening before simd starts
 start cmd "$WALL" "$CMD" --scenario "$SCN"
 NICE=$LOCKSTEP_NICE start simd "$WALL" "$SIMD" --lockstep --plant "$PLANT" --robot "$ROBOT" \
-    --scenario "$SCN" "${CONFIG_OPT[@]}" "${SIMD_CL[@]}" --duration "$DURATION" \
+    --scenario "$SCN" "${CONFIG_OPT[@]}" --duration "$DURATION" \
     --lockstep-timeout-ms "$((2000 * SCALE))"
 t0=$(date +%s.%N)
 if [ "$EXPECT_FALL" = 1 ]; then finish simd 0 3; else finish simd 0; fi
