@@ -22,17 +22,18 @@ static double interval_integral(double eta, double delta, double lam, double lam
 ismpc_status ismpc_feasibility_bounds(const ismpc_params_t *p, const ismpc_footplan_t *plan, long tick,
                                       int axis, double *xu_min, double *xu_max)
 {
-    double eta, delta, lam, lo = 0.0, hi = 0.0, tail = 0.0, lam_i = 1.0;
+    double eta, delta, lam, mu, lo = 0.0, hi = 0.0, tail = 0.0, lam_i = 1.0, held = 0.0;
+    double c_C = 0.0, c_P;
     int i, C, P;
     if (!p || !plan || !xu_min || !xu_max || axis < 0 || axis > 1)
         return ISMPC_ERR_ARG;
+    if (p->tail == ISMPC_TAIL_PERIODIC)
+        return ISMPC_ERR_UNSUPPORTED; /* (22): the tail repeats the planned ZMP, see the header */
     eta = ismpc_params_eta(p);
     delta = p->delta;
     lam = exp(-eta * delta);
     C = ismpc_params_control_ticks(p);
-    P = ismpc_params_preview_ticks(p);
-    if (p->tail_residual != ISMPC_RESIDUAL_TRUNCATED)
-        return ISMPC_ERR_UNSUPPORTED;
+    P = p->tail == ISMPC_TAIL_ANTICIPATIVE ? ismpc_params_preview_ticks(p) : C;
     for (i = 0; i < P; i++) {
         ismpc_region_t r, rn;
         double c0, c1, h;
@@ -55,11 +56,46 @@ ismpc_status ismpc_feasibility_bounds(const ismpc_params_t *p, const ismpc_footp
         }
         lam_i *= lam;
     }
+    mu = pow(lam, C); /* e^{-eta Tc} */
     {
-        /* residual: the tail stays at the centre reached at t_k + Tp */
+        /* region at t_k + Tc: the last ZMP sample the QP constrains */
+        ismpc_region_t r;
+        ismpc_timeline_region(plan, tick + C, &r);
+        if (fabs(sin(r.theta)) > 1e-12)
+            return ISMPC_ERR_UNSUPPORTED;
+        c_C = center_of(plan, &r, axis);
+        held = axis == 0 ? r.half_x : r.half_y;
+    }
+    if (p->tail == ISMPC_TAIL_TRUNCATED) {
+        /* (20): the ZMP stays at x_z(t_k + Tc), anywhere in its region: the point term
+         * e^{-eta Tc} x_z(t_k + Tc) takes the bounds of that region (width d_z in all) */
+        *xu_min = lo + mu * (c_C - held);
+        *xu_max = hi + mu * (c_C + held);
+        return ISMPC_OK;
+    }
+    {
         ismpc_region_t r;
         ismpc_timeline_region(plan, tick + P, &r);
-        tail += lam_i * center_of(plan, &r, axis);
+        c_P = center_of(plan, &r, axis);
+    }
+    if (p->tail_residual == ISMPC_RESIDUAL_TRUNCATED) {
+        /* residual: the tail stays at the centre reached at t_k + Tp */
+        tail += lam_i * c_P;
+    } else {
+        /* residual periodic: the centre's motion over [Tc, Tp) repeated with period T' = Tp - Tc,
+         * shifted by D = c(Tp) - c(Tc) each period: sum_n mu'^n (S0 + n D mu (1 - mu')) with
+         * mu' = e^{-eta T'} and S0 the tail integral over [Tc, Tp) */
+        const double mup = pow(lam, P - C);
+        if (!(mup < 1.0))
+            return ISMPC_ERR_UNSUPPORTED;
+        tail = tail / (1.0 - mup) + (c_P - c_C) * mu * mup / (1.0 - mup);
+    }
+    if (p->tail_form == ISMPC_TAIL_FORM_VELOCITY) {
+        /* (18) with the centre velocities: the tail is the centre offset by x_z(t_k + Tc) - c(Tc),
+         * constant over the whole tail, so it adds e^{-eta Tc} (x_z(t_k + Tc) - c(Tc)) */
+        *xu_min = lo + tail - mu * held;
+        *xu_max = hi + tail + mu * held;
+        return ISMPC_OK;
     }
     *xu_min = lo + tail; /* eq. (26) */
     *xu_max = hi + tail;

@@ -270,7 +270,9 @@ ismpc_status ismpc_runner_step(ismpc_runner_t *r, ismpc_runner_record_t *rec)
             if (ismpc_feasibility_sampled_interval(r->mpc, axis, zmp[axis], &rec->xu_lo[axis],
                                                    &rec->xu_hi[axis]) != ISMPC_OK)
                 rec->has_interval = 0;
-            if (!isinf(r->p.beta) ||
+            /* (26) for this run's tail; none for the standard MPC (no stability constraint),
+             * footstep variables or the periodic tail (ismpc_feasibility_bounds()) */
+            if (!isinf(r->p.beta) || r->p.controller != ISMPC_CONTROLLER_ISMPC ||
                 ismpc_feasibility_bounds(&r->p, plan, r->tick, axis, &rec->bounds26_lo[axis],
                                          &rec->bounds26_hi[axis]) != ISMPC_OK)
                 rec->has_bounds26 = 0;

@@ -66,8 +66,10 @@ typedef struct {
     int interval_verdict;      /**< what the interval predicts for this tick's QP: 1 feasible,
                                     0 infeasible, -1 no interval, or the DCM within
                                     ISMPC_RUNNER_VERDICT_TOL of an end (too close to call) */
-    int has_bounds26;          /**< 1 if bounds26 hold the continuous-time bounds (26) */
-    double bounds26_lo[2], bounds26_hi[2]; /**< m */
+    int has_bounds26;          /**< 1 if bounds26 hold the continuous-time bounds (26) of the
+                                    run's tail (ismpc_feasibility_bounds()); 0 for the standard
+                                    MPC, footstep variables and the periodic tail */
+    double bounds26_lo[2], bounds26_hi[2]; /**< m, x and y */
     double zmp_violation;      /**< m, worst region violation of the predicted ZMP (solved QPs) */
     double com_minus_zmp[2];   /**< m */
     int gait_mode;             /**< velocity-command runs: ismpc_gait_mode_t after the tick */

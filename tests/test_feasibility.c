@@ -176,6 +176,144 @@ START_TEST(interval_unsupported_cases)
 }
 END_TEST
 
+/*
+ * The bounds (26) of each tail against the exact interval of the sampled QP built with that tail,
+ * along the regular walk: the ZMP held at x_z(t_k + Tc) (truncated (20)) or followed by the
+ * centre's motion (anticipative, velocity form) gives width d_z; the centre tail (position form,
+ * either residual) gives (27). The periodic tail (22) is refused.
+ */
+START_TEST(bounds_of_each_tail)
+{
+    typedef struct {
+        int tail, form, residual;
+        double width; /* 0: (27) */
+    } case_t;
+    const case_t cases[4] = {
+        {ISMPC_TAIL_TRUNCATED, ISMPC_TAIL_FORM_POSITION, ISMPC_RESIDUAL_TRUNCATED, 0.04},
+        {ISMPC_TAIL_ANTICIPATIVE, ISMPC_TAIL_FORM_VELOCITY, ISMPC_RESIDUAL_TRUNCATED, 0.04},
+        {ISMPC_TAIL_ANTICIPATIVE, ISMPC_TAIL_FORM_POSITION, ISMPC_RESIDUAL_PERIODIC, 0.0},
+        {ISMPC_TAIL_ANTICIPATIVE, ISMPC_TAIL_FORM_POSITION, ISMPC_RESIDUAL_TRUNCATED, 0.0},
+    };
+    fixture_t *f = setup(0);
+    const double eta = ismpc_params_eta(&f->sc.params);
+    double worst[4] = {0, 0, 0, 0}, spread = 0.0;
+    static double off_lo[4][100][2], off_hi[4][100][2]; /* sampled minus continuous, per tick */
+    int n_ticks = 0;
+    int q, axis;
+    long tick;
+    for (q = 0; q < 4; q++) {
+        ismpc_params_t p = f->sc.params;
+        ismpc_mpc_t *m;
+        ismpc_mpc_result_t res;
+        char err[256];
+        size_t need;
+        void *mem;
+        const double width = cases[q].width > 0.0 ? cases[q].width : ismpc_feasibility_width(eta, 0.04, p.Tc);
+        p.tail = cases[q].tail;
+        p.tail_form = cases[q].form;
+        p.tail_residual = cases[q].residual;
+        need = ismpc_mpc_work_size(&p);
+        mem = malloc(need);
+        ck_assert_int_eq(ismpc_mpc_init(&m, mem, need, &p, err, sizeof err), ISMPC_OK);
+        for (tick = 120, n_ticks = 0; tick < 700; tick += 13, n_ticks++) {
+            for (axis = 0; axis < 2; axis++) {
+                double lo, hi, lo26, hi26;
+                ck_assert_int_eq(ismpc_feasibility_bounds(&p, &f->plan, tick, axis, &lo26, &hi26), ISMPC_OK);
+                ck_assert_msg(fabs(hi26 - lo26 - width) < 1e-12, "case %d tick %ld axis %d: width %.15g, "
+                              "expected %.15g", q, tick, axis, hi26 - lo26, width);
+                /* the sampled QP's interval from a ZMP at its region's centre */
+                {
+                    ismpc_region_t r;
+                    double cx, cy, z;
+                    ismpc_mpc_state_t s;
+                    ismpc_timeline_region(&f->plan, tick, &r);
+                    ismpc_timeline_center(&f->plan, &r, &cx, &cy);
+                    memset(&s, 0, sizeof s);
+                    s.x[0] = s.x[2] = cx;
+                    s.y[0] = s.y[2] = cy;
+                    z = axis ? cy : cx;
+                    ck_assert_int_eq(ismpc_mpc_solve(m, tick, &s, &f->plan, &res), ISMPC_OK);
+                    ck_assert_int_eq(ismpc_feasibility_sampled_interval(m, axis, z, &lo, &hi), ISMPC_OK);
+                }
+                off_lo[q][n_ticks][axis] = lo - lo26;
+                off_hi[q][n_ticks][axis] = hi - hi26;
+                if (fabs(lo - lo26) > worst[q])
+                    worst[q] = fabs(lo - lo26);
+                if (fabs(hi - hi26) > worst[q])
+                    worst[q] = fabs(hi - hi26);
+            }
+        }
+        free(mem);
+    }
+    /* the sampling offset (the box holds at the samples, the ZMP moves from x_z^k over the first
+     * interval) is common to every tail: what each tail adds is the sampled QP's to the last digits */
+    for (q = 0; q < 3; q++) {
+        int k;
+        for (k = 0; k < n_ticks; k++)
+            for (axis = 0; axis < 2; axis++) {
+                const double d1 = fabs(off_lo[q][k][axis] - off_lo[3][k][axis]);
+                const double d2 = fabs(off_hi[q][k][axis] - off_hi[3][k][axis]);
+                if (d1 > spread)
+                    spread = d1;
+                if (d2 > spread)
+                    spread = d2;
+            }
+    }
+    ck_assert_msg(spread < 1e-12, "the tails' bounds differ from the sampled QP's by up to %g m", spread);
+    for (q = 0; q < 4; q++)
+        ck_assert_msg(worst[q] < 1e-3 && worst[q] > 1e-5, "case %d: the bounds (26) are %g m off the sampled QP's",
+                      q, worst[q]);
+    /* (22): refused, and the runner stores no bounds for it */
+    {
+        ismpc_params_t p = f->sc.params;
+        double lo, hi;
+        p.tail = ISMPC_TAIL_PERIODIC;
+        ck_assert_int_eq(ismpc_feasibility_bounds(&p, &f->plan, 200, 0, &lo, &hi), ISMPC_ERR_UNSUPPORTED);
+    }
+    teardown(f);
+}
+END_TEST
+
+/* The runner stores (26) where it applies to the run's tail and nothing where it does not. */
+START_TEST(runner_stores_the_bounds_of_its_tail)
+{
+    const char *files[3] = {"scenarios/sim3_truncated.scn", "scenarios/sim3_periodic.scn",
+                            "scenarios/sim3_anticipative.scn"};
+    const int expect[3] = {1, 0, 1};
+    int k;
+    for (k = 0; k < 3; k++) {
+        ismpc_scenario_t *sc = malloc(sizeof *sc);
+        ismpc_runner_settings_t rs;
+        ismpc_runner_t *r;
+        ismpc_runner_record_t rec;
+        char err[256];
+        size_t need;
+        void *mem;
+        long n = 0, with = 0, width_off = 0;
+        tu_load_scenario(sc, files[k]);
+        sc->duration = 3.0;
+        memset(&rs, 0, sizeof rs);
+        rs.analyse_feasibility = 1;
+        need = ismpc_runner_work_size(sc);
+        mem = malloc(need);
+        ck_assert_int_eq(ismpc_runner_init(&r, mem, need, sc, &rs, err, sizeof err), ISMPC_OK);
+        while (ismpc_runner_state(r) == ISMPC_RUN_RUNNING) {
+            ck_assert_int_eq(ismpc_runner_step(r, &rec), ISMPC_OK);
+            n++;
+            with += rec.has_bounds26;
+            if (rec.has_bounds26 && rec.t > 1.5 && fabs(rec.bounds26_hi[0] - rec.bounds26_lo[0] -
+                                                        (k == 0 ? 0.04 : ismpc_feasibility_width(
+                                                                     ismpc_params_eta(&sc->params), 0.04, 0.8))) > 1e-12)
+                width_off++;
+        }
+        ck_assert_msg(with == (expect[k] ? n : 0), "%s: bounds at %ld of %ld ticks", files[k], with, n);
+        ck_assert_int_eq(width_off, 0);
+        free(mem);
+        free(sc);
+    }
+}
+END_TEST
+
 /* A fresh MPC with @p p solved (iterated) at @p tick from @p s: its prediction for tick + 1. */
 static ismpc_mpc_t *mpc_after(const ismpc_params_t *p, void **mem, const fixture_t *f,
                               ismpc_mpc_state_t *next)
@@ -282,6 +420,8 @@ int main(void)
     tcase_add_test(tc, max_center_speed_of_the_plan);
     tcase_add_test(tc, sampled_interval_matches_the_solver);
     tcase_add_test(tc, interval_unsupported_cases);
+    tcase_add_test(tc, bounds_of_each_tail);
+    tcase_add_test(tc, runner_stores_the_bounds_of_its_tail);
     tcase_add_test(tc, pullback_to_the_prediction);
     suite_add_tcase(s, tc);
     return tu_run_suite(s);
