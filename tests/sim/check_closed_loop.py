@@ -18,12 +18,9 @@ Every measured value is printed against its bound, and everything measured goes 
   planned pose in the last plan before its touchdown time against the measured sole pose
   LAND_SETTLE after touchdown; position and yaw errors, max and RMS;
 - the end: the final CoM against the CoM reference the plans give for it, and against where the
-  scenario's commands take the robot (the approach of tests/daemons/check_walk.py, generalised to
-  turning and sideways walking: the template robot, eq. (2), integrated with each body-frame
-  velocity component capped to what the steps can do: rule (1) gives the step duration T_s, and
-  the kinematic region (7) caps a step at d_ax / 2 forward, d_ay / 2 sideways, the orientation QP
-  at theta_max; the robot stands for T_init_ds after every start from standing and never makes
-  that up); the CoM at rest and the last plan standing;
+  offline generator's own run of the same schedule ends (ismpc-plan on the LIP with the robot's
+  gait.conf: reference_walk()), displacement and heading; the CoM at rest and the last plan
+  standing;
 - pushes (`push` lines of the scenario): the push acted for its duration (FLAG_PUSHED ticks), in
   which support phase, and recovery: no fall, every QP solved, and at least RECOVERY_STEPS
   footsteps landed after the push.
@@ -36,6 +33,7 @@ import argparse
 import json
 import math
 import os
+import subprocess
 import sys
 
 import numpy as np
@@ -45,17 +43,12 @@ import lcmtest  # noqa: E402
 
 # ---- robots -------------------------------------------------------------------------------------
 # Sole rectangles (m, length along the foot's x, width along its y, centred on the sole centre the
-# state reports): NAO H25 V5 foot 0.160 x 0.088 (Aldebaran's documentation of the NAO's feet),
-# HRP-4 0.224 x 0.130 (Kaneko et al., HRP-4, IROS 2011). Gait parameters the expected walk needs:
-# the presets of lib/ismpc_params.c, overridden by --config (the same file ismpcd and simd read).
-ROBOTS = {
-    "nao": {"sole": (0.160, 0.088),
-            "params": {"d_ax": 0.1, "d_ay": 0.05, "ell": 0.1, "Ts_bar": 0.5, "theta_max": math.pi / 8,
-                       "alpha": 0.1, "v_bar": 0.15, "T_init_ds": 1.0, "T_ds": 0.1}},
-    "hrp4": {"sole": (0.224, 0.130),
-             "params": {"d_ax": 0.3, "d_ay": 0.07, "ell": 0.18, "Ts_bar": 0.8, "theta_max": math.pi / 8,
-                        "alpha": 0.1, "v_bar": 0.15, "T_init_ds": 1.0, "T_ds": 0.1}},
-}
+# state reports) from models/<robot>/robot.conf, the file the daemons read.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+import ismpc_robot  # noqa: E402
+
+ROBOTS = {r: {"sole": (ismpc_robot.figures(r)["sole_length"], ismpc_robot.figures(r)["sole_width"])}
+          for r in ismpc_robot.ROBOTS}
 
 # ---- bounds -------------------------------------------------------------------------------------
 # Fraction of the states / plans the recording may miss (lcm-logger 1.3.1 loses messages when it
@@ -96,15 +89,13 @@ ROBOT_BOUNDS = {  # (plant, robot) -> overrides of BOUNDS[plant]
     ("ode", "nao"): {"com_xy_rms": 0.01, "com_xy_max": 0.02, "land_pos_rms": 0.01,
                      "land_pos_max": 0.015, "land_yaw_max": 0.05, "final_com_vs_plan": 0.015},
 }
-# Where the scenario's commands take the robot (m, rad), any plant: the generator ends with a last
-# step beside the support foot, so where the CoM comes to rest is quantised by a step, and the
-# capped-template model above is a model (the footstep QPs trade the caps against each other when
-# turning); check_walk.py takes 0.1 m for forward NAO walks. A lost or doubled command segment
-# moves the end by a segment's worth (> 0.3 m) or turns it by > 0.5 rad.
-# On long curved walks the model drifts from what the generator does, which re-anchors the
-# template at the support foot at every replanning: hrp4_cusp (3.5 m of path, half circles forward
-# and backward) ends 0.42 m from it on the LIP, its heading within 0.01 rad; so the bound grows
-# with the length of the expected path, END_TOL_PER_M per metre walked.
+# Where the scenario's commands take the robot: the offline generator's own run of the same
+# schedule (ismpc-plan on the LIP, the robot's gait.conf and ismpcd's defaults), against which the
+# robot's final CoM displacement and heading are compared. The closed loop re-plans from the
+# measured state and adapts its footsteps, and a command lands a tick after its time, so where the
+# CoM comes to rest may differ by a step: END_TOL, plus END_TOL_PER_M per metre of the reference's
+# CoM path. A lost or doubled command segment moves the end by a segment's worth (> 0.3 m) or
+# turns it by > 0.5 rad.
 END_TOL = {"nao": 0.10, "hrp4": 0.20}
 END_TOL_PER_M = 0.15
 END_YAW_TOL = 0.15  # rad, a little over a third of theta_max: one step's turn
@@ -145,71 +136,47 @@ def read_scenario(path):
     return sc
 
 
-def gait_params(robot, scenario, config):
-    p = dict(ROBOTS[robot]["params"])
-    overrides = dict(scenario["params"])
+def reference_scenario(robot, sc_path, config, duration):
+    """The scenario ismpc-plan runs as the reference: the robot, its gait.conf, ismpcd's defaults
+    (footstep adaptation, soft fallback), the --config's parameter keys, and the scenario's
+    commands (vel, pause, com) for the duration simd ran. Pushes are left out."""
+    daemon_keys = set()
+    conf = ismpc_robot.load(robot)
+    for f in ("robot.conf", "ismpcd.conf", "stabilizer.conf"):
+        daemon_keys |= set(conf[f])
+    params = {}
+    for line in ismpc_robot.gait_lines(robot):
+        k, v = (x.strip() for x in line.split("=", 1))
+        params[k] = v
+    params.update({"beta": "1e4", "fallback": "soft"})
     if config:
-        overrides.update(dict(read_key_values(config)))
-    for k, v in overrides.items():
-        if k in p:
-            p[k] = float(v)
-    return p
+        for k, v in read_key_values(config):
+            if k not in daemon_keys:
+                params[k] = v
+    lines = [f"robot = {robot}", f"duration = {duration:.6g}"] + [f"{k} = {v}" for k, v in params.items()]
+    for key, val in read_key_values(sc_path):
+        if key in ("vel", "pause", "com"):
+            lines.append(f"{key} = {val}")
+    return "\n".join(lines) + "\n"
 
 
-# ---- the expected walk (see the module docstring) -------------------------------------------------
-
-def arc(pose, v, h):
-    """Exact solution of (2) over h s at constant body-frame velocity v = (vx, vy, omega)."""
-    phi = v[2] * h
-    if abs(phi) < 1e-9:
-        s_, c_ = 1.0, 0.0
-    else:
-        s_, c_ = math.sin(phi) / phi, (1.0 - math.cos(phi)) / phi
-    bx, by = h * (s_ * v[0] - c_ * v[1]), h * (c_ * v[0] + s_ * v[1])
-    c, s = math.cos(pose[2]), math.sin(pose[2])
-    return [pose[0] + c * bx - s * by, pose[1] + s * bx + c * by, pose[2] + phi]
-
-
-def commanded(sc, t):
-    """The scenario's command at t: zero before the first segment and inside a pause."""
-    if any(a <= t < b for a, b in sc["pause"]):
-        return (0.0, 0.0, 0.0)
-    v = (0.0, 0.0, 0.0)
-    for seg in sc["vel"]:
-        if seg[0] <= t:
-            v = tuple(seg[1:4])
-    return v
-
-
-def capped(v, p):
-    """The velocity the steps can follow: caps of (7) and theta_max per step of duration (1)."""
-    ts = p["Ts_bar"] * (p["alpha"] + p["v_bar"]) / (p["alpha"] + math.hypot(v[0], v[1]))
-    caps = (0.5 * p["d_ax"] / ts, 0.5 * p["d_ay"] / ts, p["theta_max"] / ts)
-    return tuple(math.copysign(min(abs(x), c), x) for x, c in zip(v, caps))
-
-
-def expected_walk(sc, p, t_end):
-    """(template pose, expected pose, expected path length) at t_end, from (0, 0, 0)."""
-    edges = sorted({0.0, t_end} | {s[0] for s in sc["vel"]} | {x for pz in sc["pause"] for x in pz})
-    edges = [e for e in edges if 0.0 <= e <= t_end]
-    template, walk, path = [0.0, 0.0, 0.0], [0.0, 0.0, 0.0], 0.0
-    standing_until = None  # the robot stands until this time after a start from standing
-    moving = False
-    for a, b in zip(edges, edges[1:]):
-        v = commanded(sc, a)
-        template = arc(template, v, b - a)
-        if any(v):
-            if not moving:
-                standing_until = a + p["T_init_ds"]
-                moving = True
-            start = max(a, standing_until)
-            if start < b:
-                vc = capped(v, p)
-                walk = arc(walk, vc, b - start)
-                path += math.hypot(vc[0], vc[1]) * (b - start)
-        else:
-            moving = False
-    return template, walk, path
+def reference_walk(plan_bin, robot, sc_path, config, duration, out_dir):
+    """ismpc-plan's run of the schedule: {"displacement", "yaw", "path", "rc"} or None (with why)."""
+    scn = os.path.join(out_dir, "reference.scn")
+    csv, fs = os.path.join(out_dir, "reference.csv"), os.path.join(out_dir, "reference.footsteps.csv")
+    with open(scn, "w") as f:
+        f.write(reference_scenario(robot, sc_path, config, duration))
+    p = subprocess.run([plan_bin, scn, "--csv", csv, "--footsteps", fs], capture_output=True, text=True)
+    if p.returncode not in (0, 3) or not os.path.isfile(csv):
+        return None, f"ismpc-plan {scn}: exit {p.returncode}: {p.stderr.strip()[-300:]}"
+    tr = np.genfromtxt(csv, delimiter=",", names=True)
+    steps = np.genfromtxt(fs, delimiter=",", names=True)
+    cx, cy = tr["com_x"], tr["com_y"]
+    theta = np.atleast_1d(steps["theta"])
+    yaw = float(theta[-1] + 0.5 * wrap(theta[-2] - theta[-1])) if theta.size > 1 else float(theta[-1])
+    return {"displacement": [float(cx[-1] - cx[0]), float(cy[-1] - cy[0])], "yaw": yaw,
+            "path": float(np.sum(np.hypot(np.diff(cx), np.diff(cy)))), "rc": p.returncode,
+            "t_end": float(tr["t"][-1])}, None
 
 
 # ---- geometry -----------------------------------------------------------------------------------
@@ -379,7 +346,8 @@ def main():
     ap.add_argument("--robot", required=True, choices=sorted(ROBOTS))
     ap.add_argument("--plant", required=True, choices=sorted(BOUNDS))
     ap.add_argument("--scenario", required=True, help="the scenario as run (with the pushes)")
-    ap.add_argument("--config", help="parameter overrides given to the daemons")
+    ap.add_argument("--config", help="overrides given to the daemons")
+    ap.add_argument("--plan-bin", required=True, help="ismpc-plan, for the reference walk")
     ap.add_argument("--duration", type=float, required=True, help="s, simd's --duration")
     ap.add_argument("--simd-rc", default="", help="simd's exit status")
     ap.add_argument("--wall", type=float, help="s wall the lockstep run took (reported)")
@@ -391,7 +359,6 @@ def main():
     B = dict(BOUNDS[args.plant], **ROBOT_BOUNDS.get((args.plant, args.robot), {}))
     c = lcmtest.Checks(f"check_closed_loop ({args.robot}, {args.plant})")
     sc = read_scenario(args.scenario)
-    gp = gait_params(args.robot, sc, args.config)
     name = args.name or os.path.splitext(os.path.basename(args.scenario))[0]
     result = {"name": name, "robot": args.robot, "plant": args.plant, "scenario": args.scenario,
               "config": args.config,
@@ -504,22 +471,23 @@ def main():
         m["final_com_vs_plan"] = d
         c.check("final CoM against its plan reference (x-y)", d <= B["final_com_vs_plan"], f"{d:.3g} m",
                 f"<= {B['final_com_vs_plan']:g} m")
-    template, walk, path = expected_walk(sc, gp, t_last + period)
-    end_tol = max(END_TOL[args.robot], END_TOL_PER_M * path)
     dx, dy = end.com_pos[0] - first.com_pos[0], end.com_pos[1] - first.com_pos[1]
     yaw_end = yaw_of(end.lfoot_quat) + 0.5 * wrap(yaw_of(end.rfoot_quat) - yaw_of(end.lfoot_quat))
-    off = math.hypot(dx - walk[0], dy - walk[1])
-    off_yaw = wrap(yaw_end - walk[2])
-    m["end"] = {"displacement": [dx, dy], "yaw": yaw_end, "template": template, "expected": walk,
-                "path": path, "off": off, "off_yaw": off_yaw, "tol": end_tol}
-    c.info(f"template robot's commanded displacement ({template[0]:.3f}, {template[1]:.3f}) m, "
-           f"yaw {template[2]:.3f} rad; expected walk (caps of (1), (7), theta_max; "
-           f"{gp['T_init_ds']:g} s start-up) ({walk[0]:.3f}, {walk[1]:.3f}) m, yaw {walk[2]:.3f} rad")
-    c.check("final CoM displacement against the expected walk", off <= end_tol,
-            f"({dx:.4f}, {dy:.4f}) m, off by {off:.4f} m",
-            f"<= max({END_TOL[args.robot]:g} m, {END_TOL_PER_M:g} x {path:.2f} m of path) = {end_tol:.3f} m")
-    c.check("final heading (mean sole yaw) against the expected walk", abs(off_yaw) <= END_YAW_TOL,
-            f"{yaw_end:.4f} rad, off by {off_yaw:+.4f}", f"|off| <= {END_YAW_TOL:g} rad")
+    ref, why = reference_walk(args.plan_bin, args.robot, args.scenario, args.config, t_last + period,
+                              os.path.dirname(os.path.abspath(args.result or args.log)))
+    if c.check("the offline generator ran the schedule (the reference walk)", ref is not None and ref["rc"] == 0,
+               why or f"ismpc-plan exit {ref['rc']}, {ref['t_end']:.2f} s", "exit 0, the whole duration"):
+        end_tol = max(END_TOL[args.robot], END_TOL_PER_M * ref["path"])
+        rx, ry = ref["displacement"]
+        off = math.hypot(dx - rx, dy - ry)
+        off_yaw = wrap(yaw_end - ref["yaw"])
+        m["end"] = {"displacement": [dx, dy], "yaw": yaw_end, "reference": ref, "off": off,
+                    "off_yaw": off_yaw, "tol": end_tol}
+        c.check("final CoM displacement against the offline generator's run", off <= end_tol,
+                f"({dx:.4f}, {dy:.4f}) m against ({rx:.4f}, {ry:.4f}), off by {off:.4f} m",
+                f"<= max({END_TOL[args.robot]:g} m, {END_TOL_PER_M:g} x {ref['path']:.2f} m of path) = {end_tol:.3f} m")
+        c.check("final heading (mean sole yaw) against the offline generator's run", abs(off_yaw) <= END_YAW_TOL,
+                f"{yaw_end:.4f} rad against {ref['yaw']:.4f}, off by {off_yaw:+.4f}", f"|off| <= {END_YAW_TOL:g} rad")
     speed = math.hypot(end.com_vel[0], end.com_vel[1])
     m["final_speed"] = speed
     c.check("CoM at rest at the end", speed < B["rest_speed"], f"{speed:.5f} m/s", f"< {B['rest_speed']:g} m/s")

@@ -92,7 +92,7 @@ stop ismpcd INT 0
 stop_logger
 
 # check() runs checkers beside lib.sh (tests/daemons/); this one lives in tests/sim/
-check ../sim/check_closed_loop.py --log "$LOG" --robot "$ROBOT" --plant "$PLANT" --scenario "$SCN" \
+check ../sim/check_closed_loop.py --plan-bin "$(dirname "$ISMPCD")/ismpc-plan" --log "$LOG" --robot "$ROBOT" --plant "$PLANT" --scenario "$SCN" \
     "${CONFIG_OPT[@]}" --duration "$DURATION" --simd-rc "${RC_simd:-}" --wall "$WALK_WALL" \
     --name "$(basename "$SCENARIO" .scn)${PUSHES[*]:+ + push ${PUSHES[*]}}" --result "$OUT/result.json"
 exit "$FAILED"
