@@ -219,6 +219,36 @@ static void begin_pause(ismpc_gait_t *g, double t)
     g->pause_started = 1;
 }
 
+/* Leaving a pause at t: what was in force while paused becomes the profile's history, so that the
+ * step under way keeps the timing the pause gave it (an in-place step, whose rule-(1) duration is
+ * the longest, may be half done: the walking command's shorter duration would put its touchdown in
+ * the past), and the command profile applies from t on. */
+static void end_pause(ismpc_gait_t *g, double t)
+{
+    ismpc_velocity_segment_t merged[ISMPC_SCENARIO_MAX_VEL + 1];
+    double v[3];
+    int i, n = 0, first;
+    for (i = 0; i < g->n_pause_vel && g->pause_vel[i].t < t; i++)
+        merged[n++] = g->pause_vel[i];
+    ismpc_footsteps_velocity(g->vel, g->n_vel, t, v);
+    merged[n].t = t;
+    merged[n].vx = v[0];
+    merged[n].vy = v[1];
+    merged[n].omega = v[2];
+    n++;
+    for (i = 0; i < g->n_vel; i++)
+        if (g->vel[i].t > t)
+            merged[n++] = g->vel[i];
+    /* as many as fit, the oldest standing for everything before it */
+    first = n > ISMPC_SCENARIO_MAX_VEL ? n - ISMPC_SCENARIO_MAX_VEL : 0;
+    for (i = first; i < n; i++)
+        g->vel[i - first] = merged[i];
+    g->n_vel = n - first;
+    if (first > 0)
+        g->vel[0].t = -1e300;
+    g->pause_started = 0;
+}
+
 static int is_zero(const double v[3])
 {
     return v[0] == 0.0 && v[1] == 0.0 && v[2] == 0.0;
@@ -299,8 +329,8 @@ ismpc_status ismpc_gait_tick(ismpc_gait_t *g, long tick, const ismpc_mpc_state_t
     plan = &g->plan;
     if (g->paused && !g->pause_started)
         begin_pause(g, t);
-    if (!g->paused)
-        g->pause_started = 0;
+    if (!g->paused && g->pause_started)
+        end_pause(g, t);
 
     /* the template robot moves with the command (2) */
     if (g->last_tick >= 0)

@@ -380,6 +380,59 @@ START_TEST(nao_pause_at_any_phase)
 }
 END_TEST
 
+/* Resume at any phase of a pause: the step under way keeps the touchdown the pause gave it (the
+ * walking command's shorter rule-(1) step would put it in the past), and every QP solves, also when
+ * the profile turned to zero while paused (a stop sent during the pause). */
+START_TEST(nao_resume_at_any_phase)
+{
+    ismpc_params_t p;
+    ismpc_gait_start_t start;
+    ismpc_gait_output_t out;
+    ismpc_mpc_state_t s, next;
+    void *mem;
+    ismpc_gait_t *g;
+    const long k_pause = 250;
+    long k, k1;
+    mem = nao_standing(&p, &start);
+    for (k1 = k_pause + 2; k1 < k_pause + lround(2.0 * p.Ts_bar / p.delta); k1 += 3) {
+        int variant;
+        for (variant = 0; variant < 2; variant++) {
+            /* variant 1: a zero command from two ticks before the resume */
+            ismpc_velocity_segment_t profile[2] = {{0.0, 0.1, 0.0, 0.0}, {0.0, 0.0, 0.0, 0.0}};
+            long land_before = -1;
+            profile[1].t = (k1 - 2) * p.delta;
+            ck_assert_int_eq(ismpc_gait_init(&g, mem, ismpc_gait_work_size(&p), &p, &start, NULL, 0), ISMPC_OK);
+            ck_assert_int_eq(ismpc_gait_update_velocity(g, profile, 1), ISMPC_OK);
+            memset(&s, 0, sizeof s);
+            for (k = 0; k < k1 + 400; k++) {
+                const ismpc_footplan_t *plan = ismpc_gait_plan(g);
+                if (k == k_pause)
+                    ck_assert_int_eq(ismpc_gait_set_paused(g, 1), ISMPC_OK);
+                if (variant == 1 && k == k1 - 2)
+                    ck_assert_int_eq(ismpc_gait_update_velocity(g, &profile[1], 1), ISMPC_OK);
+                if (k == k1) {
+                    /* the step under way: its single support (swing) has begun */
+                    land_before = plan->count > 2 && plan->step[1].ss_tick < k ? plan->step[2].land_tick : -1;
+                    ck_assert_int_eq(ismpc_gait_set_paused(g, 0), ISMPC_OK);
+                }
+                ck_assert_int_eq(ismpc_gait_tick(g, k, &s, NULL, &next, NULL, &out), ISMPC_OK);
+                ck_assert_msg(out.mpc.qp.status == ISMPC_QP_SOLVED,
+                              "resumed at tick %ld (variant %d): QP %s at tick %ld", k1, variant,
+                              ismpc_qp_result_str(out.mpc.qp.status), k);
+                if (k == k1 && land_before > k && plan->count > 2)
+                    ck_assert_msg(plan->step[2].land_tick == land_before,
+                                  "resumed at tick %ld: the step under way lands at tick %ld, was %ld",
+                                  k1, plan->step[2].land_tick, land_before);
+                s = next;
+            }
+            if (variant == 1)
+                ck_assert_msg(out.mode == ISMPC_GAIT_STANDING, "resumed at tick %ld: not standing", k1);
+        }
+    }
+    free(mem);
+}
+END_TEST
+
 /* HRP-4 at 0.1 then 0.3 m/s (Figs. 15-16): longer and quicker steps, then a stop. */
 START_TEST(hrp4_speedup_lengthens_and_quickens_steps)
 {
@@ -493,6 +546,7 @@ int main(void)
     tcase_add_test(tc, nao_steps_in_place_on_request);
     tcase_add_test(tc, nao_commands_while_walking);
     tcase_add_test(tc, nao_pause_at_any_phase);
+    tcase_add_test(tc, nao_resume_at_any_phase);
     tcase_add_loop_test(tc, nao_walks, 0, (int)(sizeof NAO_CASES / sizeof NAO_CASES[0]));
     tcase_add_test(tl, hrp4_speedup_lengthens_and_quickens_steps);
     tcase_add_loop_test(tl, hrp4_walks, 0, (int)(sizeof HRP4_CASES / sizeof HRP4_CASES[0]));
