@@ -225,7 +225,8 @@ static void begin_pause(ismpc_gait_t *g, double t)
  * the past), and the command profile applies from t on. */
 static void end_pause(ismpc_gait_t *g, double t)
 {
-    ismpc_velocity_segment_t merged[ISMPC_SCENARIO_MAX_VEL + 1];
+    /* the pause profile (up to MAX_VEL + 1), the command now, the later segments (< MAX_VEL) */
+    ismpc_velocity_segment_t merged[2 * ISMPC_SCENARIO_MAX_VEL + 2];
     double v[3];
     int i, n = 0, first;
     for (i = 0; i < g->n_pause_vel && g->pause_vel[i].t < t; i++)

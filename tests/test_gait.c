@@ -406,6 +406,12 @@ START_TEST(nao_resume_at_any_phase)
             memset(&s, 0, sizeof s);
             for (k = 0; k < k1 + 400; k++) {
                 const ismpc_footplan_t *plan = ismpc_gait_plan(g);
+                if (k < k_pause) {
+                    /* a command heartbeat every tick (as ismpcd gets them): a full profile */
+                    ismpc_velocity_segment_t beat = profile[0];
+                    beat.t = k * p.delta;
+                    ck_assert_int_eq(ismpc_gait_update_velocity(g, &beat, 1), ISMPC_OK);
+                }
                 if (k == k_pause)
                     ck_assert_int_eq(ismpc_gait_set_paused(g, 1), ISMPC_OK);
                 if (variant == 1 && k == k1 - 2)
