@@ -52,9 +52,11 @@ ROBOTS = {r: {"sole": (ismpc_robot.figures(r)["sole_length"], ismpc_robot.figure
 
 # ---- bounds -------------------------------------------------------------------------------------
 # Fraction of the states / plans the recording may miss (lcm-logger 1.3.1 loses messages when it
-# is starved of CPU: a lockstep run publishes ~800 messages per s of wall time). simd's own
-# counters still check the protocol; the metrics below use what the log holds.
-RECORDER_LOSS = 0.02
+# is starved of CPU: a lockstep run publishes up to ~2000 messages per s of wall time, and a busy
+# machine starves it for tenths of a second). The protocol is checked from the daemons' own
+# counters (simd's ticks and lockstep timeouts, ismpcd's ticks, both daemons' faults and dropped
+# messages), never from the recording; the metrics below use what the log holds.
+RECORDER_LOSS = 0.25
 
 BOUNDS = {
     # The LIP plant is the MPC's own model, solved exactly, with kinematic feet that reach their
@@ -294,18 +296,20 @@ def zmp_in_support(run):
 
 def landings(run, t_last):
     """Touchdowns: a plan whose support footstep (step[0]) differs from the previous plan's. The
-    planned pose: the last earlier plan holding that footstep ahead (same foot and touchdown
-    time); the measured: the sole LAND_SETTLE after touchdown."""
-    out, prev, ahead = [], None, {}
+    planned pose: the plan of the tick just before, holding that footstep ahead (same foot and
+    touchdown time); the measured: the sole LAND_SETTLE after touchdown. A touchdown whose plan or
+    the plan before it the recording lost is not measured (counted in the second value)."""
+    out, prev, ahead, unmeasured = [], None, {}, 0
     for q in run.seqs:
         p = run.plans.get(q)
         if p is None or p.num_steps < 1:
+            prev = None  # a gap: the next plan cannot tell a touchdown
             continue
         t_plan = p.utime * 1e-6
         key0 = (p.step_foot[0], round(p.step_t_land[0], 4))
-        if prev is not None and key0 != prev and key0 in ahead:
+        if prev is not None and key0 != prev and key0 in ahead and ahead[key0][3] == q - 1:
             foot, t_land = key0
-            x, y, th = ahead[key0]
+            x, y, th, _ = ahead[key0]
             s = run.state_at(t_land + LAND_SETTLE)
             if s is not None and t_land + LAND_SETTLE <= t_last + 1e-9:
                 pos, quat = (s.lfoot_pos, s.lfoot_quat) if foot == 1 else (s.rfoot_pos, s.rfoot_quat)
@@ -313,12 +317,14 @@ def landings(run, t_last):
                             "planned": [x, y, th], "measured": [pos[0], pos[1], yaw_of(quat)],
                             "pos_err": math.hypot(pos[0] - x, pos[1] - y),
                             "yaw_err": abs(wrap(yaw_of(quat) - th))})
+        elif prev is None and key0 in ahead and ahead[key0][3] < q - 1:
+            unmeasured += 1
         prev = key0
         for j in range(1, p.num_steps):
             if p.step_t_land[j] > t_plan + 1e-9:
                 ahead[(p.step_foot[j], round(p.step_t_land[j], 4))] = (p.step_x[j], p.step_y[j],
-                                                                       p.step_theta[j])
-    return out
+                                                                       p.step_theta[j], q)
+    return out, unmeasured
 
 
 def push_phases(run, pushes):
@@ -425,6 +431,10 @@ def main():
     c.check("simd ran its whole --duration (its status' ticks)", sim_ticks == ticks, f"{sim_ticks} ticks",
             f"== {ticks}")
     lcmtest.check_qp_solved(c, log)
+    c.check("ismpcd answered every state simd published (the daemons' tick counts)",
+            isd is not None and sim is not None and isd.ticks == sim.ticks,
+            f"ismpcd {isd.ticks if isd is not None else '?'}, simd {sim.ticks if sim is not None else '?'}",
+            "equal")
     lcmtest.check_final_faults(c, log.last_status("ismpcd"), "ismpcd")
     lcmtest.check_final_faults(c, log.last_status("simd"), "simd")
 
@@ -452,7 +462,9 @@ def main():
     c.info(f"ticks with no foot in contact (not in the fraction): {zs['no_contact']}")
 
     # landing
-    lands = landings(run, t_last)
+    lands, lands_lost = landings(run, t_last)
+    if lands_lost:
+        c.info(f"touchdowns not measured (their plans lost by the recorder): {lands_lost}")
     pos_s, yaw_s = stats([x["pos_err"] for x in lands]), stats([x["yaw_err"] for x in lands])
     m["landing"] = {"steps": len(lands), "pos": pos_s, "yaw": yaw_s, "each": lands}
     if c.check("footsteps landed (planned footsteps that touched down)", len(lands) > 0, len(lands), "> 0"):
