@@ -1,5 +1,6 @@
-/* ismpcd's input checks: commands rejected or clamped with the right fault code, states out of
- * order or jumping, quaternion yaw. */
+/* ismpcd's input checks: commands rejected or clamped with the right fault code; states out of
+ * order, jumping, from the future, starting a new epoch, non-finite or beyond the robot's bounds;
+ * the finite check of plans; quaternion yaw. */
 #include <check.h>
 #include <math.h>
 #include <string.h>
@@ -7,6 +8,7 @@
 #include "ismpc_status_t.h"
 #include "ismpc_test_util.h"
 #include "ismpcd_input.h"
+#include "ismpcd_plan.h"
 
 static ismpc_gait_command_t walk(double vx, double vy, double omega)
 {
@@ -128,36 +130,190 @@ static ismpc_robot_state_t state_at(int64_t utime, double x)
     s.utime = utime;
     s.seq = utime / 10000;
     s.com_pos[0] = x;
-    s.lfoot_quat[0] = s.rfoot_quat[0] = 1.0;
+    s.com_pos[2] = 0.23;
+    s.lfoot_quat[0] = s.rfoot_quat[0] = s.torso_quat[0] = 1.0;
+    s.lfoot_pos[1] = 0.05;
+    s.rfoot_pos[1] = -0.05;
+    s.torso_pos[2] = 0.33;
+    s.contact[0] = s.contact[1] = 1;
+    s.support = ISMPC_ROBOT_STATE_T_SUPPORT_DOUBLE;
     return s;
+}
+
+static ismpcd_bounds_t nao_bounds(void)
+{
+    ismpc_params_t p;
+    ismpcd_bounds_t b;
+    ismpc_params_preset(&p, "nao");
+    ismpcd_bounds_for(&p, &b);
+    return b;
 }
 
 START_TEST(states_in_order_jumps_and_backwards)
 {
     ismpcd_state_track_t tr;
     ismpc_robot_state_t s;
+    const ismpcd_bounds_t b = nao_bounds();
     memset(&tr, 0, sizeof tr);
     s = state_at(0, 0.0);
-    ck_assert_int_eq(ismpcd_check_state(&tr, &s, 10000), ISMPC_STATUS_T_FAULT_NONE);
+    ck_assert_int_eq(ismpcd_check_state(&tr, &s, &b, 10000), ISMPC_STATUS_T_FAULT_NONE);
     s = state_at(10000, 0.001);
-    ck_assert_int_eq(ismpcd_check_state(&tr, &s, 10000), ISMPC_STATUS_T_FAULT_NONE);
+    ck_assert_int_eq(ismpcd_check_state(&tr, &s, &b, 10000), ISMPC_STATUS_T_FAULT_NONE);
     s = state_at(10000, 0.001); /* repeated */
-    ck_assert_int_eq(ismpcd_check_state(&tr, &s, 10000), ISMPC_STATUS_T_FAULT_STATE_BACKWARDS);
-    s = state_at(5000, 0.001); /* back in time */
-    ck_assert_int_eq(ismpcd_check_state(&tr, &s, 10000), ISMPC_STATUS_T_FAULT_STATE_BACKWARDS);
+    ck_assert_int_eq(ismpcd_check_state(&tr, &s, &b, 10000), ISMPC_STATUS_T_FAULT_STATE_BACKWARDS);
+    s = state_at(5000, 0.001); /* back in time (seq 0 would start a new epoch) */
+    s.seq = 3;
+    ck_assert_int_eq(ismpcd_check_state(&tr, &s, &b, 10000), ISMPC_STATUS_T_FAULT_STATE_BACKWARDS);
     ck_assert_int_eq((int)tr.utime, 10000);
     s = state_at(50000, 0.002); /* three ticks missing */
-    ck_assert_int_eq(ismpcd_check_state(&tr, &s, 10000), ISMPC_STATUS_T_FAULT_STATE_JUMP);
+    ck_assert_int_eq(ismpcd_check_state(&tr, &s, &b, 10000), ISMPC_STATUS_T_FAULT_STATE_JUMP);
     ck_assert_int_eq((int)tr.utime, 50000); /* a jump is accepted */
     s = state_at(60000, 0.5); /* the CoM teleports */
-    ck_assert_int_eq(ismpcd_check_state(&tr, &s, 10000), ISMPC_STATUS_T_FAULT_STATE_JUMP);
+    ck_assert_int_eq(ismpcd_check_state(&tr, &s, &b, 10000), ISMPC_STATUS_T_FAULT_STATE_JUMP);
     s = state_at(70000, 0.5);
     s.com_vel[1] = NAN;
-    ck_assert_int_eq(ismpcd_check_state(&tr, &s, 10000), ISMPC_STATUS_T_FAULT_STATE_NONFINITE);
+    ck_assert_int_eq(ismpcd_check_state(&tr, &s, &b, 10000), ISMPC_STATUS_T_FAULT_STATE_NONFINITE);
     s = state_at(70000, 0.5);
     s.rfoot_quat[2] = INFINITY;
-    ck_assert_int_eq(ismpcd_check_state(&tr, &s, 10000), ISMPC_STATUS_T_FAULT_STATE_NONFINITE);
+    ck_assert_int_eq(ismpcd_check_state(&tr, &s, &b, 10000), ISMPC_STATUS_T_FAULT_STATE_NONFINITE);
     ck_assert_int_eq((int)tr.utime, 60000);
+}
+END_TEST
+
+/* every field a state carries: NaN is NONFINITE, beyond the bounds IMPLAUSIBLE */
+START_TEST(every_state_field_is_checked)
+{
+    const ismpcd_bounds_t b = nao_bounds();
+    ismpc_robot_state_t s = state_at(0, 0.0);
+    double *fields[] = {&s.com_pos[0], &s.com_pos[2], &s.com_vel[1], &s.zmp[0], &s.lfoot_pos[0],
+                        &s.rfoot_pos[2], &s.lfoot_quat[1], &s.rfoot_quat[3], &s.torso_quat[0],
+                        &s.torso_pos[1], &s.foot_force[0][2], &s.foot_force[1][0], &s.q[0], &s.qd[1]};
+    const double absurd[] = {1e308, -1e308, 1e300, 1e5};
+    size_t i, j;
+    s.num_joints = 2;
+    ck_assert_int_eq(ismpcd_check_state_fields(&s, &b), ISMPC_STATUS_T_FAULT_NONE);
+    for (i = 0; i < sizeof fields / sizeof fields[0]; i++) {
+        const double keep = *fields[i];
+        *fields[i] = NAN;
+        ck_assert_int_eq(ismpcd_check_state_fields(&s, &b), ISMPC_STATUS_T_FAULT_STATE_NONFINITE);
+        *fields[i] = -INFINITY;
+        ck_assert_int_eq(ismpcd_check_state_fields(&s, &b), ISMPC_STATUS_T_FAULT_STATE_NONFINITE);
+        for (j = 0; j < sizeof absurd / sizeof absurd[0]; j++) {
+            *fields[i] = absurd[j];
+            ck_assert_msg(ismpcd_check_state_fields(&s, &b) == ISMPC_STATUS_T_FAULT_STATE_IMPLAUSIBLE,
+                          "field %d = %g", (int)i, absurd[j]);
+        }
+        *fields[i] = keep;
+    }
+    /* joints past num_joints are not looked at */
+    s.q[5] = NAN;
+    ck_assert_int_eq(ismpcd_check_state_fields(&s, &b), ISMPC_STATUS_T_FAULT_NONE);
+    s.num_joints = -1;
+    ck_assert_int_eq(ismpcd_check_state_fields(&s, &b), ISMPC_STATUS_T_FAULT_STATE_IMPLAUSIBLE);
+    s.num_joints = 2147483647;
+    ck_assert_int_eq(ismpcd_check_state_fields(&s, &b), ISMPC_STATUS_T_FAULT_STATE_IMPLAUSIBLE);
+    s.num_joints = 0;
+    s.support = 9;
+    ck_assert_int_eq(ismpcd_check_state_fields(&s, &b), ISMPC_STATUS_T_FAULT_STATE_IMPLAUSIBLE);
+    s.support = ISMPC_ROBOT_STATE_T_SUPPORT_LEFT; /* both contacts set */
+    ck_assert_int_eq(ismpcd_check_state_fields(&s, &b), ISMPC_STATUS_T_FAULT_STATE_IMPLAUSIBLE);
+    s.contact[1] = 0;
+    ck_assert_int_eq(ismpcd_check_state_fields(&s, &b), ISMPC_STATUS_T_FAULT_NONE);
+    s.torso_quat[0] = 0.0; /* not a rotation */
+    ck_assert_int_eq(ismpcd_check_state_fields(&s, &b), ISMPC_STATUS_T_FAULT_STATE_IMPLAUSIBLE);
+    s.torso_quat[0] = 1.0;
+    s.utime = -5;
+    ck_assert_int_eq(ismpcd_check_state_fields(&s, &b), ISMPC_STATUS_T_FAULT_STATE_IMPLAUSIBLE);
+}
+END_TEST
+
+/* a state far ahead is dropped without moving the clock, for any distance (no overflow) */
+START_TEST(states_from_the_future_do_not_move_the_clock)
+{
+    const ismpcd_bounds_t b = nao_bounds();
+    const int64_t ahead[] = {1000000000000LL, (int64_t)1 << 62, INT64_MAX};
+    ismpcd_state_track_t tr;
+    ismpc_robot_state_t s;
+    size_t i;
+    memset(&tr, 0, sizeof tr);
+    s = state_at(10000, 0.0);
+    ck_assert_int_eq(ismpcd_check_state(&tr, &s, &b, 10000), ISMPC_STATUS_T_FAULT_NONE);
+    for (i = 0; i < sizeof ahead / sizeof ahead[0]; i++) {
+        s = state_at(ahead[i], 0.0);
+        s.seq = 5;
+        ck_assert_int_eq(ismpcd_check_state(&tr, &s, &b, 10000), ISMPC_STATUS_T_FAULT_STATE_IMPLAUSIBLE);
+        ck_assert(tr.utime == 10000 * (int64_t)(i + 1));
+        s = state_at(10000 * (int64_t)(i + 2), 0.0);
+        ck_assert_int_eq(ismpcd_check_state(&tr, &s, &b, 10000), ISMPC_STATUS_T_FAULT_NONE);
+    }
+    /* within the bound: a jump, used */
+    s = state_at(tr.utime + b.time_step_max_us, 0.0);
+    ck_assert_int_eq(ismpcd_check_state(&tr, &s, &b, 10000), ISMPC_STATUS_T_FAULT_STATE_JUMP);
+    ck_assert(!tr.new_epoch);
+}
+END_TEST
+
+/* a restarted robot: seq 0 at once; without it, a run of consistent out-of-order states */
+START_TEST(new_epochs)
+{
+    const ismpcd_bounds_t b = nao_bounds();
+    ismpcd_state_track_t tr;
+    ismpc_robot_state_t s;
+    int k;
+    memset(&tr, 0, sizeof tr);
+    for (k = 0; k < 100; k++) {
+        s = state_at(10000 * (int64_t)k, 0.0);
+        ck_assert_int_ne(ismpcd_check_state(&tr, &s, &b, 10000), ISMPC_STATUS_T_FAULT_STATE_BACKWARDS);
+    }
+    s = state_at(0, 0.0); /* simd reset: seq 0, utime 0 */
+    ck_assert_int_eq(ismpcd_check_state(&tr, &s, &b, 10000), ISMPC_STATUS_T_FAULT_STATE_JUMP);
+    ck_assert(tr.new_epoch && tr.utime == 0);
+    s = state_at(0, 0.0); /* the same state again (lockstep republication): a repetition */
+    ck_assert_int_eq(ismpcd_check_state(&tr, &s, &b, 10000), ISMPC_STATUS_T_FAULT_STATE_BACKWARDS);
+    for (k = 1; k < 50; k++) {
+        s = state_at(10000 * (int64_t)k, 0.0);
+        ck_assert_int_eq(ismpcd_check_state(&tr, &s, &b, 10000), ISMPC_STATUS_T_FAULT_NONE);
+        ck_assert(!tr.new_epoch);
+    }
+    /* a clock restarted at 0.1 s without seq 0: three states in order, the third accepted */
+    s = state_at(100000, 0.0);
+    s.seq = 10;
+    ck_assert_int_eq(ismpcd_check_state(&tr, &s, &b, 10000), ISMPC_STATUS_T_FAULT_STATE_BACKWARDS);
+    s = state_at(110000, 0.0);
+    s.seq = 11;
+    ck_assert_int_eq(ismpcd_check_state(&tr, &s, &b, 10000), ISMPC_STATUS_T_FAULT_STATE_BACKWARDS);
+    s = state_at(120000, 0.0);
+    s.seq = 12;
+    ck_assert_int_eq(ismpcd_check_state(&tr, &s, &b, 10000), ISMPC_STATUS_T_FAULT_STATE_JUMP);
+    ck_assert(tr.new_epoch && tr.utime == 120000);
+    /* a clock that jumped far ahead for good: the same */
+    for (k = 0; k < 3; k++) {
+        s = state_at(1000000000 + 10000 * (int64_t)k, 0.0);
+        s.seq = 13 + k;
+        ck_assert_int_eq(ismpcd_check_state(&tr, &s, &b, 10000),
+                         k < 2 ? ISMPC_STATUS_T_FAULT_STATE_IMPLAUSIBLE : ISMPC_STATUS_T_FAULT_STATE_JUMP);
+    }
+    ck_assert(tr.new_epoch && tr.utime == 1000020000);
+}
+END_TEST
+
+START_TEST(a_plan_with_nan_is_not_finite)
+{
+    ismpc_plan_t p;
+    memset(&p, 0, sizeof p);
+    p.feasibility_margin = NAN; /* "not computed" */
+    p.num_steps = 2;
+    ck_assert(ismpcd_plan_finite(&p));
+    p.step_x[5] = NAN; /* past num_steps */
+    ck_assert(ismpcd_plan_finite(&p));
+    p.com_acc[1] = NAN;
+    ck_assert(!ismpcd_plan_finite(&p));
+    p.com_acc[1] = 0.0;
+    p.step_t_land[1] = INFINITY;
+    ck_assert(!ismpcd_plan_finite(&p));
+    p.step_t_land[1] = 0.0;
+    p.num_steps = 17;
+    ck_assert(!ismpcd_plan_finite(&p));
 }
 END_TEST
 
@@ -180,6 +336,10 @@ int main(void)
     tcase_add_test(tc, huge_and_negative_velocities_are_clamped);
     tcase_add_test(tc, stop_pause_and_step_in_place_carry_no_velocity);
     tcase_add_test(tc, states_in_order_jumps_and_backwards);
+    tcase_add_test(tc, every_state_field_is_checked);
+    tcase_add_test(tc, states_from_the_future_do_not_move_the_clock);
+    tcase_add_test(tc, new_epochs);
+    tcase_add_test(tc, a_plan_with_nan_is_not_finite);
     tcase_add_test(tc, yaw_of_a_quaternion);
     suite_add_tcase(s, tc);
     return tu_run_suite(s);

@@ -28,8 +28,16 @@
  * buffers allocated at start-up and handed to lcm_publish(); the generated *_publish() (which
  * allocates) is not used. Faults are counted per code and reported in the status.
  *
- * Exit codes: 0 stopped (signal or --duration), 1 usage, 2 initialisation failed, 3 fault (the
- * generator failed, or --exit-on-fault and a QP could not be solved).
+ * Bad input and faults (daemons/README.md has the table): a state that is not finite, beyond the
+ * robot's plausibility bounds (ismpcd_bounds_for()) or far in the future is dropped and counted
+ * and does not move the clock; a state numbered 0, or a run of states consistently out of time
+ * order, is a new epoch (simd reset or restarted, a robot's clock restarted): the generator starts
+ * again where the robot stands. A generator error or a plan with NaN/inf is never published: the
+ * last finite plan's references are held (QP_NOT_RUN, FAULT_GAIT) and the generator starts again
+ * from the next state. Commands are timed on the generator's own clock (its ticks).
+ *
+ * Exit codes: 0 stopped (signal or --duration), 1 usage, 2 initialisation failed, 3 fault
+ * (--exit-on-fault and a QP could not be solved or the generator failed).
  */
 #include <errno.h>
 #include <getopt.h>
@@ -107,12 +115,17 @@ typedef struct {
     ismpc_robot_state_t state; /* latest accepted state */
     int have_state, state_fresh;
     ismpcd_state_track_t track;
+    ismpcd_bounds_t bounds;  /* plausibility bounds of the robot's states */
+    int restart_gait;        /* start the generator again from the next tick's state: a new
+                                epoch, a generator error, a non-finite plan, a fall ended */
+    int fallen;              /* the last state carried FLAG_FALLEN */
+    ismpc_plan_t last_good;  /* the last plan published with finite references */
 
     /* command */
     ismpcd_command_t cmd;    /* the last accepted command */
-    int have_cmd, stale, cmd_pending; /* pending: accepted before the generator started */
+    int have_cmd, stale, cmd_pending; /* pending: applied when the generator (re)starts */
     int64_t cmd_seq;
-    double cmd_rx_time;      /* s, robot time the command was received */
+    double cmd_rx_time;      /* s, generator time (gait_clock()) the command was received */
 
     /* counters */
     int64_t fault_count[N_FAULTS];
@@ -153,12 +166,13 @@ static void raise_fault(ismpcd_t *d, int code)
     d->last_fault_utime = d->robot_utime;
 }
 
-/* Robot time now, s: the last state's in closed loop, the own clock otherwise. */
-static double robot_time(const ismpcd_t *d)
+/* The generator's clock, s: the time of its last tick (ticks x delta since it started; 0 before
+ * the first). Commands are timed and go stale on it, not on the states' robot time: a state whose
+ * time jumps (or states that stop coming, in real time) neither delays a command nor ages it.
+ * Without jumps it is the robot time of the last state minus that of the first. */
+static double gait_clock(const ismpcd_t *d)
 {
-    if (d->have_state)
-        return (double)d->state.utime * 1e-6;
-    return d->t0 + (double)d->tick * d->p.delta;
+    return d->gait && d->tick > 0 ? (double)(d->tick - 1) * d->p.delta : 0.0;
 }
 
 /* ---- status ------------------------------------------------------------------------------- */
@@ -201,7 +215,7 @@ static void publish_status(ismpcd_t *d)
     s.pullbacks = d->pullbacks;
     s.msgs_rx = d->msgs_rx;
     s.msgs_dropped = d->msgs_dropped;
-    s.last_cmd_age = d->have_cmd ? robot_time(d) - d->cmd_rx_time : -1.0;
+    s.last_cmd_age = d->have_cmd ? gait_clock(d) - d->cmd_rx_time : -1.0;
     len = ismpc_status_t_encode(d->status_buf, 0, d->status_cap, &s);
     if (len > 0)
         lcm_publish(d->lcm, d->ch_status, d->status_buf, (unsigned int)len);
@@ -222,11 +236,13 @@ static int seg_moves(const ismpc_velocity_segment_t *s)
     return s->vx != 0.0 || s->vy != 0.0 || s->omega != 0.0;
 }
 
-/* Hand an accepted command to the generator; its segments start at robot time `now`. */
-static void apply_command(ismpcd_t *d, const ismpcd_command_t *c, double now)
+/* Hand an accepted command to the generator; its segments start at generator time `t_gait`.
+ * @return 0, or -1 if the generator refused its velocity profile (segment times that round to
+ * non-increasing ones, e.g. a preview segment 1e-17 s after receipt): the command is then not
+ * applied and nothing changed. */
+static int apply_command(ismpcd_t *d, const ismpcd_command_t *c, double t_gait)
 {
     ismpc_velocity_segment_t seg[ISMPCD_MAX_SEGMENTS];
-    const double t_gait = now - d->t0;
     int i, moves = 0;
     for (i = 0; i < c->n_seg; i++)
         moves |= seg_moves(&c->seg[i]);
@@ -238,7 +254,7 @@ static void apply_command(ismpcd_t *d, const ismpcd_command_t *c, double now)
          * last one, longer, and can leave the QP infeasible (ismpc_gait_update_velocity()). */
         ismpc_gait_set_step_in_place(d->gait, 0);
         ismpc_gait_set_paused(d->gait, 1);
-        return;
+        return 0;
     }
     for (i = 0; i < c->n_seg; i++) {
         seg[i] = c->seg[i];
@@ -248,9 +264,12 @@ static void apply_command(ismpcd_t *d, const ismpcd_command_t *c, double now)
         /* the zero command from the next step on, for the same reason as a stop's */
         seg[0].t = ismpc_gait_step_boundary(d->gait, t_gait);
     }
-    ismpc_gait_update_velocity(d->gait, seg, c->n_seg); /* steps under way keep their command */
+    /* steps under way keep their command */
+    if (ismpc_gait_update_velocity(d->gait, seg, c->n_seg) != ISMPC_OK)
+        return -1;
     ismpc_gait_set_paused(d->gait, 0);
     ismpc_gait_set_step_in_place(d->gait, c->mode == ISMPC_GAIT_COMMAND_T_MODE_STEP_IN_PLACE);
+    return 0;
 }
 
 /* Start the generator standing where the robot is (the measured feet and CoM), or at the
@@ -300,11 +319,31 @@ static int start_gait(ismpcd_t *d, const ismpc_robot_state_t *st)
     d->plan.zmp[1] = d->model.y[2];
     d->tick = 0;
     memset(&d->swing_filter, 0, sizeof d->swing_filter);
+    d->last_good = d->plan;
+    d->restart_gait = 0;
     if (d->cmd_pending) {
-        apply_command(d, &d->cmd, d->t0);
-        d->cmd_rx_time = d->t0;
+        /* a fresh generator takes any profile that passed ismpcd_check_command() */
+        (void)apply_command(d, &d->cmd, 0.0);
         d->cmd_pending = 0;
     }
+    return 0;
+}
+
+/* Start the generator again from @p st (NULL: the last accepted state, if any): a new epoch of the
+ * robot's clock, a generator error, a non-finite plan or the end of a fall. As a restarted ismpcd
+ * would, it stands where the robot is and takes the last command again (unless it went stale);
+ * the command's age carries over. */
+static int restart_gait(ismpcd_t *d, const ismpc_robot_state_t *st)
+{
+    const double age = d->have_cmd ? gait_clock(d) - d->cmd_rx_time : 0.0;
+    if (!st && d->have_state)
+        st = &d->state;
+    d->gait = NULL;
+    if (d->have_cmd && !d->stale)
+        d->cmd_pending = 1;
+    if (start_gait(d, st) != 0)
+        return -1;
+    d->cmd_rx_time = -age;
     return 0;
 }
 
@@ -336,6 +375,32 @@ static void dump_qp(ismpcd_t *d)
     d->dumped++;
 }
 
+/* A plan with NaN/inf in its references is never published: the last finite plan's references
+ * are (the tick's identity and timing fields stay), flagged QP_NOT_RUN, with FAULT_GAIT, and the
+ * generator, whose state the NaN came from, starts again from the next state. */
+static void hold_last_good(ismpcd_t *d)
+{
+    ismpc_plan_t p = d->last_good;
+    p.utime = d->plan.utime;
+    p.seq = d->plan.seq;
+    p.state_seq = d->plan.state_seq;
+    p.state_utime = d->plan.state_utime;
+    p.cmd_seq = d->plan.cmd_seq;
+    p.tick_us = d->plan.tick_us;
+    p.qp_us = isfinite(d->plan.qp_us) ? d->plan.qp_us : 0.0;
+    p.qp_status = ISMPC_PLAN_T_QP_NOT_RUN;
+    p.qp_iterations = 0;
+    p.fallback = 0;
+    p.pullback_dcm = 0.0;
+    memset(p.com_acc, 0, sizeof p.com_acc);
+    memset(p.zmp_vel, 0, sizeof p.zmp_vel);
+    d->plan = p;
+    raise_fault(d, ISMPC_STATUS_T_FAULT_GAIT);
+    d->restart_gait = 1;
+    if (d->exit_on_fault)
+        d->failed = 1;
+}
+
 /* One tick on the latest state (NULL: open loop). Publishes the plan. */
 static void run_tick(ismpcd_t *d, const ismpc_robot_state_t *st)
 {
@@ -351,8 +416,12 @@ static void run_tick(ismpcd_t *d, const ismpc_robot_state_t *st)
         d->failed = 1;
         return;
     }
+    if (d->restart_gait && restart_gait(d, st) != 0) {
+        d->failed = 1;
+        return;
+    }
     d->robot_utime = st ? st->utime : (int64_t)llround((d->t0 + (double)d->tick * d->p.delta) * 1e6);
-    check_stale(d, (double)d->robot_utime * 1e-6);
+    check_stale(d, (double)d->tick * d->p.delta); /* the generator's time of this tick */
 
     s = d->model;
     if (st && !d->open_loop) {
@@ -367,9 +436,13 @@ static void run_tick(ismpcd_t *d, const ismpc_robot_state_t *st)
     }
     rc = ismpc_gait_tick(d->gait, d->tick, &s, NULL, &next, com_acc, &out);
     if (rc != ISMPC_OK) {
+        /* the previous references are held (the plan says QP_NOT_RUN) and the generator starts
+         * again from the next state; --exit-on-fault: exit 3 instead */
         raise_fault(d, ISMPC_STATUS_T_FAULT_GAIT);
         d->plan.qp_status = ISMPC_PLAN_T_QP_NOT_RUN;
-        d->failed = 1;
+        d->restart_gait = 1;
+        if (d->exit_on_fault)
+            d->failed = 1;
     }
     solved = rc == ISMPC_OK && out.mpc.qp.status == ISMPC_QP_SOLVED;
     if (rc == ISMPC_OK) {
@@ -410,6 +483,10 @@ static void run_tick(ismpcd_t *d, const ismpc_robot_state_t *st)
     d->plan.state_utime = st ? st->utime : -1;
     d->plan.cmd_seq = d->have_cmd ? d->cmd_seq : -1;
     d->plan.tick_us = mono_us() - t_start;
+    if (!ismpcd_plan_finite(&d->plan))
+        hold_last_good(d);
+    else if (d->plan.qp_status != ISMPC_PLAN_T_QP_NOT_RUN)
+        d->last_good = d->plan;
     len = ismpc_plan_t_encode(d->plan_buf, 0, d->plan_cap, &d->plan);
     if (len > 0)
         lcm_publish(d->lcm, d->ch_plan, d->plan_buf, (unsigned int)len);
@@ -448,12 +525,18 @@ static void on_command(const lcm_recv_buf_t *rbuf, const char *channel, void *us
         d->msgs_dropped++;
         return; /* rejected: the last valid command stays */
     }
+    if (d->gait && !d->fallen && !d->restart_gait) {
+        if (apply_command(d, &c, gait_clock(d)) != 0) {
+            /* the generator refused it: rejected as a bad preview, the last command stays */
+            raise_fault(d, ISMPC_STATUS_T_FAULT_CMD_BAD_MODE);
+            d->msgs_dropped++;
+            return;
+        }
+    } else {
+        d->cmd_pending = 1; /* applied when the generator (re)starts, or the fall ends */
+    }
     d->cmd = c;
-    d->cmd_rx_time = robot_time(d);
-    if (d->gait)
-        apply_command(d, &c, d->cmd_rx_time);
-    else
-        d->cmd_pending = 1; /* applied when the generator starts on the first state */
+    d->cmd_rx_time = gait_clock(d);
     d->have_cmd = 1;
     d->stale = 0;
     d->cmd_seq = c.seq;
@@ -471,12 +554,32 @@ static void on_state(const lcm_recv_buf_t *rbuf, const char *channel, void *user
         raise_fault(d, ISMPC_STATUS_T_FAULT_DECODE);
         return;
     }
-    fault = ismpcd_check_state(&d->track, &m, d->period_us);
+    fault = ismpcd_check_state(&d->track, &m, &d->bounds, d->period_us);
     if (fault != ISMPC_STATUS_T_FAULT_NONE)
         raise_fault(d, fault);
-    if (fault == ISMPC_STATUS_T_FAULT_STATE_BACKWARDS || fault == ISMPC_STATUS_T_FAULT_STATE_NONFINITE) {
+    if (fault == ISMPC_STATUS_T_FAULT_STATE_BACKWARDS || fault == ISMPC_STATUS_T_FAULT_STATE_NONFINITE ||
+        fault == ISMPC_STATUS_T_FAULT_STATE_IMPLAUSIBLE) {
         d->msgs_dropped++;
-        return;
+        return; /* the clock does not move: the next good state continues from the last one */
+    }
+    if (d->track.new_epoch && d->gait)
+        d->restart_gait = 1; /* the robot (or simd) restarted: start again where it stands */
+    if (m.flags & ISMPC_ROBOT_STATE_T_FLAG_FALLEN) {
+        /* a fallen robot is not walked on: the gait stops (once per fall), commands wait */
+        if (!d->fallen) {
+            raise_fault(d, ISMPC_STATUS_T_FAULT_FALL);
+            if (d->gait) {
+                ismpc_gait_set_step_in_place(d->gait, 0);
+                ismpc_gait_set_paused(d->gait, 1);
+            }
+            if (d->have_cmd && !d->stale)
+                d->cmd_pending = 1;
+        }
+        d->fallen = 1;
+    } else if (d->fallen) {
+        d->fallen = 0; /* up again (a reset): start from where it stands */
+        if (d->gait)
+            d->restart_gait = 1;
     }
     d->state = m;
     d->have_state = 1;
@@ -677,6 +780,7 @@ static int setup(ismpcd_t *d)
     ismpc_plan_t probe;
     ismpc_status_t sprobe;
     char name[] = "ismpcd";
+    ismpcd_bounds_for(&d->p, &d->bounds); /* from the robot's h_c, mass, g and period */
     d->gait_bytes = ismpc_gait_work_size(&d->p);
     d->gait_mem = malloc(d->gait_bytes);
     memset(&probe, 0, sizeof probe);

@@ -220,3 +220,27 @@ void ismpcd_fill_plan(const ismpcd_tick_t *t, ismpc_plan_t *m)
         }
     }
 }
+
+static int all_finite(const double *v, int n)
+{
+    int i;
+    for (i = 0; i < n; i++)
+        if (!isfinite(v[i]))
+            return 0;
+    return 1;
+}
+
+int ismpcd_plan_finite(const ismpc_plan_t *p)
+{
+    const int n = p->num_steps;
+    const double scalars[] = {p->qp_us, p->tick_us, p->pullback_dcm, p->lfoot_yaw, p->lfoot_yaw_rate,
+                              p->rfoot_yaw, p->rfoot_yaw_rate, p->torso_yaw};
+    if (n < 0 || n > 16)
+        return 0;
+    return all_finite(scalars, (int)(sizeof scalars / sizeof scalars[0])) &&
+           all_finite(p->com_pos, 3) && all_finite(p->com_vel, 3) && all_finite(p->com_acc, 3) &&
+           all_finite(p->zmp, 3) && all_finite(p->zmp_vel, 3) && all_finite(p->lfoot_pos, 3) &&
+           all_finite(p->lfoot_vel, 3) && all_finite(p->rfoot_pos, 3) && all_finite(p->rfoot_vel, 3) &&
+           all_finite(p->step_x, n) && all_finite(p->step_y, n) && all_finite(p->step_theta, n) &&
+           all_finite(p->step_t_land, n) && all_finite(p->step_t_ss, n);
+}

@@ -40,4 +40,11 @@ typedef struct {
  */
 void ismpcd_fill_plan(const ismpcd_tick_t *t, ismpc_plan_t *plan);
 
+/**
+ * @return 1 if every reference of @p plan is finite (CoM, ZMP, feet, torso, the first num_steps
+ *         footsteps, pullback_dcm and the times; feasibility_margin may be NaN, "not computed")
+ *         and num_steps is within 0..16; 0 otherwise: such a plan is never published.
+ */
+int ismpcd_plan_finite(const ismpc_plan_t *plan);
+
 #endif
