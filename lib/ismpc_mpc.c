@@ -56,6 +56,7 @@ struct ismpc_mpc {
     double *jerk_MtM;    /* [C*C], 2 M'M (Hessian block per axis) */
     double *jerk_M;      /* [C*C] */
     double *jerk_free;   /* [C] scratch: free response j0 */
+    double *center_sum;  /* [max_free + 1] scratch of the ZMP-centring cost: suffix sums */
     double *free_state;  /* [3] */
 
     /* prediction of the last solve */
@@ -108,7 +109,9 @@ static sizes_t sizes_of(const ismpc_params_t *p)
     s.C = ismpc_params_control_ticks(p);
     s.P = ismpc_params_preview_ticks(p);
     s.max_free = isinf(p->beta) ? 0 : p->max_footsteps;
-    s.structured = p->qp_solver == ISMPC_QP_SOLVER_STRUCTURED && p->controller == ISMPC_CONTROLLER_ISMPC;
+    /* the ZMP-centring cost is dense in the ZMP velocities: the dense path */
+    s.structured = p->qp_solver == ISMPC_QP_SOLVER_STRUCTURED && p->controller == ISMPC_CONTROLLER_ISMPC &&
+                   !(p->zmp_center_weight > 0.0);
     /* + 2 slack variables of the soft fallback on the structured path */
     s.max_n = 2 * s.C + 2 * s.max_free + 2;
     s.max_m = 2 * s.C + 2 * s.max_free;
@@ -165,6 +168,7 @@ static size_t layout(const ismpc_params_t *p, void *mem, size_t cap, ismpc_mpc_t
     TAKE(jerk_MtM, C * C);
     TAKE(jerk_M, C * C);
     TAKE(jerk_free, C);
+    TAKE(center_sum, (size_t)s.max_free + 1);
     TAKE(free_state, 3);
     TAKE(pred[0], 3 * (C + 1));
     TAKE(pred[1], 3 * (C + 1));
@@ -485,6 +489,75 @@ static void standard_cost(ismpc_mpc_t *w, const ismpc_mpc_state_t *s)
     }
 }
 
+/*
+ * The ZMP-centring cost (zmp_center_weight W > 0, both controllers; Sec. VII-A, Fig. 11):
+ * W sum_{i=1..C} |z_i - c_i|^2 per axis, with z_i = z0 + delta sum_{l<i} zdot_l the planned ZMP
+ * and c_i = w0 p_j0 + w1 p_j1 the centre of its region (footstep variables where free). With
+ * e_i = g_i' x + h_i: H += 2W sum_i g_i g_i', f += 2W sum_i h_i g_i. The ramp part of g_i is delta
+ * on zdot_0..zdot_{i-1}, so the ramp block is 2W delta^2 (C - max(l, m)) and the cross and linear
+ * terms are suffix sums over i. Dense path only (the structured cost is diagonal).
+ */
+static void zmp_center_cost(ismpc_mpc_t *w, long tick, const ismpc_mpc_state_t *s,
+                            const ismpc_footplan_t *plan)
+{
+    const int C = w->C, F = w->n_free, n = w->prob.dims.n;
+    const double W2 = 2.0 * w->p.zmp_center_weight, delta = w->p.delta;
+    int axis, i, l, m, f;
+    for (axis = 0; axis < 2; axis++) {
+        const double z0 = axis == 0 ? s->x[2] : s->y[2];
+        const int r0 = axis * C, v0 = 2 * C + axis * F;
+        double hsum = 0.0;
+        for (l = 0; l < C; l++)
+            for (m = 0; m < C; m++)
+                w->H[(size_t)(r0 + l) * n + r0 + m] += W2 * delta * delta * (double)(C - (l > m ? l : m));
+        for (f = 0; f < F; f++)
+            w->center_sum[f] = 0.0;
+        /* i from C down to 1: after adding sample i the sums run over i..C, i.e. i > l = i - 1 */
+        for (i = C; i >= 1; i--) {
+            ismpc_region_t r;
+            double u[2] = {0.0, 0.0}, h = z0;
+            int vf[2] = {-1, -1}, q;
+            ismpc_timeline_region(plan, tick + i, &r);
+            for (q = 0; q < 2; q++) {
+                const int jj = q == 0 ? r.j0 : r.j1;
+                const double wq = q == 0 ? r.w0 : r.w1;
+                if (wq == 0.0)
+                    continue;
+                if (is_free(w, jj)) {
+                    vf[q] = jj - w->first_free;
+                    u[q] = -wq;
+                } else {
+                    h -= wq * (axis == 0 ? plan->step[jj].x : plan->step[jj].y);
+                }
+            }
+            if (vf[0] >= 0 && vf[0] == vf[1]) {
+                u[0] += u[1];
+                vf[1] = -1;
+            }
+            hsum += h;
+            for (q = 0; q < 2; q++) {
+                int q2;
+                if (vf[q] < 0)
+                    continue;
+                w->center_sum[vf[q]] += u[q];
+                w->f[v0 + vf[q]] += W2 * h * u[q];
+                for (q2 = 0; q2 < 2; q2++)
+                    if (vf[q2] >= 0)
+                        w->H[(size_t)(v0 + vf[q]) * n + v0 + vf[q2]] += W2 * u[q] * u[q2];
+            }
+            l = i - 1;
+            w->f[r0 + l] += W2 * delta * hsum;
+            for (f = 0; f < F; f++) {
+                const double hv = W2 * delta * w->center_sum[f];
+                if (hv == 0.0)
+                    continue;
+                w->H[(size_t)(r0 + l) * n + v0 + f] += hv;
+                w->H[(size_t)(v0 + f) * n + r0 + l] += hv;
+            }
+        }
+    }
+}
+
 static ismpc_status build_qp(ismpc_mpc_t *w, long tick, const ismpc_mpc_state_t *s,
                              const ismpc_footplan_t *plan)
 {
@@ -630,6 +703,8 @@ static ismpc_status build_qp(ismpc_mpc_t *w, long tick, const ismpc_mpc_state_t 
         expand_dense(w);
         if (w->p.controller == ISMPC_CONTROLLER_STANDARD)
             standard_cost(w, s);
+        if (w->p.zmp_center_weight > 0.0)
+            zmp_center_cost(w, tick, s, plan);
     }
     w->tick = tick;
     w->built = 1;

@@ -43,6 +43,7 @@ static const field_t fields[] = {
     DBL(pullback_max),
     {"qp_solver", FIELD_ENUM, offsetof(ismpc_params_t, qp_solver), solver_words},
     DBL(swing_height),
+    DBL(zmp_center_weight),
 };
 #undef DBL
 
@@ -71,6 +72,7 @@ static void common_defaults(ismpc_params_t *p)
     p->pullback_max = 0.002;
     p->qp_solver = ISMPC_QP_SOLVER_STRUCTURED;
     p->swing_height = 0.04; /* = ISMPC_SWING_DEFAULT_APEX_HEIGHT */
+    p->zmp_center_weight = 0.0; /* no ZMP-centring term: the paper's costs */
 }
 
 ismpc_status ismpc_params_preset(ismpc_params_t *p, const char *name)
@@ -282,6 +284,7 @@ ismpc_status ismpc_params_validate(const ismpc_params_t *p, char *err, size_t er
     RANGE(fallback_weight, 0.0, 1, 1e12, 0);
     RANGE(swing_height, 0.0, 1, 1.0, 0);
     RANGE(pullback_max, 0.0, 0, 1.0, 0);
+    RANGE(zmp_center_weight, 0.0, 0, 1e12, 0);
     if (p->max_footsteps < 1 || p->max_footsteps > 64) {
         ismpc_internal_msg(err, errlen, "max_footsteps = %d is out of range: must be in [1, 64]",
                 p->max_footsteps);

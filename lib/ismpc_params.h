@@ -110,6 +110,13 @@ typedef struct {
                                     (default) or solve from the prediction (ismpc_mpc_solve()) */
     double pullback_max;       /**< m, the largest DCM distance the pullback may leave out, >= 0 */
     ismpc_qp_solver_t qp_solver; /**< structured (default) or dense */
+    double zmp_center_weight;  /**< weight W of the ZMP-centring cost term
+                                    W sum_{i=1..C} |z_i - c_i|^2 (m^2: planned ZMP minus the centre
+                                    of its admissible region, both axes), added to either
+                                    controller's cost (Sec. VII-A, Fig. 11), >= 0; 0 (default):
+                                    none. Units: those of the controller's own cost per m^2
+                                    (IS-MPC: (m/s)^2, so 1/s^2; standard MPC: 1/s^6). A positive
+                                    weight runs the IS-MPC on the dense QP path. */
     double swing_height;       /**< m, apex height of the swing foot above the ground at mid-swing,
                                     in (0, 1] (default 0.04; NAO 0.02: its knee speed limits a
                                     higher lift in a 0.5 s step) */
@@ -123,7 +130,7 @@ ISMPC_EXPORT ismpc_status ismpc_params_preset(ismpc_params_t *p, const char *nam
  * scenario format: controller ismpc|standard, tail truncated|periodic|anticipative,
  * tail_form position|velocity, tail_residual truncated|periodic, fallback none|soft,
  * pullback none|prediction,
- * qp_solver structured|dense). The key
+ * qp_solver structured|dense; zmp_center_weight is a number). The key
  * `robot` is refused
  * here: a preset is chosen with ismpc_params_preset().
  * @param[out] err  message naming the key and the problem (may be NULL)

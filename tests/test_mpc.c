@@ -417,6 +417,135 @@ START_TEST(structured_and_dense_paths_agree)
 }
 END_TEST
 
+/* Cost of x for the QP built at @p tick: ||zdot||^2 (IS-MPC) + beta ||p_f - p_f^cand||^2 +
+ * W sum_{i=1..C} |z_i - c_i|^2, evaluated directly from the plan (footstep variables from x). */
+static double direct_cost(const ismpc_params_t *p, const ismpc_footplan_t *plan, long tick,
+                          const ismpc_mpc_state_t *s, const ismpc_mpc_result_t *res, const double *x)
+{
+    const int C = ismpc_params_control_ticks(p), F = res->n_free;
+    ismpc_footplan_t *adapted = malloc(sizeof *adapted);
+    double J = 0.0, z[2] = {s->x[2], s->y[2]};
+    int i, f;
+    *adapted = *plan;
+    for (f = 0; f < F; f++) {
+        const ismpc_footstep_t *cand = &plan->step[res->first_free + f];
+        adapted->step[res->first_free + f].x = x[2 * C + f];
+        adapted->step[res->first_free + f].y = x[2 * C + F + f];
+        J += p->beta * (pow(x[2 * C + f] - cand->x, 2) + pow(x[2 * C + F + f] - cand->y, 2));
+    }
+    for (i = 0; i < C; i++) {
+        ismpc_region_t r;
+        double cx, cy;
+        J += x[i] * x[i] + x[C + i] * x[C + i];
+        z[0] += p->delta * x[i];
+        z[1] += p->delta * x[C + i];
+        ismpc_timeline_region(adapted, tick + i + 1, &r);
+        ismpc_timeline_center(adapted, &r, &cx, &cy);
+        J += p->zmp_center_weight * (pow(z[0] - cx, 2) + pow(z[1] - cy, 2));
+    }
+    free(adapted);
+    return J;
+}
+
+/*
+ * The ZMP-centring cost term (zmp_center_weight, Fig. 11): the QP's objective 1/2 x'Hx + f'x equals
+ * the cost written out, up to a constant, for random x, with footstep variables in the centres;
+ * for the standard MPC the term adds its closed-form Hessian block to the jerk cost's.
+ */
+START_TEST(zmp_centring_cost_term)
+{
+    ismpc_scenario_t *sc = malloc(sizeof *sc);
+    ismpc_footplan_t *plan = malloc(sizeof *plan);
+    ismpc_params_t p;
+    ismpc_mpc_t *m;
+    ismpc_mpc_state_t st;
+    ismpc_mpc_result_t res;
+    const ismpc_qp_problem_t *qp;
+    void *mem;
+    char err[256];
+    const long tick = 130; /* a footstep lands inside the control horizon: a free variable */
+    double q0 = 0.0, J0 = 0.0, worst = 0.0;
+    int trial, i, j;
+    unsigned seed = 12345u;
+    tu_load_scenario(sc, "scenarios/sim3_anticipative.scn");
+    p = sc->params;
+    p.beta = 1e4;
+    p.zmp_center_weight = 300.0;
+    ck_assert_int_eq(ismpc_footplan_build(plan, sc->footsteps, sc->n_footsteps, p.delta, p.T_ds, p.T_init_ds,
+                                          p.d_zx, p.d_zy, err, sizeof err), ISMPC_OK);
+    memset(&st, 0, sizeof st);
+    st.x[0] = st.x[2] = 0.01;
+    st.y[0] = 0.05;
+    st.y[2] = 0.07;
+    m = make_mpc(&p, &mem);
+    ck_assert_int_eq(ismpc_mpc_solve(m, tick, &st, plan, &res), ISMPC_OK); /* the build is what counts */
+    ck_assert_int_gt(res.n_free, 0);
+    qp = ismpc_mpc_last_qp(m);
+    ck_assert_int_eq(qp->dims.n, res.n_variables);
+    for (trial = 0; trial < 6; trial++) {
+        const int n = qp->dims.n;
+        double *x = malloc((size_t)n * sizeof *x), q = 0.0, J;
+        for (i = 0; i < n; i++) {
+            seed = seed * 1103515245u + 12345u;
+            x[i] = ((double)(seed >> 8 & 0xffff) / 65535.0 - 0.5) * (i < 2 * ismpc_params_control_ticks(&p) ? 2.0 : 0.4);
+        }
+        for (i = 0; i < n; i++) {
+            q += qp->f[i] * x[i];
+            for (j = 0; j < n; j++)
+                q += 0.5 * x[i] * qp->H[(size_t)i * n + j] * x[j];
+        }
+        J = direct_cost(&p, plan, tick, &st, &res, x);
+        if (trial == 0) {
+            q0 = q;
+            J0 = J;
+        } else {
+            worst = fmax(worst, fabs((q - q0) - (J - J0)) / fmax(1.0, fabs(J - J0)));
+        }
+        free(x);
+    }
+    ck_assert_msg(worst < 1e-9, "objective and written-out cost differ by %g (relative)", worst);
+    free(mem);
+
+    /* the same for the standard MPC's jerk cost: the term adds the same quadratic */
+    {
+        ismpc_params_t ps = p;
+        ismpc_mpc_t *m0, *m1;
+        void *mem0, *mem1;
+        const ismpc_qp_problem_t *a, *b;
+        int n;
+        ps.controller = ISMPC_CONTROLLER_STANDARD;
+        ps.beta = INFINITY;
+        ps.zmp_center_weight = 0.0;
+        m0 = make_mpc(&ps, &mem0);
+        ps.zmp_center_weight = 300.0;
+        m1 = make_mpc(&ps, &mem1);
+        ck_assert_int_eq(ismpc_mpc_solve(m0, tick, &st, plan, &res), ISMPC_OK);
+        ck_assert_int_eq(ismpc_mpc_solve(m1, tick, &st, plan, &res), ISMPC_OK);
+        a = ismpc_mpc_last_qp(m0);
+        b = ismpc_mpc_last_qp(m1);
+        n = a->dims.n;
+        ck_assert_int_eq(b->dims.n, n);
+        /* H_1 - H_0 = 2W delta^2 (C - max(l, m)) on each axis' block */
+        {
+            const int C = ismpc_params_control_ticks(&ps);
+            double dev = 0.0;
+            for (i = 0; i < n; i++)
+                for (j = 0; j < n; j++) {
+                    const int same = (i < C) == (j < C);
+                    const int li = i % C, lj = j % C;
+                    const double expect = same ? 2.0 * 300.0 * ps.delta * ps.delta * (C - (li > lj ? li : lj)) : 0.0;
+                    dev = fmax(dev, fabs(b->H[(size_t)i * n + j] - a->H[(size_t)i * n + j] - expect));
+                }
+            ck_assert_msg(dev < 1e-9, "standard MPC: the term's Hessian is off by %g", dev);
+        }
+        free(mem0);
+        free(mem1);
+    }
+    free(plan);
+    free(sc);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("mpc");
@@ -431,6 +560,7 @@ int main(void)
     tcase_add_test(tc, soft_fallback_keeps_planning_and_says_so);
     tcase_add_test(tc, warm_start_gives_the_cold_answer);
     tcase_add_test(tc, structured_and_dense_paths_agree);
+    tcase_add_test(tc, zmp_centring_cost_term);
     suite_add_tcase(s, tc);
     return tu_run_suite(s);
 }

@@ -90,10 +90,215 @@ START_TEST(sim3_truncated_loses_feasibility_periodic_keeps_it)
 }
 END_TEST
 
+/* Sim 4 retraces the support points (x = 0.15, 0.30, 0.15, 0); the variant sends each foot back
+ * to its own first footprint (x = 0.15, 0.30, 0, 0). The periodic tail fails in both. */
 START_TEST(sim4_periodic_loses_feasibility_anticipative_keeps_it)
 {
     expect_end("sim4_periodic", ISMPC_RUN_INFEASIBLE);
     expect_bounded("sim4_anticipative");
+    expect_end("sim4_own_footprints_periodic", ISMPC_RUN_INFEASIBLE);
+    expect_bounded("sim4_own_footprints_anticipative");
+}
+END_TEST
+
+/* How far the ZMP sits from the centre of its region at t_k, in the region's own frame, as a
+ * fraction of the half size (0 centre, 1 edge): largest and mean over single-support ticks. */
+typedef struct {
+    double max_frac, sum_frac;
+    long n, beyond_half; /* single-support ticks; those farther than half the half size */
+} centring_ctx_t;
+
+static void centring_hook(const ismpc_runner_t *r, const ismpc_runner_record_t *rec, void *vctx)
+{
+    centring_ctx_t *ctx = vctx;
+    const ismpc_footplan_t *plan = ismpc_runner_plan(r);
+    ismpc_region_t reg;
+    double cx, cy, c, sn, lx, ly, frac;
+    ismpc_timeline_region(plan, rec->tick, &reg);
+    if (reg.phase != ISMPC_PHASE_SS)
+        return;
+    ismpc_timeline_center(plan, &reg, &cx, &cy);
+    c = cos(reg.theta);
+    sn = sin(reg.theta);
+    lx = c * (rec->state.x[2] - cx) + sn * (rec->state.y[2] - cy);
+    ly = -sn * (rec->state.x[2] - cx) + c * (rec->state.y[2] - cy);
+    frac = fabs(lx) / reg.half_x > fabs(ly) / reg.half_y ? fabs(lx) / reg.half_x : fabs(ly) / reg.half_y;
+    if (frac > ctx->max_frac)
+        ctx->max_frac = frac;
+    ctx->sum_frac += frac;
+    ctx->beyond_half += frac > 0.5;
+    ctx->n++;
+}
+
+static void run_centring(const char *file, tu_run_t *run, centring_ctx_t *ctx)
+{
+    ismpc_scenario_t *sc = malloc(sizeof *sc);
+    char path[256];
+    ck_assert(sc != NULL);
+    snprintf(path, sizeof path, "scenarios/%s.scn", file);
+    tu_load_scenario(sc, path);
+    memset(ctx, 0, sizeof *ctx);
+    tu_run(sc, run, centring_hook, ctx);
+    check_invariants(file, run, sc->params.controller == ISMPC_CONTROLLER_ISMPC);
+    free(sc);
+}
+
+/*
+ * Sim 2 ter (Fig. 11): the ZMP-centring cost term (zmp_center_weight) added to both controllers
+ * of Sim 2. The standard MPC still diverges, earlier than without the term; IS-MPC stays bounded
+ * with the ZMP well inside its region.
+ */
+START_TEST(sim2ter_centring_term_standard_diverges_earlier_ismpc_bounded)
+{
+    tu_run_t plain, centred;
+    centring_ctx_t cp, cc;
+    expect_end("sim2ter_standard", ISMPC_RUN_DIVERGED); /* as the report reads it */
+    run_centring("sim2_standard", &plain, &cp);
+    run_centring("sim2ter_standard", &centred, &cc);
+    ck_assert_msg(plain.run_state == ISMPC_RUN_DIVERGED && centred.run_state == ISMPC_RUN_DIVERGED,
+                  "standard MPC: '%s' without the term, '%s' with it", ismpc_run_state_str(plain.run_state),
+                  ismpc_run_state_str(centred.run_state));
+    ck_assert_msg(centred.end_t < plain.end_t - 0.5, "standard MPC with the term diverged at t = %g s, "
+                  "without it at %g s", centred.end_t, plain.end_t);
+
+    run_centring("sim2_ismpc_periodic", &plain, &cp);
+    run_centring("sim2ter_ismpc_periodic", &centred, &cc);
+    ck_assert_msg(centred.run_state == ISMPC_RUN_DONE, "IS-MPC with the term ended '%s' at t = %g",
+                  ismpc_run_state_str(centred.run_state), centred.end_t);
+    ck_assert_msg(centred.max_com_minus_zmp[0] < BOUNDED && centred.max_com_minus_zmp[1] < BOUNDED,
+                  "IS-MPC with the term: |CoM - ZMP| reached (%g, %g)", centred.max_com_minus_zmp[0],
+                  centred.max_com_minus_zmp[1]);
+    /* Sim 2's IS-MPC uses its whole region (the ZMP at an edge most of single support); with the
+     * term the ZMP stays well inside it (measured: mean 0.95 of the half size without, 0.06 with;
+     * 674 and 3 of 680 single-support ticks beyond half of it) */
+    ck_assert_msg(cp.sum_frac / cp.n > 0.8 && cc.sum_frac / cc.n < 0.15, "mean ZMP offset %g without the term, %g "
+                  "with it (fractions of the half size)", cp.sum_frac / cp.n, cc.sum_frac / cc.n);
+    ck_assert_msg(cc.beyond_half * 50 < cc.n, "with the term the ZMP is beyond half its half size at %ld of %ld "
+                  "single-support ticks", cc.beyond_half, cc.n);
+}
+END_TEST
+
+/* Widths and positions of the bounds (26) along a run, per axis. */
+typedef struct {
+    long n, with_bounds, dcm_outside[2];
+    double width_dev_x;       /* largest |width - (27)| on x, every tick */
+    double width_dev_y;       /* the same on y, single-foot regions over the control horizon */
+    double max_width;         /* m, largest width on either axis where it is (27) */
+    double worst_decrease;    /* m, largest decrease of either x bound from one tick to the next */
+    double first_mid, last_mid; /* m, midpoint of the x range at the first and last tick */
+    double prev_lo, prev_hi;
+    double rise_before_step;  /* m, rise of the x midpoint over [t_first - Tp, t_first] */
+    double mid_at[1000];
+    double width27, Tc, t_first_land, t_last_land;
+} fig12_ctx_t;
+
+static void fig12_hook(const ismpc_runner_t *r, const ismpc_runner_record_t *rec, void *vctx)
+{
+    fig12_ctx_t *ctx = vctx;
+    double w;
+    int axis;
+    (void)r;
+    ctx->n++;
+    if (!rec->has_bounds26)
+        return;
+    ctx->with_bounds++;
+    for (axis = 0; axis < 2; axis++)
+        if (rec->dcm[axis] < rec->bounds26_lo[axis] - 1e-9 || rec->dcm[axis] > rec->bounds26_hi[axis] + 1e-9)
+            ctx->dcm_outside[axis]++;
+    w = rec->bounds26_hi[0] - rec->bounds26_lo[0];
+    if (fabs(w - ctx->width27) > ctx->width_dev_x)
+        ctx->width_dev_x = fabs(w - ctx->width27);
+    if (w > ctx->max_width)
+        ctx->max_width = w;
+    /* y: the regions over [t, t + Tc] are single feet and moving ones, between the initial and the
+     * final double support */
+    if (rec->t >= 1.0 && rec->t + ctx->Tc < ctx->t_last_land - 1e-9) {
+        w = rec->bounds26_hi[1] - rec->bounds26_lo[1];
+        if (fabs(w - ctx->width27) > ctx->width_dev_y)
+            ctx->width_dev_y = fabs(w - ctx->width27);
+        if (w > ctx->max_width)
+            ctx->max_width = w;
+    }
+    if (ctx->with_bounds > 1) {
+        if (ctx->prev_lo - rec->bounds26_lo[0] > ctx->worst_decrease)
+            ctx->worst_decrease = ctx->prev_lo - rec->bounds26_lo[0];
+        if (ctx->prev_hi - rec->bounds26_hi[0] > ctx->worst_decrease)
+            ctx->worst_decrease = ctx->prev_hi - rec->bounds26_hi[0];
+    } else {
+        ctx->first_mid = 0.5 * (rec->bounds26_lo[0] + rec->bounds26_hi[0]);
+    }
+    ctx->prev_lo = rec->bounds26_lo[0];
+    ctx->prev_hi = rec->bounds26_hi[0];
+    ctx->last_mid = 0.5 * (rec->bounds26_lo[0] + rec->bounds26_hi[0]);
+    if (rec->tick < 1000)
+        ctx->mid_at[rec->tick] = ctx->last_mid;
+}
+
+static void run_fig12(const char *file, double Tp, tu_run_t *run, fig12_ctx_t *ctx)
+{
+    ismpc_scenario_t *sc = malloc(sizeof *sc);
+    char path[256];
+    ck_assert(sc != NULL);
+    snprintf(path, sizeof path, "scenarios/%s.scn", file);
+    tu_load_scenario(sc, path);
+    if (Tp > 0.0)
+        sc->params.Tp = Tp;
+    ck_assert_double_eq_tol(sc->params.Tc, 0.5, 1e-12);
+    memset(ctx, 0, sizeof *ctx);
+    ctx->Tc = sc->params.Tc;
+    ctx->width27 = ismpc_feasibility_width(ismpc_params_eta(&sc->params), 0.04, 0.5);
+    ctx->t_first_land = sc->footsteps[2].t;
+    ctx->t_last_land = sc->footsteps[sc->n_footsteps - 1].t;
+    tu_run(sc, run, fig12_hook, ctx);
+    check_invariants(file, run, 1);
+    free(sc);
+}
+
+/*
+ * Fig. 12: the feasibility region (26) along a walk with Tc = 0.5 s, Tp = 1.0 s, the anticipative
+ * tail with the residual truncated: its extension is constant, (27), and smaller than d_z, and it
+ * shifts towards the next ZMP region as a step is approached; the DCM stays inside it.
+ */
+START_TEST(fig12_feasibility_region_along_a_walk)
+{
+    const char *files[2] = {"fig12_single_step", "fig12_steps"};
+    const double end_x[2] = {0.1, 1.6};
+    int k;
+    for (k = 0; k < 2; k++) {
+        tu_run_t run;
+        fig12_ctx_t *ctx = malloc(sizeof *ctx);
+        long land, from;
+        run_fig12(files[k], 0.0, &run, ctx);
+        ck_assert_msg(run.run_state == ISMPC_RUN_DONE, "%s ended '%s' at t = %g", files[k],
+                      ismpc_run_state_str(run.run_state), run.end_t);
+        ck_assert_int_eq(ctx->with_bounds, ctx->n);
+        ck_assert_msg(ctx->dcm_outside[0] == 0 && ctx->dcm_outside[1] == 0, "%s: DCM outside (26) at %ld / %ld ticks",
+                      files[k], ctx->dcm_outside[0], ctx->dcm_outside[1]);
+        ck_assert_msg(ctx->width_dev_x < 1e-12 && ctx->width_dev_y < 1e-12, "%s: width off (27) by %g (x), %g (y)",
+                      files[k], ctx->width_dev_x, ctx->width_dev_y);
+        ck_assert(ctx->max_width < 0.04 * 0.85); /* (27): 0.0332 m of d_z = 0.04 m */
+        /* a forward walk: the range only moves forward, from between the first feet to the last */
+        ck_assert_msg(ctx->worst_decrease < 1e-12, "%s: an x bound moved back by %g m", files[k], ctx->worst_decrease);
+        ck_assert_double_eq_tol(ctx->first_mid, 0.0, 1e-9);
+        ck_assert_double_eq_tol(ctx->last_mid, end_x[k], 1e-6);
+        /* gradually, as the first step approaches: it has started rising Tp before the touchdown */
+        land = lround(ctx->t_first_land / 0.01);
+        from = land - 100;
+        ck_assert(ctx->mid_at[from + 10] > ctx->mid_at[from] + 1e-4);
+        ck_assert(ctx->mid_at[land] > ctx->mid_at[from + 50] + 0.01);
+        ck_assert(ctx->mid_at[land] < end_x[k] - 0.01 || k == 1);
+        free(ctx);
+    }
+    /* the walk at the paper's Tp = 1.0 s, below (28): feasibility is lost in y at the first step */
+    {
+        tu_run_t run;
+        fig12_ctx_t *ctx = malloc(sizeof *ctx);
+        run_fig12("fig12_steps", 1.0, &run, ctx);
+        ck_assert_msg(run.run_state == ISMPC_RUN_INFEASIBLE, "fig12_steps at Tp = 1.0 s ended '%s' at t = %g",
+                      ismpc_run_state_str(run.run_state), run.end_t);
+        ck_assert_double_eq_tol(run.end_t, 0.99, 1e-9);
+        free(ctx);
+    }
 }
 END_TEST
 
@@ -194,9 +399,11 @@ int main(void)
     TCase *tc = tcase_create("paper_sims");
     tcase_add_test(tc, sim1_both_bounded_with_long_horizon);
     tcase_add_test(tc, sim2_standard_diverges_ismpc_bounded);
+    tcase_add_test(tc, sim2ter_centring_term_standard_diverges_earlier_ismpc_bounded);
     tcase_add_test(tc, sim2bis_high_com_standard_diverges_ismpc_bounded);
     tcase_add_test(tc, sim3_truncated_loses_feasibility_periodic_keeps_it);
     tcase_add_test(tc, sim4_periodic_loses_feasibility_anticipative_keeps_it);
+    tcase_add_test(tc, fig12_feasibility_region_along_a_walk);
     tcase_add_test(tc, stability_constraints_equal_terminal_constraints);
     tcase_add_test(tc, anticipative_position_form_is_recursively_feasible);
     suite_add_tcase(s, tc);

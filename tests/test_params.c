@@ -66,6 +66,10 @@ START_TEST(test_set_parses_values_and_names_bad_ones)
     ck_assert_ptr_nonnull(strstr(err, "pullback"));
     ck_assert_int_eq(ismpc_params_set(&p, "pullback_max", "0.005", err, sizeof err), ISMPC_OK);
     ck_assert_double_eq(p.pullback_max, 0.005);
+    ck_assert_double_eq(p.zmp_center_weight, 0.0); /* the presets: no ZMP-centring term */
+    ck_assert_int_eq(ismpc_params_set(&p, "zmp_center_weight", "1e4", err, sizeof err), ISMPC_OK);
+    ck_assert_double_eq(p.zmp_center_weight, 1e4);
+    ck_assert_int_eq(ismpc_params_set(&p, "zmp_center_weight", "heavy", err, sizeof err), ISMPC_ERR_PARSE);
     ck_assert_int_eq(ismpc_params_set(&p, "swing_height", "0.015", err, sizeof err), ISMPC_OK);
     ck_assert_double_eq(p.swing_height, 0.015);
     ck_assert_int_eq(ismpc_params_set(&p, "T_ss_min", "0.4", err, sizeof err), ISMPC_OK);
@@ -121,6 +125,8 @@ START_TEST(test_validation_names_the_field)
     expect_invalid("Tp", "inf", "Tp");
     expect_invalid("fallback_weight", "0", "fallback_weight");
     expect_invalid("pullback_max", "-0.001", "pullback_max");
+    expect_invalid("zmp_center_weight", "-1", "zmp_center_weight = -1 is out of range");
+    expect_invalid("zmp_center_weight", "inf", "zmp_center_weight");
 }
 END_TEST
 

@@ -94,7 +94,7 @@ static void write_csv_header(FILE *f)
     fprintf(f, "t,com_x,com_y,com_vx,com_vy,zmp_x,zmp_y,dcm_x,dcm_y,support,qp_status,"
                "qp_iterations,qp_us,com_ax,com_ay,zmp_lo_x,zmp_hi_x,zmp_lo_y,zmp_hi_y,"
                "xu_lo_x,xu_hi_x,xu_lo_y,xu_hi_y,tick_us,template_x,template_y,template_theta,"
-               "com_z\n");
+               "com_z,b26_lo_x,b26_hi_x,b26_lo_y,b26_hi_y\n");
 }
 
 /* @p com_z: the LIP's constant CoM height h_c (for ismpc-render's pictures) */
@@ -102,7 +102,7 @@ static void write_csv_row(FILE *f, const ismpc_runner_record_t *r, double com_z)
 {
     const double nan_v = NAN;
     fprintf(f, "%.4f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%d,%s,%d,%.2f,%.9g,%.9g,"
-               "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.2f,%.9g,%.9g,%.9g,%.9g\n",
+               "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.2f,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n",
             r->t, r->state.x[0], r->state.y[0], r->state.x[1], r->state.y[1], r->state.x[2],
             r->state.y[2], r->dcm[0], r->dcm[1], r->support,
             r->mpc.fallback ? "fallback" : ismpc_qp_result_str(r->mpc.qp.status),
@@ -111,7 +111,9 @@ static void write_csv_row(FILE *f, const ismpc_runner_record_t *r, double com_z)
             r->has_interval ? r->xu_hi[0] : nan_v, r->has_interval ? r->xu_lo[1] : nan_v,
             r->has_interval ? r->xu_hi[1] : nan_v, r->tick_us,
             r->has_template ? r->template_pose[0] : nan_v, r->has_template ? r->template_pose[1] : nan_v,
-            r->has_template ? r->template_pose[2] : nan_v, com_z);
+            r->has_template ? r->template_pose[2] : nan_v, com_z,
+            r->has_bounds26 ? r->bounds26_lo[0] : nan_v, r->has_bounds26 ? r->bounds26_hi[0] : nan_v,
+            r->has_bounds26 ? r->bounds26_lo[1] : nan_v, r->has_bounds26 ? r->bounds26_hi[1] : nan_v);
 }
 
 static int write_footsteps(const char *path, const ismpc_footplan_t *plan, double delta)

@@ -6,7 +6,8 @@ Panels, top to bottom:
      ZMP path, CoM path, DCM path; a red X where the run ended if the last QP failed;
   2. x against t: CoM, ZMP and the ZMP bounds;
   3. y against t: likewise;
-  4. DCM x and y against t with their feasibility intervals, where available.
+  4. DCM x and y against t with their feasibility intervals, where available: the exact
+     interval of the sampled QP (shaded) and the continuous-time bounds (26) (dashed, Fig. 12).
 
 Inputs are the two CSV files written by ismpc-plan (columns are looked up by name, so
 extra columns are fine). On any input error the script prints one message on stderr,
@@ -37,7 +38,9 @@ TRAJ_NUMERIC_COLUMNS = (
 )
 TRAJ_TEXT_COLUMNS = ("qp_status",)
 # velocity-command runs: the template robot (2) and the CoM velocity (Figs. 16 and 18)
-TRAJ_OPTIONAL_COLUMNS = ("template_x", "template_y", "template_theta", "com_vx", "com_vy")
+TRAJ_OPTIONAL_COLUMNS = ("template_x", "template_y", "template_theta", "com_vx", "com_vy",
+                         # the bounds (26) of the run's tail (Fig. 12), where they apply
+                         "b26_lo_x", "b26_hi_x", "b26_lo_y", "b26_hi_y")
 FOOT_NUMERIC_COLUMNS = ("index", "x", "y", "theta", "t_land")
 FOOT_TEXT_COLUMNS = ("foot",)
 FOOT_NAMES = ("L", "R")
@@ -233,6 +236,11 @@ def draw_dcm(ax, traj):
     for axis, color in (("x", DCM_X_COLOR), ("y", DCM_Y_COLOR)):
         draw_band(ax, t, traj[f"xu_lo_{axis}"], traj[f"xu_hi_{axis}"], color,
                   f"DCM feasibility interval {axis}")
+        lo26, hi26 = traj.get(f"b26_lo_{axis}"), traj.get(f"b26_hi_{axis}")
+        if lo26 is not None and hi26 is not None and np.isfinite(lo26).any():
+            ax.plot(t, finite_or_nan(lo26), color=color, linewidth=0.9, linestyle="--",
+                    label=f"bounds (26) {axis}")
+            ax.plot(t, finite_or_nan(hi26), color=color, linewidth=0.9, linestyle="--")
         ax.plot(t, finite_or_nan(traj[f"dcm_{axis}"]), color=color, linewidth=1.2,
                 label=f"DCM {axis}")
     mark_end(ax, traj)

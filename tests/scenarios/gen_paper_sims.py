@@ -3,8 +3,15 @@
 
 Geometry (the paper gives only the timing): feet 0.18 m apart (HRP-4's ell), the robot starts
 standing on both feet for T_init_ds = 1.0 s, then steps every 0.5 s (0.4 s single support,
-0.1 s double support after each touchdown) with the right foot first. Regular walking uses 0.1 m
-steps; Sim 4 steps forward twice (0.15 m) and then back twice onto the footprints it started from.
+0.1 s double support after each touchdown) with the right foot first, and every walk ends with the
+feet side by side (a closing step beside the last one where the walk would leave them staggered),
+so that the standing region is the rectangle both feet span. Regular walking uses 0.1 m steps.
+Sim 4 steps forward twice (0.15 m) and then retraces the support points back (x = 0.15, 0.30,
+0.15, 0, then the closing step at 0: every transfer 0.15 m); the variant sim4_own_footprints
+sends each foot back to its own first footprint instead (x = 0.15, 0.30, 0, 0: one 0.30 m
+transfer). Sim 2 ter adds the ZMP-centring cost term (zmp_center_weight, ours: the paper gives no
+weight) to Sim 2. Fig. 12's feasibility regions use Tc = 0.5 s, Tp = 1.0 s and the anticipative
+tail: a single step (the right foot forward, the left one beside it) and the regular walk.
 Run from the repository root: tests/scenarios/gen_paper_sims.py
 """
 import os
@@ -15,25 +22,24 @@ T0 = 1.0          # initial double support
 TS, TDS = 0.5, 0.1
 
 
+def sequence(xs):
+    """Initial feet at x = 0, then footsteps at xs alternating right, left, ... every TS."""
+    out = [(0.0, -Y, 0.0, 0.0), (0.0, Y, 0.0, 0.0)]   # right (swing first), left (first support)
+    t = T0 + (TS - TDS)
+    for j, x in enumerate(xs):
+        out.append((x, -Y if j % 2 == 0 else Y, 0.0, round(t, 4)))
+        t += TS
+    return out
+
+
+def closed(xs):
+    """xs with a closing step beside the last footstep when the last two are staggered."""
+    last = [0.0, 0.0] + list(xs)
+    return list(xs) + ([last[-1]] if last[-1] != last[-2] else [])
+
+
 def regular(n_steps, step):
-    feet = [(0.0, -Y, 0.0), (0.0, Y, 0.0)]      # right (swing first), left (first support)
-    out = [(x, y, th, 0.0) for x, y, th in feet]
-    t = T0 + (TS - TDS)
-    for j in range(n_steps):
-        side = -Y if j % 2 == 0 else Y
-        out.append(((j + 1) * step, side, 0.0, round(t, 4)))
-        t += TS
-    return out
-
-
-def forward_backward(step):
-    t = T0 + (TS - TDS)
-    xs = [(step, -Y), (2 * step, Y), (0.0, -Y), (0.0, Y)]
-    out = [(0.0, -Y, 0.0, 0.0), (0.0, Y, 0.0, 0.0)]
-    for x, y in xs:
-        out.append((x, y, 0.0, round(t, 4)))
-        t += TS
-    return out
+    return sequence(closed([(j + 1) * step for j in range(n_steps)]))
 
 
 def write(name, comment, keys, steps):
@@ -46,9 +52,10 @@ def write(name, comment, keys, steps):
             f.write("footstep    = %.4f %.4f %.4f %.4f\n" % (x, y, th, t))
 
 
+ZMP_CENTER_WEIGHT = "1e4"  # ours; the same weight for both controllers
 COMMON = [("beta", "inf"), ("delta", "0.01"), ("h_c", "0.78"), ("d_zx", "0.04"), ("d_zy", "0.04"),
           ("T_ds", "0.1"), ("T_init_ds", "1.0")]
-walk = regular(16, 0.1)   # 16 steps, 9.4 s of walking then standing
+walk = regular(16, 0.1)   # 16 steps and the closing one, 9.4 s of walking then standing
 
 write("sim1_ismpc_periodic", "Sim 1 (Fig. 8): IS-MPC, periodic tail, Tc = 1.5 s",
       [("controller", "ismpc"), ("tail", "periodic"), ("Tc", "1.5"), ("Tp", "1.5"), ("duration", "10")] + COMMON, walk)
@@ -58,6 +65,12 @@ write("sim2_ismpc_periodic", "Sim 2 (Fig. 9): IS-MPC, periodic tail, Tc = 1.0 s"
       [("controller", "ismpc"), ("tail", "periodic"), ("Tc", "1.0"), ("Tp", "1.0"), ("duration", "10")] + COMMON, walk)
 write("sim2_standard", "Sim 2 (Fig. 9): standard MPC, Tc = 1.0 s",
       [("controller", "standard"), ("Tc", "1.0"), ("Tp", "1.0"), ("duration", "10")] + COMMON, walk)
+write("sim2ter_ismpc_periodic", "Sim 2 ter (Fig. 11): IS-MPC, periodic tail, Tc = 1.0 s, ZMP-centring cost term",
+      [("controller", "ismpc"), ("tail", "periodic"), ("Tc", "1.0"), ("Tp", "1.0"), ("duration", "10"),
+       ("zmp_center_weight", ZMP_CENTER_WEIGHT)] + COMMON, walk)
+write("sim2ter_standard", "Sim 2 ter (Fig. 11): standard MPC, Tc = 1.0 s, ZMP-centring cost term",
+      [("controller", "standard"), ("Tc", "1.0"), ("Tp", "1.0"), ("duration", "10"),
+       ("zmp_center_weight", ZMP_CENTER_WEIGHT)] + COMMON, walk)
 hi = [(k, "1.6") if k == "h_c" else (k, v) for k, v in COMMON]
 write("sim2bis_ismpc_periodic", "Sim 2 bis (Fig. 10): IS-MPC, periodic tail, Tc = 1.5 s, h_c = 1.6 m",
       [("controller", "ismpc"), ("tail", "periodic"), ("Tc", "1.5"), ("Tp", "1.5"), ("duration", "10")] + hi, walk)
@@ -66,7 +79,22 @@ write("sim2bis_standard", "Sim 2 bis (Fig. 10): standard MPC, Tc = 1.5 s, h_c = 
 for tail in ("truncated", "periodic", "anticipative"):
     write("sim3_" + tail, "Sim 3 (Fig. 13): regular steps, %s tail, Tc = 0.8 s, Tp = 1.6 s" % tail,
           [("controller", "ismpc"), ("tail", tail), ("Tc", "0.8"), ("Tp", "1.6"), ("duration", "10")] + COMMON, walk)
-fb = forward_backward(0.15)
+retrace = sequence(closed([0.15, 0.30, 0.15, 0.0]))
+own = sequence(closed([0.15, 0.30, 0.0, 0.0]))
 for tail in ("periodic", "anticipative"):
-    write("sim4_" + tail, "Sim 4 (Fig. 14): two steps forward, two back on the same footsteps, %s tail" % tail,
-          [("controller", "ismpc"), ("tail", tail), ("Tc", "0.8"), ("Tp", "1.6"), ("duration", "6")] + COMMON, fb)
+    write("sim4_" + tail, "Sim 4 (Fig. 14): two steps forward, two back retracing the support points, %s tail" % tail,
+          [("controller", "ismpc"), ("tail", tail), ("Tc", "0.8"), ("Tp", "1.6"), ("duration", "6")] + COMMON, retrace)
+    write("sim4_own_footprints_" + tail,
+          "Sim 4 variant: two steps forward, then each foot back to its own first footprint, %s tail" % tail,
+          [("controller", "ismpc"), ("tail", tail), ("Tc", "0.8"), ("Tp", "1.6"), ("duration", "6")] + COMMON, own)
+# Fig. 12 at the paper's Tc = 0.5 s, Tp = 1.0 s; the walk of 0.1 m steps loses feasibility at
+# t = 0.99 s (y) with Tp = 1.0 s, below the 1.41 s of (28), so its file uses Tp = 1.1 s, the
+# shortest tenth of a second that keeps it (test_paper_sims checks both)
+for name, comment, steps, duration, tp in (
+        ("fig12_single_step", "a single step (the right foot 0.1 m forward, the left one beside it)",
+         sequence([0.1, 0.1]), "4", "1.0"),
+        ("fig12_steps", "a sequence of 0.1 m steps", walk, "10", "1.1")):
+    write(name, "Fig. 12: feasibility regions along %s; anticipative tail, residual truncated, "
+          "Tc = 0.5 s, Tp = %s s" % (comment, tp),
+          [("controller", "ismpc"), ("tail", "anticipative"), ("tail_residual", "truncated"), ("Tc", "0.5"),
+           ("Tp", tp), ("duration", duration)] + COMMON, steps)
