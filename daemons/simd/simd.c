@@ -20,6 +20,7 @@
  * Messages are encoded into buffers sized at init and sent with lcm_publish().
  */
 #include <errno.h>
+#include <fcntl.h>
 #include <math.h>
 #include <signal.h>
 #include <stdarg.h>
@@ -27,6 +28,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -47,6 +49,9 @@
 #define READY_PERIOD_S 0.1   /* READY status while waiting for the controller */
 #define WAIT_SLICE_MS 100    /* longest blocking wait: signals, commands, status keep moving */
 #define NUM_FAULTS 16
+#define SCENARIO_MAX_BYTES (1L << 20) /* a CMD_RESET scenario file: regular, at most 1 MiB */
+#define PUSH_MAX_G 1000.0    /* the largest push simd applies: 1000 robot weights (NAO 52 kN) */
+#define BRIDGE_AFTER 3       /* real time: ticks without a plan before simd bridges the stall */
 
 typedef struct {
     int8_t command;
@@ -80,6 +85,10 @@ typedef struct {
     ismpc_plan_t plan_rx;
     ismpc_plan_t plan;   /* applied at the next step if plan_fresh */
     int plan_fresh;
+    int have_plan;       /* a plan was applied since the start or the last reset */
+    long no_plan_ticks;  /* real time: consecutive ticks without a fresh plan */
+    int64_t bridged_ticks; /* real time: ticks stepped on a bridge plan (see bridge_plan()) */
+    int64_t old_epoch_plans; /* plans answering a state of before the last reset: dropped */
     long awaiting;       /* lockstep: seq of the state waiting for its answer, -1: none */
     int controller_ready;
 
@@ -272,6 +281,11 @@ static void on_plan(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
         }
         s->awaiting = -1;
         simd_timing_add(&s->answer_latency, 1e6 * (simd_monotonic_s() - s->state_pub_time));
+    } else if (s->plan_rx.state_utime > robot_us(s)) {
+        /* it answers a state this run has not published: one of before a reset */
+        s->old_epoch_plans++;
+        s->msgs_dropped++;
+        return;
     }
     s->plan = s->plan_rx;
     s->plan_fresh = 1;
@@ -394,12 +408,39 @@ static int handle_lcm(simd_t *s, int timeout_ms)
     return r;
 }
 
+/* Scale @p f [3] down to the largest push simd applies (PUSH_MAX_G robot weights): the physics
+ * engine asserts on forces near the double range (ODE aborts at 1e200 N), and far less than the
+ * bound already throws any robot over. @return 1 if it was scaled. */
+static int bound_push(const simd_t *s, double f[3])
+{
+    const double f_max = PUSH_MAX_G * s->setup.plant.params.mass * s->setup.plant.params.g;
+    double n, k;
+    int a;
+    if (!isfinite(f[0]) || !isfinite(f[1]) || !isfinite(f[2]))
+        return 0; /* the plant refuses it */
+    /* the norm without overflow: scale by the largest component first */
+    k = fmax(fabs(f[0]), fmax(fabs(f[1]), fabs(f[2])));
+    n = k > 0.0 ? k * sqrt((f[0] / k) * (f[0] / k) + (f[1] / k) * (f[1] / k) + (f[2] / k) * (f[2] / k))
+                : 0.0;
+    if (!(n > f_max))
+        return 0;
+    for (a = 0; a < 3; a++)
+        f[a] = f[a] / n * f_max;
+    return 1;
+}
+
 static void add_scenario_pushes(simd_t *s)
 {
     int i;
     for (i = 0; i < s->setup.n_push; i++) {
         const ismpc_push_t *p = &s->setup.push[i];
-        const double f[3] = {p->fx, p->fy, 0.0};
+        double f[3];
+        f[0] = p->fx;
+        f[1] = p->fy;
+        f[2] = 0.0;
+        if (bound_push(s, f))
+            raise_fault(s, ISMPC_STATUS_T_FAULT_CMD_CLAMPED, "scenario push %d (t = %g s) scaled to "
+                        "%g robot weights", i + 1, p->t, PUSH_MAX_G);
         if (s->ops->push(s->plant, "", f, p->t, p->duration) != ISMPC_OK)
             raise_fault(s, ISMPC_STATUS_T_FAULT_CMD_BAD_MODE, "scenario push %d (t = %g s) refused "
                         "by the plant", i + 1, p->t);
@@ -411,14 +452,42 @@ static long ticks_of(double duration, double period)
     return duration > 0.0 ? (long)llround(duration / period) : -1;
 }
 
-/* Back to the start (of a new scenario if @p path is not empty). */
+/* A scenario named over LCM is read in the loop: only a regular file of at most
+ * SCENARIO_MAX_BYTES, opened without blocking (a FIFO, a device or a directory would block or
+ * never end). @return 0 if @p path may be read, else -1 with the reason in @p err. */
+static int scenario_path_ok(const char *path, char *err, size_t errlen)
+{
+    struct stat st;
+    const int fd = open(path, O_RDONLY | O_NONBLOCK | O_NOCTTY);
+    int ok;
+    if (fd < 0) {
+        snprintf(err, errlen, "scenario %s: %s", path, strerror(errno));
+        return -1;
+    }
+    ok = fstat(fd, &st) == 0;
+    close(fd);
+    if (!ok || !S_ISREG(st.st_mode)) {
+        snprintf(err, errlen, "scenario %s: not a regular file", path);
+        return -1;
+    }
+    if (st.st_size > SCENARIO_MAX_BYTES) {
+        snprintf(err, errlen, "scenario %s: %lld bytes, more than the %ld a scenario may have", path,
+                 (long long)st.st_size, SCENARIO_MAX_BYTES);
+        return -1;
+    }
+    return 0;
+}
+
+/* Back to the start (of a new scenario if @p path is not empty): a new epoch, state seq 0 at
+ * utime 0, which ismpcd takes as the start of a new run (it restarts its generator there). */
 static void do_reset(simd_t *s, const char *path)
 {
     if (path[0] != '\0') {
         simd_setup_t setup;
         char err[768];
         void *plant = NULL;
-        int rc = simd_load_setup(&s->opt, path, &setup, err, sizeof err);
+        int rc = scenario_path_ok(path, err, sizeof err) == 0
+                     ? simd_load_setup(&s->opt, path, &setup, err, sizeof err) : SIMD_EXIT_INIT;
         if (rc == SIMD_EXIT_OK && strcmp(setup.plant.params.robot, s->setup.plant.params.robot) != 0) {
             snprintf(err, sizeof err, "scenario %s is for robot %s, this simd runs %s", path,
                      setup.plant.params.robot, s->setup.plant.params.robot);
@@ -443,6 +512,8 @@ static void do_reset(simd_t *s, const char *path)
     s->k = 0;
     s->plan_fresh = 0;
     s->awaiting = -1;
+    s->have_plan = 0;
+    s->no_plan_ticks = 0;
     s->status_due = 1;
     if (s->opt.verbose)
         fprintf(stderr, "simd: reset%s%s\n", path[0] ? " to " : "", path);
@@ -450,7 +521,14 @@ static void do_reset(simd_t *s, const char *path)
 
 static void do_push(simd_t *s, const queued_cmd_t *c)
 {
-    const ismpc_status st = s->ops->push(s->plant, c->body, c->force, c->start, c->duration);
+    double f[3];
+    ismpc_status st;
+    memcpy(f, c->force, sizeof f);
+    if (bound_push(s, f))
+        raise_fault(s, ISMPC_STATUS_T_FAULT_CMD_CLAMPED, "push of %g %g %g N scaled to %g %g %g N "
+                    "(at most %g robot weights)", c->force[0], c->force[1], c->force[2], f[0], f[1],
+                    f[2], PUSH_MAX_G);
+    st = s->ops->push(s->plant, c->body, f, c->start, c->duration);
     if (st == ISMPC_OK)
         return;
     s->msgs_dropped++;
@@ -496,11 +574,73 @@ static int stopping(const simd_t *s)
     return stop_signal || s->shutdown;
 }
 
+/* Real time, the controller silent for BRIDGE_AFTER ticks or more (a stalled or restarting
+ * ismpcd): the stall is bridged with a plan made here from the last one. The feet hold their
+ * references, the ZMP goes to the measured DCM clamped to the support region (the last plan's
+ * support foot, or the box around both feet) and the CoM reference follows the LIP about that
+ * ZMP: with the ZMP at the DCM the DCM stands still, so the robot comes to rest over it instead
+ * of falling with its ZMP frozen. */
+static void bridge_plan(const simd_t *s, ismpc_plan_t *b)
+{
+    const ismpc_params_t *p = &s->setup.plant.params;
+    const double T = s->setup.plant.period, w = sqrt(p->g / p->h_c);
+    const double ch = cosh(w * T), sh = sinh(w * T);
+    const ismpc_robot_state_t *st = &s->state; /* the last published */
+    double lo[2], hi[2];
+    int a, f;
+    *b = s->plan;
+    for (a = 0; a < 2; a++) {
+        lo[a] = INFINITY;
+        hi[a] = -INFINITY;
+    }
+    for (f = 0; f < 2; f++) {
+        const double *pos = f == 0 ? s->plan.lfoot_pos : s->plan.rfoot_pos;
+        if ((f == 0 && s->plan.support == ISMPC_ROBOT_STATE_T_SUPPORT_RIGHT) ||
+            (f == 1 && s->plan.support == ISMPC_ROBOT_STATE_T_SUPPORT_LEFT))
+            continue;
+        lo[0] = fmin(lo[0], pos[0] - 0.5 * p->d_zx);
+        hi[0] = fmax(hi[0], pos[0] + 0.5 * p->d_zx);
+        lo[1] = fmin(lo[1], pos[1] - 0.5 * p->d_zy);
+        hi[1] = fmax(hi[1], pos[1] + 0.5 * p->d_zy);
+    }
+    for (a = 0; a < 2; a++) {
+        const double c = st->com_pos[a], v = st->com_vel[a];
+        double z = c + v / w; /* the DCM */
+        z = z < lo[a] ? lo[a] : z > hi[a] ? hi[a] : z;
+        b->zmp[a] = z;
+        b->zmp_vel[a] = (z - st->zmp[a]) / T;
+        b->com_pos[a] = z + (c - z) * ch + v / w * sh;
+        b->com_vel[a] = (c - z) * w * sh + v * ch;
+        b->com_acc[a] = w * w * (b->com_pos[a] - z);
+    }
+    for (a = 0; a < 3; a++)
+        b->lfoot_vel[a] = b->rfoot_vel[a] = 0.0;
+    b->lfoot_yaw_rate = b->rfoot_yaw_rate = 0.0;
+}
+
 /* Apply the fresh plan if any, step one period, time it. @return -1 if the physics failed. */
 static int step_plant(simd_t *s)
 {
     ismpc_status st;
     double t0;
+    if (s->plan_fresh) {
+        if (s->no_plan_ticks >= BRIDGE_AFTER) {
+            fprintf(stderr, "simd: t = %.3f s: plans again after %ld ticks bridged\n",
+                    1e-6 * (double)robot_us(s), s->no_plan_ticks - BRIDGE_AFTER + 1);
+            fault_clear(s, ISMPC_STATUS_T_FAULT_LOCKSTEP_TIMEOUT);
+        }
+        s->no_plan_ticks = 0;
+        s->have_plan = 1;
+    } else if (!s->opt.lockstep && s->have_plan && ++s->no_plan_ticks >= BRIDGE_AFTER) {
+        if (s->no_plan_ticks == BRIDGE_AFTER)
+            raise_fault(s, ISMPC_STATUS_T_FAULT_LOCKSTEP_TIMEOUT,
+                        "no plan on %s for %d ticks: bridging (feet held, ZMP at the DCM within "
+                        "the support) until the controller answers again", s->ch_plan, BRIDGE_AFTER);
+        bridge_plan(s, &s->plan);
+        s->plan_fresh = 1;
+        s->bridged_ticks++;
+        s->stale_ticks++;
+    }
     if (s->plan_fresh) {
         st = s->ops->apply_plan(s->plant, &s->plan);
         s->plan_fresh = 0;
@@ -770,11 +910,12 @@ static void print_summary(const simd_t *s)
     simd_timing_summary((simd_timing_t *)&s->timing, &p50, &p99, &max);
     fprintf(stderr, "simd: stopped at t = %.3f s after %lld ticks (%s); step p50 %.0f / p99 %.0f / "
                     "max %.0f us; %lld messages in, %lld dropped (%lld stray plans); %lld ticks "
-                    "without a fresh plan; %lld deadline misses; %lld lockstep timeouts\n",
+                    "without a fresh plan (%lld bridged); %lld plans of before a reset dropped; "
+                    "%lld deadline misses; %lld lockstep timeouts or bridged stalls\n",
             1e-6 * (double)robot_us(s), (long long)s->ticks, s->opt.lockstep ? "lockstep" : "real time",
             p50, p99, max, (long long)s->msgs_rx, (long long)s->msgs_dropped, (long long)s->strays,
-            (long long)s->stale_ticks, (long long)s->deadline_misses,
-            (long long)s->fault_count[ISMPC_STATUS_T_FAULT_LOCKSTEP_TIMEOUT]);
+            (long long)s->stale_ticks, (long long)s->bridged_ticks, (long long)s->old_epoch_plans,
+            (long long)s->deadline_misses, (long long)s->fault_count[ISMPC_STATUS_T_FAULT_LOCKSTEP_TIMEOUT]);
     if (s->opt.lockstep && s->answer_latency.count > 0) {
         /* from the last publication of each answered state (a republished one: the last copy) */
         simd_timing_summary((simd_timing_t *)&s->answer_latency, &p50, &p99, &max);
