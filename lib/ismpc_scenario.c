@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ismpc_footsteps.h"
 #include "ismpc_internal.h"
 
 #define LINE_MAX_LEN 512
@@ -174,6 +175,14 @@ ismpc_status ismpc_scenario_parse(ismpc_scenario_t *sc, const char *text, const 
                 ismpc_internal_msg(err, errlen, "%s:%d: key 'vel': start time %g is not after the previous "
                                      "segment's %g", source, line_no, v[0], sc->vel[sc->n_vel - 1].t);
                 return ISMPC_ERR_PARSE;
+            }
+            if (!(hypot(v[1], v[2]) <= ISMPC_FOOTSTEPS_SIZING_SPEED)) {
+                /* the footstep generator's workspace holds the steps of the preview up to this
+                 * speed (rule (1) shortens the steps as the speed grows) */
+                ismpc_internal_msg(err, errlen, "%s:%d: key 'vel': speed %g m/s (vx %g, vy %g) is more than "
+                                     "the %g m/s the footstep generator is sized for", source, line_no,
+                                     hypot(v[1], v[2]), v[1], v[2], ISMPC_FOOTSTEPS_SIZING_SPEED);
+                return ISMPC_ERR_PARAM;
             }
             sc->vel[sc->n_vel].t = v[0];
             sc->vel[sc->n_vel].vx = v[1];
