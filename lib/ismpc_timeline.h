@@ -8,11 +8,17 @@
  *   support on this foot then lasts until the next footstep touches down. The step duration T_s of
  *   Sec. III (single-support start to single-support start) is the time between touchdowns.
  * - footsteps 0 and 1 are the initial feet, both down at tick 0; footstep 1 is the first support
- *   foot. The initial double support lasts T_init_ds; its region is the rectangle bounding both
- *   feet's regions, in footstep 1's orientation (the paper's larger initial region, Fig. 8).
- * - when the last footstep touches down the robot stands: the region becomes the rectangle bounding
- *   the last two feet's regions, centred between them, from then on (unless end_standing is 0:
- *   a plan cut at a preview horizon, see ismpc_footplan_t).
+ *   foot. The initial double support lasts T_init_ds; its region is the standing region of both
+ *   feet (the paper's larger initial region, Fig. 8).
+ * - when the last footstep touches down the robot stands: the region becomes the standing region
+ *   of the last two feet from then on (unless end_standing is 0: a plan cut at a preview horizon,
+ *   see ismpc_footplan_t).
+ * - the standing region of two feet is a rectangle centred between them and inside their support
+ *   polygon (the convex hull of both feet's ZMP regions): for feet side by side with the same
+ *   orientation (or one straight ahead of the other) the hull itself, in the second foot's
+ *   orientation (d_z/2 plus half the offset on each axis); for staggered or rotated feet the
+ *   segment between the centres swept by the largest rectangle of the segment's orientation that
+ *   fits inside both feet's regions (oriented along that segment, reaching both centres).
  * - all times are integers of sampling ticks; seconds are rounded to the nearest tick when a plan
  *   is built (ismpc_footplan_build()).
  * - feet alternate; the side of footstep 1 follows from its position in footstep 0's frame (left if

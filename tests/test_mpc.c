@@ -546,6 +546,224 @@ START_TEST(zmp_centring_cost_term)
 }
 END_TEST
 
+/* Corners of footstep j's ZMP region (4 points, x y pairs) and of a region. */
+static void rect_corners(double cx, double cy, double th, double hx, double hy, double out[8])
+{
+    const double c = cos(th), sn = sin(th);
+    int k;
+    for (k = 0; k < 4; k++) {
+        const double lx = (k == 0 || k == 3) ? hx : -hx, ly = k < 2 ? hy : -hy;
+        out[2 * k] = cx + c * lx - sn * ly;
+        out[2 * k + 1] = cy + sn * lx + c * ly;
+    }
+}
+
+static double cross3(const double *o, const double *a, const double *b)
+{
+    return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+}
+
+/* Convex hull of n <= 8 points (monotone chain, counter-clockwise); @return its vertex count. */
+static int hull8(const double *pts, int n, double *hull)
+{
+    double p[16], t[2];
+    int i, j, k = 0;
+    memcpy(p, pts, (size_t)(2 * n) * sizeof *p);
+    for (i = 1; i < n; i++)
+        for (j = i; j > 0 && (p[2 * j - 2] > p[2 * j] || (p[2 * j - 2] == p[2 * j] && p[2 * j - 1] > p[2 * j + 1])); j--) {
+            memcpy(t, p + 2 * j, sizeof t);
+            memcpy(p + 2 * j, p + 2 * j - 2, sizeof t);
+            memcpy(p + 2 * j - 2, t, sizeof t);
+        }
+    for (i = 0; i < n; i++) {
+        while (k >= 2 && cross3(hull + 2 * (k - 2), hull + 2 * (k - 1), p + 2 * i) <= 0.0)
+            k--;
+        memcpy(hull + 2 * k++, p + 2 * i, sizeof t);
+    }
+    for (i = n - 2, j = k + 1; i >= 0; i--) {
+        while (k >= j && cross3(hull + 2 * (k - 2), hull + 2 * (k - 1), p + 2 * i) <= 0.0)
+            k--;
+        memcpy(hull + 2 * k++, p + 2 * i, sizeof t);
+    }
+    return k - 1;
+}
+
+/* Largest distance (m) by which @p pt lies outside the convex polygon @p hull (0 inside). */
+static double outside_hull(const double *hull, int m, const double *pt)
+{
+    double worst = 0.0;
+    int i;
+    for (i = 0; i < m; i++) {
+        const double *a = hull + 2 * i, *b = hull + 2 * ((i + 1) % m);
+        const double len = hypot(b[0] - a[0], b[1] - a[1]);
+        const double d = -cross3(a, b, pt) / len; /* > 0: outside this edge */
+        if (d > worst)
+            worst = d;
+    }
+    return worst;
+}
+
+/* The standing region of the plan's first two feet: how far its corners leave the feet's convex
+ * hull, and whether it holds both feet's centres. */
+static double standing_outside(const ismpc_footplan_t *plan, int a, int b, long tick, int *holds_centres)
+{
+    ismpc_region_t r;
+    double pts[16], hull[32], corners[8], cx, cy, worst = 0.0;
+    int m, k;
+    rect_corners(plan->step[a].x, plan->step[a].y, plan->step[a].theta, 0.5 * plan->d_zx, 0.5 * plan->d_zy, pts);
+    rect_corners(plan->step[b].x, plan->step[b].y, plan->step[b].theta, 0.5 * plan->d_zx, 0.5 * plan->d_zy, pts + 8);
+    m = hull8(pts, 8, hull);
+    ismpc_timeline_region(plan, tick, &r);
+    ck_assert(r.phase == ISMPC_PHASE_INITIAL_DS || r.phase == ISMPC_PHASE_FINAL_DS);
+    ismpc_timeline_center(plan, &r, &cx, &cy);
+    rect_corners(cx, cy, r.theta, r.half_x, r.half_y, corners);
+    for (k = 0; k < 4; k++)
+        worst = fmax(worst, outside_hull(hull, m, corners + 2 * k));
+    *holds_centres = ismpc_timeline_violation(plan, tick, plan->step[a].x, plan->step[a].y) < 1e-12 &&
+                     ismpc_timeline_violation(plan, tick, plan->step[b].x, plan->step[b].y) < 1e-12;
+    return worst;
+}
+
+/*
+ * The standing region (initial and final double support) stays inside the support polygon, the
+ * convex hull of both feet's ZMP regions, for staggered and rotated pairs, and reaches both
+ * feet's centres; for feet side by side it is that hull. The bounding rectangle of both regions,
+ * the earlier choice, left the hull by up to 0.1 m for these pairs.
+ */
+START_TEST(standing_region_inside_the_support_polygon)
+{
+    /* x_a y_a th_a x_b y_b th_b */
+    const double pairs[5][6] = {
+        {0.0, -0.09, 0.0, 0.0, 0.09, 0.0},      /* side by side */
+        {0.0, -0.09, 0.0, 0.1, 0.09, 0.0},      /* staggered 0.1 m */
+        {0.0, -0.09, 0.0, 0.15, 0.09, 0.3},     /* staggered and rotated */
+        {0.05, -0.1, -0.2, -0.1, 0.08, 0.39},   /* rotated both ways, staggered back */
+        {0.0, -0.09, 0.0, 0.0, 0.09, 0.39},     /* side by side, one foot turned */
+    };
+    ismpc_footplan_t *plan = malloc(sizeof *plan);
+    char err[256];
+    unsigned seed = 777u;
+    int k;
+    for (k = 0; k < 5 + 200; k++) {
+        ismpc_footstep_input_t in[2];
+        int holds;
+        double out;
+        if (k < 5) {
+            in[0].x = pairs[k][0], in[0].y = pairs[k][1], in[0].theta = pairs[k][2];
+            in[1].x = pairs[k][3], in[1].y = pairs[k][4], in[1].theta = pairs[k][5];
+        } else {
+            double v[4];
+            int q;
+            for (q = 0; q < 4; q++) {
+                seed = seed * 1103515245u + 12345u;
+                v[q] = (double)(seed >> 8 & 0xffff) / 65535.0 - 0.5;
+            }
+            in[0].x = 0.0, in[0].y = -0.09, in[0].theta = 0.0;
+            in[1].x = 0.6 * v[0], in[1].y = 0.09 + 0.2 * v[1] + 0.05, in[1].theta = 0.8 * v[2];
+            in[0].theta = 0.8 * v[3];
+        }
+        in[0].t = in[1].t = 0.0;
+        ck_assert_int_eq(ismpc_footplan_build(plan, in, 2, 0.01, 0.1, 1.0, 0.04, 0.04, err, sizeof err), ISMPC_OK);
+        out = standing_outside(plan, 0, 1, 0, &holds);
+        ck_assert_msg(out < 1e-12, "pair %d: the standing region leaves the feet's hull by %g m", k, out);
+        ck_assert_msg(holds, "pair %d: the standing region misses a foot's centre", k);
+        if (k == 0) {
+            ismpc_region_t r;
+            ismpc_timeline_region(plan, 0, &r);
+            ck_assert_double_eq_tol(r.half_x, 0.02, 1e-15);
+            ck_assert_double_eq_tol(r.half_y, 0.02 + 0.09, 1e-15);
+            ck_assert_double_eq(r.theta, 0.0);
+        }
+    }
+    free(plan);
+}
+END_TEST
+
+/*
+ * A walk that starts standing on a staggered, rotated pair and ends on one: the planned ZMP of
+ * every tick in double support stays inside the feet's hull, and the structured and dense QP
+ * paths give the same solutions on every tick (fixed and free footsteps).
+ */
+START_TEST(staggered_rotated_standing_on_both_paths)
+{
+    static const char *text =
+        "robot = hrp4\ncontroller = ismpc\ntail = anticipative\nTc = 0.8\nTp = 1.6\nduration = 4.5\n"
+        "beta = %s\nT_ds = 0.1\nT_init_ds = 1.0\n"
+        "footstep = 0 -0.09 0 0\nfootstep = 0.08 0.09 0.25 0\n"
+        "footstep = 0.16 -0.07 0.25 1.4\nfootstep = 0.22 0.12 0.3 1.9\nfootstep = 0.33 -0.04 0.3 2.4\n";
+    const char *betas[2] = {"inf", "1e4"};
+    int b;
+    for (b = 0; b < 2; b++) {
+        ismpc_scenario_t *sc[2];
+        ismpc_runner_t *r[2];
+        void *mem[2];
+        char buf[1024], err[256];
+        long ticks = 0, ds_ticks = 0;
+        double max_dx = 0.0, worst_out = 0.0;
+        int q;
+        snprintf(buf, sizeof buf, text, betas[b]);
+        for (q = 0; q < 2; q++) {
+            size_t need;
+            sc[q] = malloc(sizeof *sc[q]);
+            tu_parse_scenario(sc[q], buf);
+            sc[q]->params.qp_solver = q == 0 ? ISMPC_QP_SOLVER_STRUCTURED : ISMPC_QP_SOLVER_DENSE;
+            need = ismpc_runner_work_size(sc[q]);
+            mem[q] = malloc(need);
+            ck_assert_msg(ismpc_runner_init(&r[q], mem[q], need, sc[q], NULL, err, sizeof err) == ISMPC_OK, "%s", err);
+        }
+        while (ismpc_runner_state(r[0]) == ISMPC_RUN_RUNNING && ismpc_runner_state(r[1]) == ISMPC_RUN_RUNNING) {
+            ismpc_runner_record_t rec[2];
+            const double *x[2], *ye, *yi;
+            int i;
+            for (q = 0; q < 2; q++) {
+                ck_assert_int_eq(ismpc_runner_step(r[q], &rec[q]), ISMPC_OK);
+                ck_assert_msg(rec[q].mpc.qp.status == ISMPC_QP_SOLVED, "beta %s, %s path, t = %g: %s", betas[b],
+                              q ? "dense" : "structured", rec[q].t, ismpc_qp_result_str(rec[q].mpc.qp.status));
+                ck_assert_int_eq(ismpc_mpc_last_solution(ismpc_runner_mpc(r[q]), &x[q], &ye, &yi), ISMPC_OK);
+            }
+            ck_assert_int_eq(rec[0].mpc.n_variables, rec[1].mpc.n_variables);
+            for (i = 0; i < rec[0].mpc.n_variables; i++)
+                max_dx = fmax(max_dx, fabs(x[0][i] - x[1][i]));
+            /* with footstep variables the standing region's shape comes from the candidates until
+             * its feet are down (its centre from the variables): the prediction is then measured
+             * against a region slightly off the one the QP used */
+            ck_assert_msg(rec[0].zmp_violation < (b == 0 ? 1e-8 : 1e-3), "beta %s t = %g: predicted ZMP %g m outside",
+                          betas[b], rec[0].t, rec[0].zmp_violation);
+            {
+                const ismpc_footplan_t *plan = ismpc_runner_plan(r[0]);
+                ismpc_region_t reg;
+                ismpc_timeline_region(plan, rec[0].tick, &reg);
+                if (reg.phase == ISMPC_PHASE_INITIAL_DS || reg.phase == ISMPC_PHASE_FINAL_DS) {
+                    int holds;
+                    const int a = reg.phase == ISMPC_PHASE_INITIAL_DS ? 0 : plan->count - 2;
+                    double pts[16], hull[32];
+                    int m;
+                    worst_out = fmax(worst_out, standing_outside(plan, a, a + 1, rec[0].tick, &holds));
+                    rect_corners(plan->step[a].x, plan->step[a].y, plan->step[a].theta, 0.02, 0.02, pts);
+                    rect_corners(plan->step[a + 1].x, plan->step[a + 1].y, plan->step[a + 1].theta, 0.02, 0.02, pts + 8);
+                    m = hull8(pts, 8, hull);
+                    {
+                        const double z[2] = {rec[0].state.x[2], rec[0].state.y[2]};
+                        worst_out = fmax(worst_out, outside_hull(hull, m, z));
+                    }
+                    ds_ticks++;
+                }
+            }
+            ticks++;
+        }
+        ck_assert_int_eq(ismpc_runner_state(r[0]), ISMPC_RUN_DONE);
+        ck_assert_int_eq(ismpc_runner_state(r[1]), ISMPC_RUN_DONE);
+        ck_assert_msg(max_dx < 1e-8, "beta %s: the paths differ by %g over %ld ticks", betas[b], max_dx, ticks);
+        ck_assert_msg(worst_out < 1e-9, "beta %s: outside the feet's hull by %g m", betas[b], worst_out);
+        ck_assert_int_gt(ds_ticks, 200);
+        for (q = 0; q < 2; q++) {
+            free(mem[q]);
+            free(sc[q]);
+        }
+    }
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("mpc");
@@ -561,6 +779,8 @@ int main(void)
     tcase_add_test(tc, warm_start_gives_the_cold_answer);
     tcase_add_test(tc, structured_and_dense_paths_agree);
     tcase_add_test(tc, zmp_centring_cost_term);
+    tcase_add_test(tc, standing_region_inside_the_support_polygon);
+    tcase_add_test(tc, staggered_rotated_standing_on_both_paths);
     suite_add_tcase(s, tc);
     return tu_run_suite(s);
 }
