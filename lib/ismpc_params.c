@@ -80,7 +80,9 @@ ismpc_status ismpc_params_preset(ismpc_params_t *p, const char *name)
     if (!p || !name)
         return ISMPC_ERR_ARG;
     if (strcmp(name, "hrp4") == 0) {
-        /* Sec. VIII (simulations) and IX (experiments, 200 Hz there). */
+        /* Sec. VIII, the V-REP simulations, at delta = 0.01 s. Sec. IX's experiments keep these
+         * values at 200 Hz but reduce d_z to 0.01 m for safety; this preset keeps the
+         * simulations' d_z = 0.04 m. */
         common_defaults(p);
         p->Tc = 1.6;
         p->Tp = 3.2;
@@ -93,7 +95,8 @@ ismpc_status ismpc_params_preset(ismpc_params_t *p, const char *name)
         p->Ts_bar = 0.8;
         p->Ls_bar = 0.12;
     } else if (strcmp(name, "nao") == 0) {
-        /* Sec. IX. */
+        /* Sec. IX. The paper gives no single/double-support split for NAO: ss_fraction 0.6
+         * (the 60/40 of Sec. VIII's HRP-4, from common_defaults) is our assumption. */
         common_defaults(p);
         p->Tc = 1.0;
         p->Tp = 2.0;

@@ -2,8 +2,11 @@
  * @file ismpc_params.h
  * @brief Robot and gait parameter sets: presets, key = value overrides, validation.
  *
- * Presets carry the paper's values: `hrp4` (Sec. VIII; the Sec. VII-A LIP simulations use its
- * h_c and d_z with their own timing) and `nao` (Sec. IX). Every field can be overridden by name with
+ * Presets carry the paper's values: `hrp4` (Sec. VIII, the V-REP simulations, with their
+ * d_z = 0.04 m: Sec. IX's real HRP-4 uses 0.01 m; the Sec. VII-A LIP simulations use its h_c and
+ * d_z with their own timing) and `nao` (Sec. IX; its 60/40 single/double-support split is our
+ * assumption, the paper gives none for NAO). Values the paper does not give (T_ds, T_init_ds,
+ * mass, swing_height, ...) are ours. Every field can be overridden by name with
  * ismpc_params_set(); ismpc_params_validate() checks every range and names the offending field.
  */
 #ifndef ISMPC_PARAMS_H
