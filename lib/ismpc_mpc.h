@@ -15,10 +15,16 @@
  * are the kinematic constraint (7) of free footstep f in the frame of its predecessor. Equality
  * rows 0 and 1 are the stability constraint for x and y (IS-MPC only).
  *
+ * Cost: IS-MPC ||xdot_z||^2 + ||ydot_z||^2 + beta ||p_f - p_f^candidate||^2 (Sec. VI-A); the
+ * standard MPC the CoM-jerk norms instead of the first two terms (Sec. VII-A). Either may add the
+ * ZMP-centring term zmp_center_weight * sum_{i=1..C} |z_i - c_i|^2 (planned ZMP minus the centre of
+ * its region, both axes, footstep variables in the centre where free: Fig. 11's "term for keeping
+ * the ZMP close to the foot center").
+ *
  * Solvers (params qp_solver): structured (default for IS-MPC) hands the QP to ismpc_qps, whose
  * cost and time per iteration are O(n + k^2) for k working-set rows; dense expands the same rows
- * and hands them to ismpc_qp (the reference path; the standard MPC's dense jerk cost always uses
- * it). Both return the same optimum.
+ * and hands them to ismpc_qp (the reference path; the standard MPC's dense jerk cost and the
+ * ZMP-centring term, dense in the ZMP velocities, always use it). Both return the same optimum.
  *
  * Fallback (params fallback = soft): when the QP is infeasible it is solved again with the two
  * stability rows moved into the cost as fallback_weight * |Aeq x - beq|^2: on the dense path as
