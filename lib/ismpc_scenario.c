@@ -184,6 +184,12 @@ ismpc_status ismpc_scenario_parse(ismpc_scenario_t *sc, const char *text, const 
                                      hypot(v[1], v[2]), v[1], v[2], ISMPC_FOOTSTEPS_SIZING_SPEED);
                 return ISMPC_ERR_PARAM;
             }
+            if (!(fabs(v[3]) <= 2.0 * ISMPC_PI)) {
+                /* the template model integrates the yaw rate: beyond any robot's it overflows */
+                ismpc_internal_msg(err, errlen, "%s:%d: key 'vel': yaw rate %g rad/s is beyond 2 pi rad/s "
+                                     "(a turn a second)", source, line_no, v[3]);
+                return ISMPC_ERR_PARAM;
+            }
             sc->vel[sc->n_vel].t = v[0];
             sc->vel[sc->n_vel].vx = v[1];
             sc->vel[sc->n_vel].vy = v[2];

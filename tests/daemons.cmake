@@ -70,6 +70,45 @@ if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay)
   # 4. ismpcd killed mid-walk and restarted; simd waits and republishes
   ismpc_daemon_test(daemon_restart 7737 120 test_restart.sh)
 
+  # 6. the fault battery: one test per fault a fuzzing campaign found (daemons/README.md has the
+  #    fault table). ismpcd's cases: drive_faults.py plays the robot and checks ismpcd's own
+  #    counters; simd's: test_sim_faults.sh.
+  set(dt_port 7741)
+  foreach(case absurd_state future_state nonfinite_state epoch counts_contacts)
+    ismpc_daemon_test(daemon_fault_${case} ${dt_port} 60 test_faults.sh --case ${case})
+    math(EXPR dt_port "${dt_port} + 1")
+  endforeach()
+  foreach(case refused_command time_jump far_jump)
+    ismpc_daemon_test(daemon_fault_${case} ${dt_port} 60 test_faults.sh --case ${case} --open-loop)
+    math(EXPR dt_port "${dt_port} + 1")
+  endforeach()
+
+  ismpc_daemon_test(daemon_fault_sim_reset_lockstep 7751 60 test_sim_faults.sh --case reset)
+  ismpc_daemon_test(daemon_fault_sim_reset_realtime 7752 60 test_sim_faults.sh --case reset --realtime)
+  ismpc_daemon_test(daemon_fault_sim_reset_paths 7753 60 test_sim_faults.sh --case reset_paths --at 0.5)
+  ismpc_daemon_test(daemon_fault_sim_push_ode 7754 120 test_sim_faults.sh --case push --plant ode
+                    --at 0.5 --duration 3)
+  if(TARGET ismpc-plan)
+    # no LCM: ismpc-plan on scenario values that pass the number parser but not the generator
+    add_test(NAME fault_scenario_values
+             COMMAND ${dt_src}/test_scenario_values.sh $<TARGET_FILE:ismpc-plan>
+                     ${CMAKE_CURRENT_BINARY_DIR}/daemon-tests/fault_scenario_values)
+    set_tests_properties(fault_scenario_values PROPERTIES LABELS "daemons;fuzz" TIMEOUT 60)
+  endif()
+
+  # 7. seeded fuzzing: the decoders of ismpcd (commands, states) and simd (sim commands) over LCM,
+  #    and the files ismpc-plan and ismpc-qpsolve read (no LCM: no namespace)
+  ismpc_daemon_test(daemon_fuzz_decoders 7750 120 test_fuzz_decoders.sh --seed 15 --count 3000)
+  if(TARGET ismpc-plan AND TARGET ismpc-qpsolve)
+    add_test(NAME fuzz_files
+             COMMAND ${dt_python} ${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz_files.py
+                     --plan $<TARGET_FILE:ismpc-plan> --qpsolve $<TARGET_FILE:ismpc-qpsolve>
+                     --src ${CMAKE_CURRENT_SOURCE_DIR} --out ${CMAKE_CURRENT_BINARY_DIR}/fuzz-files
+                     --seed 15 --count 400)
+    math(EXPR t "120 * ${dt_timeout_scale}")
+    set_tests_properties(fuzz_files PROPERTIES TIMEOUT ${t} LABELS fuzz)
+  endif()
+
   # 5. real time, 20 s each, alone on the machine (RUN_SERIAL): NAO at 100 Hz, HRP-4 at 200 Hz
   #    (its worst tick 2.3-3.4 ms of the 5 ms period on the idle machine, see the README).
   ismpc_daemon_test(daemon_timing_nao 7738 120 test_timing.sh --robot nao --seconds 20)

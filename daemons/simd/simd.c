@@ -51,7 +51,7 @@
 #define NUM_FAULTS 16
 #define SCENARIO_MAX_BYTES (1L << 20) /* a CMD_RESET scenario file: regular, at most 1 MiB */
 #define PUSH_MAX_G 1000.0    /* the largest push simd applies: 1000 robot weights (NAO 52 kN) */
-#define BRIDGE_AFTER 3       /* real time: ticks without a plan before simd bridges the stall */
+#define BRIDGE_AFTER 5       /* real time: ticks without a plan before simd bridges the stall */
 
 typedef struct {
     int8_t command;
@@ -479,8 +479,9 @@ static int scenario_path_ok(const char *path, char *err, size_t errlen)
 }
 
 /* Back to the start (of a new scenario if @p path is not empty): a new epoch, state seq 0 at
- * utime 0, which ismpcd takes as the start of a new run (it restarts its generator there). */
-static void do_reset(simd_t *s, const char *path)
+ * utime 0, which ismpcd takes as the start of a new run (it restarts its generator there).
+ * @return 1 if reset, 0 if refused (counted; the run goes on untouched). */
+static int do_reset(simd_t *s, const char *path)
 {
     if (path[0] != '\0') {
         simd_setup_t setup;
@@ -498,7 +499,7 @@ static void do_reset(simd_t *s, const char *path)
         if (rc != SIMD_EXIT_OK) {
             s->msgs_dropped++;
             raise_fault(s, ISMPC_STATUS_T_FAULT_CMD_BAD_MODE, "reset refused: %s", err);
-            return;
+            return 0;
         }
         s->ops->destroy(s->plant);
         s->plant = plant;
@@ -506,7 +507,7 @@ static void do_reset(simd_t *s, const char *path)
         s->total_ticks = ticks_of(s->setup.duration, s->setup.plant.period);
     } else if (s->ops->reset(s->plant) != ISMPC_OK) {
         raise_fault(s, ISMPC_STATUS_T_FAULT_CMD_BAD_MODE, "reset failed in the plant");
-        return;
+        return 0;
     }
     add_scenario_pushes(s);
     s->k = 0;
@@ -517,6 +518,7 @@ static void do_reset(simd_t *s, const char *path)
     s->status_due = 1;
     if (s->opt.verbose)
         fprintf(stderr, "simd: reset%s%s\n", path[0] ? " to " : "", path);
+    return 1;
 }
 
 static void do_push(simd_t *s, const queued_cmd_t *c)
@@ -550,8 +552,7 @@ static int process_commands(simd_t *s)
         const queued_cmd_t *c = &s->cmd[s->cmd_head];
         switch (c->command) {
         case ISMPC_SIM_COMMAND_T_CMD_RESET:
-            do_reset(s, c->path);
-            reset = 1;
+            reset |= do_reset(s, c->path);
             break;
         case ISMPC_SIM_COMMAND_T_CMD_PAUSE: s->paused = 1; break;
         case ISMPC_SIM_COMMAND_T_CMD_RESUME: s->paused = 0; break;
