@@ -2,8 +2,11 @@
  * @file ismpc_params.h
  * @brief Robot and gait parameter sets: presets, key = value overrides, validation.
  *
- * Presets carry the paper's values: `hrp4` (Sec. VIII; the Sec. VII-A LIP simulations use its
- * h_c and d_z with their own timing) and `nao` (Sec. IX). Every field can be overridden by name with
+ * Presets carry the paper's values: `hrp4` (Sec. VIII, the V-REP simulations, with their
+ * d_z = 0.04 m: Sec. IX's real HRP-4 uses 0.01 m; the Sec. VII-A LIP simulations use its h_c and
+ * d_z with their own timing) and `nao` (Sec. IX; its 60/40 single/double-support split is our
+ * assumption, the paper gives none for NAO). Values the paper does not give (T_ds, T_init_ds,
+ * mass, swing_height, ...) are ours. Every field can be overridden by name with
  * ismpc_params_set(); ismpc_params_validate() checks every range and names the offending field.
  */
 #ifndef ISMPC_PARAMS_H
@@ -110,6 +113,13 @@ typedef struct {
                                     (default) or solve from the prediction (ismpc_mpc_solve()) */
     double pullback_max;       /**< m, the largest DCM distance the pullback may leave out, >= 0 */
     ismpc_qp_solver_t qp_solver; /**< structured (default) or dense */
+    double zmp_center_weight;  /**< weight W of the ZMP-centring cost term
+                                    W sum_{i=1..C} |z_i - c_i|^2 (m^2: planned ZMP minus the centre
+                                    of its admissible region, both axes), added to either
+                                    controller's cost (Sec. VII-A, Fig. 11), >= 0; 0 (default):
+                                    none. Units: those of the controller's own cost per m^2
+                                    (IS-MPC: (m/s)^2, so 1/s^2; standard MPC: 1/s^6). A positive
+                                    weight runs the IS-MPC on the dense QP path. */
     double swing_height;       /**< m, apex height of the swing foot above the ground at mid-swing,
                                     in (0, 1] (default 0.04; NAO 0.02: its knee speed limits a
                                     higher lift in a 0.5 s step) */
@@ -123,7 +133,7 @@ ISMPC_EXPORT ismpc_status ismpc_params_preset(ismpc_params_t *p, const char *nam
  * scenario format: controller ismpc|standard, tail truncated|periodic|anticipative,
  * tail_form position|velocity, tail_residual truncated|periodic, fallback none|soft,
  * pullback none|prediction,
- * qp_solver structured|dense). The key
+ * qp_solver structured|dense; zmp_center_weight is a number). The key
  * `robot` is refused
  * here: a preset is chosen with ismpc_params_preset().
  * @param[out] err  message naming the key and the problem (may be NULL)
