@@ -20,6 +20,7 @@ struct ismpc_gait {
     ismpc_velocity_segment_t pause_vel[ISMPC_SCENARIO_MAX_VEL + 1]; /* while paused: the profile
                                               until the step in progress ends, zero after */
     int n_pause_vel;
+    double resume_t;           /* s, the last resume from a pause (-inf: none) */
     int mode;
     ismpc_footstep_t hist[2];  /* the footstep before the support foot, and the support foot */
     ismpc_footplan_t plan;     /* last tick's plan (adapted positions) */
@@ -118,6 +119,7 @@ ismpc_status ismpc_gait_init(ismpc_gait_t **out, void *mem, size_t mem_size, con
     g->mode = ISMPC_GAIT_STANDING;
     g->last_tick = -1;
     g->n_vel = 0;
+    g->resume_t = -HUGE_VAL;
     *out = g;
     return ISMPC_OK;
 }
@@ -248,6 +250,7 @@ static void end_pause(ismpc_gait_t *g, double t)
     if (first > 0)
         g->vel[0].t = -1e300;
     g->pause_started = 0;
+    g->resume_t = t;
 }
 
 static int is_zero(const double v[3])
@@ -375,7 +378,12 @@ ismpc_status ismpc_gait_tick(ismpc_gait_t *g, long tick, const ismpc_mpc_state_t
         /* a stop: the first step that starts with zero command is the last one */
         for (j = 0; j < n_cand && !(g->step_in_place && !g->paused); j++) {
             double v[3];
-            ismpc_footsteps_velocity(segments(g), n_segments(g), g->cand[j].t_ss - g->cand[j].T_s, v);
+            /* a step begun while paused and under way at the resume keeps its timing, but is
+             * the last one only if the command is still zero at the resume */
+            double t_start = g->cand[j].t_ss - g->cand[j].T_s;
+            if (t_start < g->resume_t)
+                t_start = g->resume_t;
+            ismpc_footsteps_velocity(segments(g), n_segments(g), t_start, v);
             if (is_zero(v)) {
                 n_cand = j + 1;
                 stopping = 1;

@@ -90,101 +90,25 @@ ismpc_status ismpc_footplan_build(ismpc_footplan_t *plan, const ismpc_footstep_i
 }
 
 /*
- * Largest (D + L) W over L, W >= 0 with L |cos psi_k| + W |sin psi_k| <= hx and
- * L |sin psi_k| + W |cos psi_k| <= hy for both feet k: the rectangle of half sizes (L, W) at angle
- * psi_k to foot k's axes fits inside that foot's region. The optimum is at a vertex of this
- * polygon or where an edge touches a level curve of (D + L) W; at most 6 lines, so every
- * candidate is tried.
- */
-static void inner_rectangle(double D, const double cpsi[2], const double spsi[2], double hx, double hy,
-                            double *L, double *W)
-{
-    double al[6], be[6], e[6], best = -1.0;
-    int n = 0, k, i, j;
-    al[n] = 1.0; be[n] = 0.0; e[n] = 0.0; n++;  /* -L <= 0, as L >= 0 below */
-    al[n] = 0.0; be[n] = 1.0; e[n] = 0.0; n++;  /* -W <= 0 */
-    for (k = 0; k < 2; k++) {
-        al[n] = fabs(cpsi[k]); be[n] = fabs(spsi[k]); e[n] = hx; n++;
-        al[n] = fabs(spsi[k]); be[n] = fabs(cpsi[k]); e[n] = hy; n++;
-    }
-    *L = 0.0;
-    *W = 0.0;
-    for (i = 0; i < n; i++) {
-        for (j = i; j < n; j++) {
-            double l, w, f;
-            int q, ok = 1;
-            if (i == j) {
-                /* stationary point of (D + L)(e - al L) / be on a constraint edge */
-                if (i < 2 || !(al[i] > 0.0) || !(be[i] > 0.0))
-                    continue;
-                l = (e[i] - al[i] * D) / (2.0 * al[i]);
-                w = (e[i] - al[i] * l) / be[i];
-            } else {
-                /* vertex: the two lines (L = 0 and W = 0 are lines 0 and 1) */
-                const double a1 = al[i], b1 = be[i], e1 = i < 2 ? 0.0 : e[i];
-                const double a2 = al[j], b2 = be[j], e2 = j < 2 ? 0.0 : e[j];
-                const double det = a1 * b2 - a2 * b1;
-                if (fabs(det) < 1e-15)
-                    continue;
-                l = (e1 * b2 - e2 * b1) / det;
-                w = (a1 * e2 - a2 * e1) / det;
-            }
-            if (l < -1e-15 || w < -1e-15)
-                continue;
-            l = l < 0.0 ? 0.0 : l;
-            w = w < 0.0 ? 0.0 : w;
-            for (q = 2; q < n && ok; q++)
-                ok = al[q] * l + be[q] * w <= e[q] * (1.0 + 1e-12);
-            if (!ok)
-                continue;
-            f = (D + l) * w;
-            if (f > best) {
-                best = f;
-                *L = l;
-                *W = w;
-            }
-        }
-    }
-}
-
-/*
- * Standing on footsteps a and b (the initial and the final double support): a rectangle inside
- * the support polygon, the convex hull of both feet's regions, centred between them.
- * - Feet side by side (same orientation, b beside a in b's frame) or one straight ahead of the
- *   other: the hull is itself a rectangle, in b's orientation: d_z/2 plus half the offset.
- * - Otherwise (staggered or rotated feet): a rectangle along the segment between the centres,
- *   the segment swept by the largest rectangle of that orientation that fits inside both feet's
- *   regions (the Minkowski sum segment + inner rectangle lies in the hull, because the inner one
- *   placed at either centre lies in that foot's region). It reaches both centres, so the ZMP can
- *   travel from one foot to the other inside it.
+ * Standing on footsteps a and b (the initial and the final double support): the rectangle
+ * bounding both feet's ZMP regions, in b's orientation, centred between them (the paper's larger
+ * initial region, Fig. 8). For staggered feet it reaches beyond the hull of the two d_z boxes; it
+ * stays well inside the soles' support polygon for the staggers a stop leaves (a last step adapted
+ * by a few cm). A rectangle inside the hull of the d_z boxes (a thin strip between staggered feet)
+ * made closed-loop stops infeasible on the simulated robots (models/README.md, Notes).
  */
 static void standing_region(const ismpc_footplan_t *plan, int a, int b, ismpc_region_t *r)
 {
     const ismpc_footstep_t *fa = &plan->step[a], *fb = &plan->step[b];
     const double c = cos(fb->theta), s = sin(fb->theta);
     const double dx = fb->x - fa->x, dy = fb->y - fa->y;
-    const double lx = c * dx + s * dy, ly = -s * dx + c * dy;
-    const double hx = 0.5 * plan->d_zx, hy = 0.5 * plan->d_zy;
-    const int aligned = fabs(ismpc_angle_diff(fa->theta, fb->theta)) < 1e-12;
     r->j0 = a;
     r->j1 = b;
     r->w0 = 0.5;
     r->w1 = 0.5;
-    if (aligned && (fabs(lx) < 1e-12 || fabs(ly) < 1e-12)) {
-        r->theta = fb->theta;
-        r->half_x = hx + 0.5 * fabs(lx);
-        r->half_y = hy + 0.5 * fabs(ly);
-    } else {
-        const double phi = atan2(dy, dx); /* 0 for coincident centres: any direction fits */
-        const double cpsi[2] = {cos(phi - fa->theta), cos(phi - fb->theta)};
-        const double spsi[2] = {sin(phi - fa->theta), sin(phi - fb->theta)};
-        const double D = 0.5 * hypot(dx, dy);
-        double L, W;
-        inner_rectangle(D, cpsi, spsi, hx, hy, &L, &W);
-        r->theta = phi;
-        r->half_x = D + L;
-        r->half_y = W;
-    }
+    r->theta = fb->theta;
+    r->half_x = 0.5 * plan->d_zx + 0.5 * fabs(c * dx + s * dy);
+    r->half_y = 0.5 * plan->d_zy + 0.5 * fabs(-s * dx + c * dy);
 }
 
 void ismpc_timeline_region(const ismpc_footplan_t *plan, long tick, ismpc_region_t *r)

@@ -13,12 +13,8 @@
  * - when the last footstep touches down the robot stands: the region becomes the standing region
  *   of the last two feet from then on (unless end_standing is 0: a plan cut at a preview horizon,
  *   see ismpc_footplan_t).
- * - the standing region of two feet is a rectangle centred between them and inside their support
- *   polygon (the convex hull of both feet's ZMP regions): for feet side by side with the same
- *   orientation (or one straight ahead of the other) the hull itself, in the second foot's
- *   orientation (d_z/2 plus half the offset on each axis); for staggered or rotated feet the
- *   segment between the centres swept by the largest rectangle of the segment's orientation that
- *   fits inside both feet's regions (oriented along that segment, reaching both centres).
+ * - the standing region of two feet is the rectangle bounding both feet's ZMP regions, in the
+ *   second foot's orientation, centred between them.
  * - all times are integers of sampling ticks; seconds are rounded to the nearest tick when a plan
  *   is built (ismpc_footplan_build()).
  * - feet alternate; the side of footstep 1 follows from its position in footstep 0's frame (left if

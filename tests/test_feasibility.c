@@ -270,10 +270,10 @@ START_TEST(bounds_of_each_tail)
         p.tail = ISMPC_TAIL_PERIODIC;
         ck_assert_int_eq(ismpc_feasibility_bounds(&p, &f->plan, 200, 0, &lo, &hi), ISMPC_ERR_UNSUPPORTED);
     }
-    /* a rotated region within the preview (standing on staggered feet): refused for every tail */
+    /* a rotated region within the preview (standing on rotated feet): refused for every tail */
     {
         ismpc_footplan_t *plan = malloc(sizeof *plan);
-        const ismpc_footstep_input_t in[3] = {{0.0, -0.09, 0.0, 0.0}, {0.1, 0.09, 0.0, 0.0}, {0.1, -0.09, 0.0, 1.4}};
+        const ismpc_footstep_input_t in[3] = {{0.0, -0.09, 0.0, 0.0}, {0.1, 0.09, 0.3, 0.0}, {0.1, -0.09, 0.0, 1.4}};
         char err[256];
         double lo, hi;
         ck_assert_int_eq(ismpc_footplan_build(plan, in, 3, 0.01, 0.1, 1.0, 0.04, 0.04, err, sizeof err), ISMPC_OK);

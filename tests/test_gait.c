@@ -425,6 +425,11 @@ START_TEST(nao_resume_at_any_phase)
                 ck_assert_msg(out.mpc.qp.status == ISMPC_QP_SOLVED,
                               "resumed at tick %ld (variant %d): QP %s at tick %ld", k1, variant,
                               ismpc_qp_result_str(out.mpc.qp.status), k);
+                /* resumed while the in-place step was under way, with the walking command: that
+                 * step is not a last step, the walk goes on without standing and restarting */
+                if (variant == 0 && land_before > k1 && k > k1)
+                    ck_assert_msg(out.mode == ISMPC_GAIT_WALKING, "resumed at tick %ld: mode %d at tick %ld",
+                                  k1, out.mode, k);
                 if (k == k1 && land_before > k && plan->count > 2)
                     ck_assert_msg(plan->step[2].land_tick == land_before,
                                   "resumed at tick %ld: the step under way lands at tick %ld, was %ld",
