@@ -111,4 +111,27 @@ if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay)
                    --direction ${sim_push_direction} --force ${sim_push_force_${robot}})
     math(EXPR sim_port "${sim_port} + 1")
   endforeach()
+
+  # The randomized walk battery's fixed subset (tests/sim/battery.py: seed 1, walks 0-7 per
+  # robot, lockstep, ODE robots), each walk checked like the scenarios; the walks known to fail
+  # are listed (models/README.md gives the causes) and must fail, so that a fix shows too.
+  set(sim_battery_known_failing_nao 5)
+  set(sim_battery_known_failing_hrp4 7)
+  set(sim_battery_timeout_nao 300)
+  set(sim_battery_timeout_hrp4 600)
+  # The real-time closed-loop walks (tests/sim/run_realtime.sh): both daemons as the README
+  # starts them, without --lockstep. HRP-4 at 200 Hz needs a bounded worst-case tick first (its
+  # soft-fallback and slow feasible ticks overrun the 5 ms period): WILL_FAIL until then.
+  foreach(robot nao hrp4)
+    ismpc_sim_test(sim_battery_${robot} ${sim_port} ${sim_battery_timeout_${robot}} "sim;sim_ode"
+                   ${sim_python} ${sim_src}/battery.py --build ${CMAKE_CURRENT_BINARY_DIR}
+                   --out ${sim_out}/sim_battery_${robot} --robot ${robot} --seed 1 --first 0 --count 8
+                   --test --known-failing "${sim_battery_known_failing_${robot}}")
+    math(EXPR sim_port "${sim_port} + 1")
+    ismpc_sim_test(sim_realtime_${robot} ${sim_port} 120 "sim;sim_ode;realtime"
+                   ${sim_src}/run_realtime.sh --out ${sim_out}/sim_realtime_${robot} ${sim_common}
+                   --robot ${robot} --scenario ${sim_src}/realtime_${robot}.scn --plant ode)
+    math(EXPR sim_port "${sim_port} + 1")
+  endforeach()
+  set_tests_properties(sim_realtime_hrp4 PROPERTIES WILL_FAIL ON)
 endif()

@@ -49,6 +49,8 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/mman.h>
+#include <sys/select.h>
+#include <sys/time.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -855,59 +857,63 @@ static void run_lockstep(ismpcd_t *d)
     }
 }
 
-static void timespec_add_ns(struct timespec *t, long ns)
+/* Wait for LCM traffic until the absolute time @p until_us (CLOCK_MONOTONIC) or a fresh state,
+ * handling every message that arrives. */
+static void wait_for_state(ismpcd_t *d, double until_us)
 {
-    t->tv_nsec += ns;
-    while (t->tv_nsec >= 1000000000L) {
-        t->tv_nsec -= 1000000000L;
-        t->tv_sec++;
+    const int fd = lcm_get_fileno(d->lcm);
+    while (!d->state_fresh && !stop_requested) {
+        const double left = until_us - mono_us();
+        struct timeval tv;
+        fd_set fds;
+        if (left <= 0.0)
+            return;
+        tv.tv_sec = (time_t)(left / 1e6);
+        tv.tv_usec = (suseconds_t)(left - (double)tv.tv_sec * 1e6);
+        FD_ZERO(&fds);
+        FD_SET(fd, &fds);
+        if (select(fd + 1, &fds, NULL, NULL, &tv) > 0)
+            lcm_handle(d->lcm);
     }
 }
 
-static double ts_us(const struct timespec *t)
-{
-    return (double)t->tv_sec * 1e6 + (double)t->tv_nsec * 1e-3;
-}
+/*
+ * Real time: a tick runs as soon as a fresh state arrives (one plan per state, in phase with the
+ * robot's own loop, however the two clocks drift), and at the latest FALLBACK_PERIODS periods
+ * after the previous tick on the model's own state, so that the gait keeps its rate when states
+ * stop. Two free-running timers at the same rate left about one robot tick in twenty without a
+ * fresh plan (the phase of the two loops jitters across the period boundary).
+ */
+#define FALLBACK_PERIODS 1.5
 
 static void run_realtime(ismpcd_t *d)
 {
-    const long period_ns = (long)(d->period_us * 1000);
-    struct timespec release;
-    double next_status;
-    clock_gettime(CLOCK_MONOTONIC, &release);
-    next_status = ts_us(&release);
+    const double period = (double)d->period_us;
+    double next_status = mono_us(), release = mono_us() + period;
     while (!stop_requested && !d->failed && !duration_reached(d)) {
-        double done;
-        while (lcm_handle_timeout(d->lcm, 0) > 0) {
+        double start, done;
+        wait_for_state(d, release);
+        start = mono_us();
+        if (start >= next_status) {
+            publish_status(d);
+            next_status = start + (d->gait ? d->stats_interval * 1e6 : READY_PERIOD_US);
         }
         if (!d->gait && !d->open_loop && !d->have_state) {
             /* closed loop: the generator starts where the first state puts the robot */
-            if (mono_us() >= next_status) {
-                publish_status(d);
-                next_status = mono_us() + READY_PERIOD_US;
-            }
-            timespec_add_ns(&release, period_ns);
-            clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &release, NULL);
+            release = start + period;
             continue;
         }
+        if (!d->state_fresh && start < release)
+            continue; /* woken by a signal or a message other than a state */
         run_tick(d, d->have_state && d->state_fresh && !d->open_loop ? &d->state : NULL);
         d->state_fresh = 0;
         done = mono_us();
-        if (done - ts_us(&release) > (double)d->period_us) {
+        /* the tick's deadline: one period after what started it (a state or the fallback) */
+        if (done - start > period) {
             d->deadline_misses++;
             raise_fault(d, ISMPC_STATUS_T_FAULT_DEADLINE);
         }
-        if (done >= next_status) {
-            publish_status(d);
-            next_status = done + d->stats_interval * 1e6;
-        }
-        timespec_add_ns(&release, period_ns);
-        if (mono_us() > ts_us(&release)) {
-            /* overran a whole period: skip the missed releases instead of catching up */
-            clock_gettime(CLOCK_MONOTONIC, &release);
-        }
-        while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &release, NULL) == EINTR && !stop_requested) {
-        }
+        release = start + FALLBACK_PERIODS * period;
     }
 }
 

@@ -149,7 +149,11 @@ def main():
     ap.add_argument("--first", type=int, default=0, help="index of the first walk")
     ap.add_argument("--plant", default="ode", choices=("ode", "lip"))
     ap.add_argument("--realtime", action="store_true", help="both daemons in real time")
-    ap.add_argument("--test", action="store_true", help="exit 1 unless every walk passed")
+    ap.add_argument("--test", action="store_true",
+                    help="exit 1 unless every walk passed but those --known-failing names")
+    ap.add_argument("--known-failing", default="",
+                    help="comma-separated walk indices known to fail (models/README.md says why): with "
+                         "--test they must fail, so that a fix shows as well as a regression")
     ap.add_argument("--print", action="store_true", help="print the schedules and exit")
     ap.add_argument("--out", help="default BUILD/battery/<robot>-<mode>-<seed>")
     ap.add_argument("-v", "--verbose", action="store_true")
@@ -205,7 +209,18 @@ def main():
           f"{' --realtime' if args.realtime else ''})")
     if summary["did_not_run"]:
         return 2
-    return 1 if args.test and summary["passed"] < summary["walks"] else 0
+    if not args.test:
+        return 0
+    known = {int(x) for x in args.known_failing.split(",") if x.strip()}
+    failed = {r["index"] for r in rows if not r["passed"]}
+    if failed - known:
+        print(f"battery: walks {sorted(failed - known)} failed (not known to fail)")
+    if known - failed:
+        print(f"battery: walks {sorted(known - failed)} passed but are listed as known to fail: "
+              "take them off the list")
+    if failed == known and known:
+        print(f"battery: only the walks known to fail failed: {sorted(known)}")
+    return 0 if failed == known else 1
 
 
 if __name__ == "__main__":

@@ -294,11 +294,12 @@ def zmp_in_support(run):
             "min_depth": worst if n else float("nan"), "min_depth_t": worst_t}
 
 
-def landings(run, t_last):
+def landings(run, t_last, realtime=False):
     """Touchdowns: a plan whose support footstep (step[0]) differs from the previous plan's. The
     planned pose: the plan of the tick just before, holding that footstep ahead (same foot and
     touchdown time); the measured: the sole LAND_SETTLE after touchdown. A touchdown whose plan or
-    the plan before it the recording lost is not measured (counted in the second value)."""
+    the plan before it the recording lost is not measured (counted in the second value). In real
+    time plans do not answer every state: the last plan before the touchdown one is taken."""
     out, prev, ahead, unmeasured = [], None, {}, 0
     for q in run.seqs:
         p = run.plans.get(q)
@@ -307,7 +308,7 @@ def landings(run, t_last):
             continue
         t_plan = p.utime * 1e-6
         key0 = (p.step_foot[0], round(p.step_t_land[0], 4))
-        if prev is not None and key0 != prev and key0 in ahead and ahead[key0][3] == q - 1:
+        if prev is not None and key0 != prev and key0 in ahead and (realtime or ahead[key0][3] == q - 1):
             foot, t_land = key0
             x, y, th, _ = ahead[key0]
             s = run.state_at(t_land + LAND_SETTLE)
@@ -354,6 +355,8 @@ def main():
     ap.add_argument("--scenario", required=True, help="the scenario as run (with the pushes)")
     ap.add_argument("--config", help="overrides given to the daemons")
     ap.add_argument("--plan-bin", required=True, help="ismpc-plan, for the reference walk")
+    ap.add_argument("--realtime", action="store_true",
+                    help="a real-time run (run_realtime.sh): no lockstep pairing; deadlines and fresh plans checked")
     ap.add_argument("--duration", type=float, required=True, help="s, simd's --duration")
     ap.add_argument("--simd-rc", default="", help="simd's exit status")
     ap.add_argument("--wall", type=float, help="s wall the lockstep run took (reported)")
@@ -394,7 +397,10 @@ def main():
     # the recording may miss a few messages (lcm-logger starved on a loaded machine): the
     # protocol itself is simd's own fault counters (check_final_faults below: no lockstep
     # timeout, nothing dropped) and its tick count
-    n = lcmtest.check_lockstep(c, log, max_recorder_loss=RECORDER_LOSS)
+    if args.realtime:
+        n = len(run.seqs)
+    else:
+        n = lcmtest.check_lockstep(c, log, max_recorder_loss=RECORDER_LOSS)
     ticks = round(args.duration / period)
     lcmtest.check_decodes(c, log)
     fallen = [run.t[q] for q in run.seqs if run.states[q].flags & ismpc.robot_state_t.FLAG_FALLEN]
@@ -431,10 +437,21 @@ def main():
     c.check("simd ran its whole --duration (its status' ticks)", sim_ticks == ticks, f"{sim_ticks} ticks",
             f"== {ticks}")
     lcmtest.check_qp_solved(c, log)
-    c.check("ismpcd answered every state simd published (the daemons' tick counts)",
-            isd is not None and sim is not None and isd.ticks == sim.ticks,
-            f"ismpcd {isd.ticks if isd is not None else '?'}, simd {sim.ticks if sim is not None else '?'}",
-            "equal")
+    if args.realtime:
+        c.check("ismpcd: no tick overran its period (its status' deadline misses)",
+                isd is not None and isd.deadline_misses == 0,
+                isd.deadline_misses if isd is not None else "no status", "0")
+        # simd counts the ticks it stepped without a plan newer than the last in status.fallbacks
+        c.check("simd: every tick had a fresh plan (its status' ticks without one)",
+                sim is not None and sim.fallbacks == 0, sim.fallbacks if sim is not None else "no status", "0")
+        if isd is not None:
+            c.info(f"ismpcd tick time (its status): p50 {isd.tick_p50_us:.0f}, p99 {isd.tick_p99_us:.0f}, "
+                   f"max {isd.tick_max_us:.0f} us (last window)")
+    if not args.realtime:
+        c.check("ismpcd answered every state simd published (the daemons' tick counts)",
+                isd is not None and sim is not None and isd.ticks == sim.ticks,
+                f"ismpcd {isd.ticks if isd is not None else '?'}, simd {sim.ticks if sim is not None else '?'}",
+                "equal")
     lcmtest.check_final_faults(c, log.last_status("ismpcd"), "ismpcd")
     lcmtest.check_final_faults(c, log.last_status("simd"), "simd")
 
@@ -462,7 +479,7 @@ def main():
     c.info(f"ticks with no foot in contact (not in the fraction): {zs['no_contact']}")
 
     # landing
-    lands, lands_lost = landings(run, t_last)
+    lands, lands_lost = landings(run, t_last, args.realtime)
     if lands_lost:
         c.info(f"touchdowns not measured (their plans lost by the recorder): {lands_lost}")
     pos_s, yaw_s = stats([x["pos_err"] for x in lands]), stats([x["yaw_err"] for x in lands])
