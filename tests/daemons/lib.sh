@@ -130,12 +130,26 @@ finish() {
     return 1
 }
 
-# stop NAME [SIGNAL] EXPECTED_RC...: signal NAME (default INT) and finish it
+# stop NAME [SIGNAL] EXPECTED_RC...: signal NAME (default INT) and finish it. The signal goes to
+# the command itself, not to timeout(1): timeout passes it on and then sends it once more to its
+# whole process group, and a sanitized daemon that gets the second one while LeakSanitizer stops
+# its threads at exit hung there until timeout's KILL. A command still alive 2 s later has its
+# threads' stacks written to $OUT/NAME.stacks (gdb, when installed).
 stop() {
-    local name=$1 sig=${2:-INT} pid
+    local name=$1 sig=${2:-INT} pid child i
     shift 2
     eval "pid=\${PID_$name:-}"
-    [ -n "$pid" ] && kill -s "$sig" "$pid" 2>/dev/null
+    [ -n "$pid" ] || { finish "$name" "${@:-0}"; return; }
+    child=$(child_pid "$name")
+    kill -s "$sig" "${child:-$pid}" 2>/dev/null
+    for i in $(seq 40); do
+        [ -n "$child" ] && kill -0 "$child" 2>/dev/null || break
+        sleep 0.05
+    done
+    if [ -n "$child" ] && kill -0 "$child" 2>/dev/null && command -v gdb >/dev/null; then
+        gdb -batch -p "$child" -ex "thread apply all bt" >"$OUT/$name.stacks" 2>&1
+        say "$name still running 2 s after SIG$sig (stacks in $OUT/$name.stacks)"
+    fi
     finish "$name" "${@:-0}"
 }
 
