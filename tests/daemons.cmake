@@ -74,7 +74,7 @@ if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay)
   #    fault table). ismpcd's cases: drive_faults.py plays the robot and checks ismpcd's own
   #    counters; simd's: test_sim_faults.sh.
   set(dt_port 7741)
-  foreach(case absurd_state future_state nonfinite_state epoch counts_contacts)
+  foreach(case absurd_state future_state nonfinite_state epoch counts_contacts second_publisher)
     ismpc_daemon_test(daemon_fault_${case} ${dt_port} 60 test_faults.sh --case ${case})
     math(EXPR dt_port "${dt_port} + 1")
   endforeach()

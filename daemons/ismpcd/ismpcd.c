@@ -73,6 +73,7 @@
 #define N_FAULTS 16
 #define TICK_RING 1024
 #define READY_PERIOD_US 100000
+#define OWN_RING 64 /* plans remembered to recognise our own on the bus */
 
 static volatile sig_atomic_t stop_requested;
 
@@ -120,6 +121,10 @@ typedef struct {
                                 epoch, a generator error, a non-finite plan, a fall ended */
     int fallen;              /* the last state carried FLAG_FALLEN */
     ismpc_plan_t last_good;  /* the last plan published with finite references */
+    int64_t own_seq[OWN_RING]; /* the last plans published (seq, tick_us): a plan on the plan */
+    double own_tick_us[OWN_RING]; /* channel that is none of them has another publisher */
+    int own_pos, other_seen;
+    int64_t other_plans;     /* plans of another publisher seen on the plan channel */
 
     /* command */
     ismpcd_command_t cmd;    /* the last accepted command */
@@ -159,9 +164,10 @@ static int64_t wall_utime(void)
 
 static void raise_fault(ismpcd_t *d, int code)
 {
-    if (code <= 0 || code >= N_FAULTS)
+    if (code <= 0)
         return;
-    d->fault_count[code]++;
+    if (code < N_FAULTS)
+        d->fault_count[code]++; /* codes from N_FAULTS on have no counter in status_t */
     d->last_fault = code;
     d->last_fault_utime = d->robot_utime;
 }
@@ -490,6 +496,9 @@ static void run_tick(ismpcd_t *d, const ismpc_robot_state_t *st)
     len = ismpc_plan_t_encode(d->plan_buf, 0, d->plan_cap, &d->plan);
     if (len > 0)
         lcm_publish(d->lcm, d->ch_plan, d->plan_buf, (unsigned int)len);
+    d->own_seq[d->own_pos] = d->plan.seq; /* to tell our plans from another publisher's */
+    d->own_tick_us[d->own_pos] = d->plan.tick_us;
+    d->own_pos = (d->own_pos + 1) % OWN_RING;
     d->tick_us[d->ring_pos] = d->plan.tick_us;
     d->ring_pos = (d->ring_pos + 1) % TICK_RING;
     if (d->ring_n < TICK_RING)
@@ -540,6 +549,28 @@ static void on_command(const lcm_recv_buf_t *rbuf, const char *channel, void *us
     d->have_cmd = 1;
     d->stale = 0;
     d->cmd_seq = c.seq;
+}
+
+/* Our own plan channel: LCM loops our plans back; any other plan there has another publisher (a
+ * second ismpcd on the bus, whose plans the robot would take as ours). Not an input: not counted
+ * in msgs_rx; raised as FAULT_SECOND_PUBLISHER (no counter in status_t: fault_code says it). */
+static void on_plan_seen(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
+{
+    ismpcd_t *d = user;
+    ismpc_plan_t p;
+    int i;
+    (void)channel;
+    if (ismpc_plan_t_decode(rbuf->data, 0, (int)rbuf->data_size, &p) == (int)rbuf->data_size) {
+        for (i = 0; i < OWN_RING; i++)
+            if (d->own_seq[i] == p.seq && d->own_tick_us[i] == p.tick_us)
+                return;
+    }
+    d->other_plans++;
+    raise_fault(d, ISMPC_STATUS_T_FAULT_SECOND_PUBLISHER);
+    if (!d->other_seen)
+        fprintf(stderr, "ismpcd: another publisher on %s (a plan that is not ours): is a second ismpcd "
+                        "running on this bus and prefix?\n", d->ch_plan);
+    d->other_seen = 1;
 }
 
 static void on_state(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
@@ -816,6 +847,14 @@ static int setup(ismpcd_t *d)
         /* lockstep must answer every state; real time wants the latest */
         lcm_subscription_set_queue_capacity(ss, d->lockstep ? 1000 : 4);
         lcm_subscription_set_queue_capacity(sc, 100);
+        {
+            lcm_subscription_t *sp = lcm_subscribe(d->lcm, d->ch_plan, on_plan_seen, d);
+            if (!sp) {
+                fprintf(stderr, "ismpcd: cannot subscribe to %s\n", d->ch_plan);
+                return -1;
+            }
+            lcm_subscription_set_queue_capacity(sp, 8); /* a sample is enough to notice */
+        }
     }
     if (d->mlock) {
         if (mlockall(MCL_CURRENT | MCL_FUTURE) != 0)

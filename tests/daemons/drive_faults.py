@@ -28,6 +28,8 @@ Cases (the defects a fuzzing campaign found):
                    every plan must be the same as without the jump
   far_jump         (--open-loop) robot time jumps +5 s (beyond the bound: two states dropped, the
                    third a new epoch); a WALK sent then starts the walk at the next tick
+  second_publisher two ismpcd on the bus: each raises FAULT_SECOND_PUBLISHER (fault_code; the code
+                   has no counter) on the other's plans
   counts_contacts  num_joints -1 and 2^31-1, double support with no contact flag, left support with
                    both: FAULT_STATE_IMPLAUSIBLE each; then states flagged FLAG_FALLEN: FAULT_FALL
                    once, answered, the gait stopped (standing), commands held until the flag clears
@@ -59,6 +61,7 @@ class Robot:
         self.plans = {}   # state_seq -> [plan, ...]
         self.plan_list = []
         self.status = None
+        self.by_pid = {}  # pid -> last status (second_publisher: two ismpcd)
         self.sent = 0
         self.good = []
         self.unanswered = 0
@@ -74,6 +77,7 @@ class Robot:
 
     def _on_status(self, ch, data):
         self.status = self.m.status_t.decode(data)
+        self.by_pid[self.status.pid] = self.status
 
     def standing(self, seq, utime):
         R = self.m.robot_state_t
@@ -340,7 +344,32 @@ def case_counts_contacts(r, S, c, args):
             sorted(set((p.gait_mode, p.stopping) for p in fallen)), "standing or stopping")
 
 
+def case_second_publisher(r, S, c, args):
+    """Two ismpcd on one bus (test_faults.sh starts the second): both answer every state, and each
+    raises FAULT_SECOND_PUBLISHER on seeing the other's plans."""
+    end = time.monotonic() + r.timeout * 5
+    while len(r.by_pid) < 2 and time.monotonic() < end:  # both up (READY) before the first state
+        r.bus.handle_timeout(50)
+    for k in range(60):
+        r.good_state(r.standing(k, k * PERIOD_US))
+    end = time.monotonic() + r.timeout * 5
+    while time.monotonic() < end:
+        r.bus.handle_timeout(50)
+        seen = [st for st in r.by_pid.values() if st.fault_code == S.FAULT_SECOND_PUBLISHER]
+        if len(seen) >= 2:
+            break
+    c.check("two ismpcd publishing statuses", len(r.by_pid) == 2, sorted(r.by_pid), "2 pids")
+    c.check("each reports FAULT_SECOND_PUBLISHER",
+            sum(1 for st in r.by_pid.values() if st.fault_code == S.FAULT_SECOND_PUBLISHER) == 2,
+            {pid: st.fault_code for pid, st in r.by_pid.items()}, f"fault_code {S.FAULT_SECOND_PUBLISHER} x2")
+    twice = sum(1 for k in range(60) if len(r.plans.get(k, [])) == 2)
+    r.bus.handle_timeout(100)
+    twice = sum(1 for k in range(60) if len(r.plans.get(k, [])) == 2)
+    c.check("every state answered by both", twice == 60, twice, "== 60")
+
+
 CASES = {
+    "second_publisher": case_second_publisher,
     "absurd_state": case_absurd_state,
     "future_state": case_future_state,
     "nonfinite_state": case_nonfinite_state,

@@ -29,7 +29,13 @@ run_case() {
     stop ismpcd INT 0
 }
 
-if [ "$CASE" = time_jump ]; then
+if [ "$CASE" = second_publisher ]; then
+    # a second ismpcd on the same bus and prefix, for the whole run
+    start ismpcd_b 120 "$ISMPCD" --lockstep --robot nao --cmd-timeout 0 --stats-interval 0.05
+    wait_status ismpcd READY 10 || exit 1
+    run_case
+    stop ismpcd_b INT 0
+elif [ "$CASE" = time_jump ]; then
     # the reference run without the jump, then the run with it, compared plan by plan
     run_case --phase ref --save "$OUT/plans_ref.json"
     mv "$OUT/driver.out" "$OUT/driver_ref.out"
