@@ -73,8 +73,9 @@ if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay)
   # 6. the fault battery: one test per fault a fuzzing campaign found (daemons/README.md has the
   #    fault table). ismpcd's cases: drive_faults.py plays the robot and checks ismpcd's own
   #    counters; simd's: test_sim_faults.sh.
-  set(dt_port 7741)
-  foreach(case absurd_state future_state nonfinite_state epoch counts_contacts second_publisher)
+  set(dt_port 7741) # 7741..7750; simd's cases 7751..7754, the decoder fuzz 7756
+  foreach(case absurd_state future_state nonfinite_state epoch counts_contacts second_publisher
+               no_states)
     ismpc_daemon_test(daemon_fault_${case} ${dt_port} 60 test_faults.sh --case ${case})
     math(EXPR dt_port "${dt_port} + 1")
   endforeach()
@@ -98,7 +99,7 @@ if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay)
 
   # 7. seeded fuzzing: the decoders of ismpcd (commands, states) and simd (sim commands) over LCM,
   #    and the files ismpc-plan and ismpc-qpsolve read (no LCM: no namespace)
-  ismpc_daemon_test(daemon_fuzz_decoders 7750 120 test_fuzz_decoders.sh --seed 15 --count 3000)
+  ismpc_daemon_test(daemon_fuzz_decoders 7756 120 test_fuzz_decoders.sh --seed 15 --count 3000)
   if(TARGET ismpc-plan AND TARGET ismpc-qpsolve)
     add_test(NAME fuzz_files
              COMMAND ${dt_python} ${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz_files.py

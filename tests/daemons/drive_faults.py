@@ -30,6 +30,7 @@ Cases (the defects a fuzzing campaign found):
                    third a new epoch); a WALK sent then starts the walk at the next tick
   second_publisher two ismpcd on the bus: each raises FAULT_SECOND_PUBLISHER (fault_code; the code
                    has no counter) on the other's plans
+  no_states        (real time) states stop coming while a WALK is repeated: no FAULT_CMD_STALE
   counts_contacts  num_joints -1 and 2^31-1, double support with no contact flag, left support with
                    both: FAULT_STATE_IMPLAUSIBLE each; then states flagged FLAG_FALLEN: FAULT_FALL
                    once, answered, the gait stopped (standing), commands held until the flag clears
@@ -65,6 +66,7 @@ class Robot:
         self.sent = 0
         self.good = []
         self.unanswered = 0
+        self.realtime = False  # no_states: ismpcd in real time, the lockstep checks do not apply
         self.bad = []     # (what, expected fault code)
         self.cmd_seq = 100
         self.bus.subscribe("ISMPC_PLAN", self._on_plan)
@@ -368,7 +370,28 @@ def case_second_publisher(r, S, c, args):
     c.check("every state answered by both", twice == 60, twice, "== 60")
 
 
+def case_no_states(r, S, c, args):
+    """(ismpcd in real time, no --lockstep) 30 states 10 ms apart, then none for 3 s while a WALK is
+    repeated every 0.2 s: ismpcd ticks on its own clock, and the commands, timed on it too, never
+    go stale (with the states' frozen robot time they went stale at once, every tick)."""
+    r.realtime = True
+    for k in range(30):
+        r.publish("ISMPC_STATE", r.standing(k, k * PERIOD_US).encode())
+        r.good.append(k)
+        time.sleep(0.01)
+    end = time.monotonic() + 3.0
+    while time.monotonic() < end:
+        r.command(0.1)
+        t = time.monotonic() + 0.2
+        while time.monotonic() < t:
+            r.bus.handle_timeout(20)
+    st = r.final_status()
+    c.check("ismpcd ticked on its own clock without states", st is not None and st.ticks > 200,
+            st.ticks if st else None, "> 200 (3 s at 100 Hz)")
+
+
 CASES = {
+    "no_states": case_no_states,
     "second_publisher": case_second_publisher,
     "absurd_state": case_absurd_state,
     "future_state": case_future_state,
@@ -411,6 +434,12 @@ def main():
     c.check("a status that received every message", st is not None and st.msgs_rx == r.sent,
             st.msgs_rx if st else None, f"== {r.sent}")
     if st is None:
+        return c.done()
+    if r.realtime:
+        for code in (S.FAULT_CMD_STALE, S.FAULT_STATE_BACKWARDS, S.FAULT_STATE_IMPLAUSIBLE, S.FAULT_GAIT):
+            c.check(f"ismpcd fault_count[{names[code]}]", st.fault_count[code] == 0, st.fault_count[code], "== 0")
+        c.check("ismpcd still running (status RUNNING)", st.state == S.STATE_RUNNING, st.state,
+                f"== {S.STATE_RUNNING}")
         return c.done()
     for code in sorted(set(list(want) + [i for i, n in enumerate(st.fault_count) if n])):
         c.check(f"ismpcd fault_count[{names.get(code, code)}]", st.fault_count[code] == want.get(code, 0),

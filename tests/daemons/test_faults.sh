@@ -19,8 +19,10 @@ require_files "$ISMPCD"
 prepare
 
 # run_case DRIVER-OPTIONS...: a fresh ismpcd, the driver, ismpcd stopped by SIGINT
+MODE=(--lockstep --cmd-timeout 0)
+[ "$CASE" = no_states ] && MODE=(--cmd-timeout 1) # real time, the watchdog on
 run_case() {
-    start ismpcd 120 "$ISMPCD" --lockstep --robot nao --cmd-timeout 0 --stats-interval 0.05 "${EXTRA[@]}"
+    start ismpcd 120 "$ISMPCD" "${MODE[@]}" --robot nao --stats-interval 0.05 "${EXTRA[@]}"
     wait_status ismpcd READY 10 || exit 1
     start driver 120 "$PY" "$HERE/drive_faults.py" --types "$TYPES" --case "$CASE" \
         --timeout "$(scaled 2)" "$@"
@@ -31,7 +33,7 @@ run_case() {
 
 if [ "$CASE" = second_publisher ]; then
     # a second ismpcd on the same bus and prefix, for the whole run
-    start ismpcd_b 120 "$ISMPCD" --lockstep --robot nao --cmd-timeout 0 --stats-interval 0.05
+    start ismpcd_b 120 "$ISMPCD" "${MODE[@]}" --robot nao --stats-interval 0.05
     wait_status ismpcd READY 10 || exit 1
     run_case
     stop ismpcd_b INT 0
