@@ -108,6 +108,12 @@ if(ISMPC_TESTS)
   target_link_libraries(test_ismpcd_input ismpcd_core ismpc_toolsupport PkgConfig::CHECK)
   target_compile_definitions(test_ismpcd_input PRIVATE ISMPC_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests")
   add_test(NAME ismpcd_input COMMAND test_ismpcd_input)
+  # The robot configuration reader of daemons/common and the shipped models/<robot>/ files.
+  add_executable(test_robot_conf tests/test_robot_conf.c tests/ismpc_test_util.c)
+  target_link_libraries(test_robot_conf ismpc_common ismpc_toolsupport PkgConfig::CHECK)
+  target_compile_definitions(test_robot_conf PRIVATE _POSIX_C_SOURCE=200809L
+                             ISMPC_TEST_MODELS="${CMAKE_CURRENT_SOURCE_DIR}/models")
+  add_test(NAME robot_conf COMMAND test_robot_conf)
   include(tests/daemons.cmake)
   foreach(part tests/models.cmake tests/kinctl.cmake tests/sim.cmake tests/render.cmake
                tests/report.cmake)

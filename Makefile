@@ -2,10 +2,12 @@
 #   make test    unit, scenario, daemon and simulation tests, release build and an ASan/UBSan
 #                build (tests labelled known_failing are left out; make report runs them)
 #   make demo    the main job: the paper's Sims 2 and 4 and HRP-4's cusp walk on the LIP, then
-#                ismpcd + simd walking commands over LCM (LIP plant; then the simulated HRP-4 in
-#                ODE through the cusp, ismpcd open loop), recorded, plotted and rendered
+#                ismpcd + simd walking commands over LCM (LIP plant; then the simulated NAO and
+#                HRP-4 in ODE, closed loop on the shipped configuration), recorded, plotted and
+#                rendered
 #   make bench   solve and tick times (median / p99 / max), LCM latency, real-time runs, the
-#                simulation's real-time factor and physics step, push recovery
+#                simulation's real-time factor and physics step, the randomized walk battery
+#                (lockstep and real time), push recovery
 #   make report  runs every scenario (offline LIP runs, closed-loop and push tests) and writes an
 #                HTML report: build/release/report/index.html (make test leaves one too)
 # Options: WERROR=ON (CI), JOBS=N.
@@ -52,6 +54,12 @@ bench: build
 	@cd $(RELEASE) && ctest -R daemon_timing_hrp4 -V 2>&1 | grep -E 'ok |FAIL|info ' || true
 	@echo; echo "== simulation: real-time factor and physics step (ODE plant, lockstep, ismpcd in the loop)"
 	@tests/sim/bench_sim.sh $(RELEASE)
+	@echo; echo "== randomized walk battery, lockstep (ODE robots, the shipped configuration, seed 1)"
+	@.venv/bin/python tests/sim/battery.py --build $(RELEASE) --robot nao --seed 1 --count 50
+	@.venv/bin/python tests/sim/battery.py --build $(RELEASE) --robot hrp4 --seed 1 --count 50
+	@echo; echo "== randomized walk battery, real time (seed 1, the first 10 walks)"
+	@.venv/bin/python tests/sim/battery.py --build $(RELEASE) --robot nao --seed 1 --count 10 --realtime
+	@.venv/bin/python tests/sim/battery.py --build $(RELEASE) --robot hrp4 --seed 1 --count 10 --realtime
 	@echo; echo "== push recovery: largest push survived (LIP plant)"
 	@.venv/bin/python tests/sim/push_recovery.py --build $(RELEASE) --plant lip --out $(RELEASE)/push-recovery-lip
 	@echo; echo "== push recovery: largest push survived (ODE robots, closed loop)"
@@ -70,7 +78,7 @@ demo: build
 	    --footsteps $(DEMO)/hrp4_cusp.footsteps.csv --robot hrp4 --strobe 16 --size 800x500 \
 	    --out $(DEMO)/hrp4_cusp_lip_strobe.png; fi
 	@tools/demo-daemons.sh $(RELEASE) $(DEMO) tests/scenarios/hrp4_cusp.scn tests/scenarios/nao_l.scn
-	@tools/demo-daemons.sh $(RELEASE) $(DEMO) --plant ode --open-loop tests/scenarios/hrp4_cusp.scn
+	@tools/demo-daemons.sh $(RELEASE) $(DEMO) --plant ode tests/scenarios/nao_l.scn tests/scenarios/hrp4_cusp.scn
 	@echo "demo: plots and snapshots in $(DEMO)/*.png, LCM logs in $(DEMO)/*.lcm"
 
 report: build

@@ -4,8 +4,9 @@
 # ismpc-render also draws a stroboscopic view of the robot.
 # Runs itself inside tools/netns-run (a private network namespace: nothing leaves this machine).
 #   tools/demo-daemons.sh BUILD_DIR OUT_DIR [--plant lip|ode] [--open-loop] SCENARIO...
-# --plant ode walks the robot's model (models/<robot>/, with its gait.conf given to both daemons);
-# --open-loop runs ismpcd on its own model's state.
+# --plant ode walks the robot's model; both daemons load the robot's configuration
+# (models/<robot>/*.conf) themselves, as started by hand. --open-loop runs ismpcd on its own
+# model's state.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 if [ -z "${ISMPC_IN_NETNS:-}" ]; then
@@ -27,8 +28,6 @@ mkdir -p "$out"
 for scn in "$@"; do
   name=$(basename "$scn" .scn)
   robot=$(sed -n 's/^[[:space:]]*robot[[:space:]]*=[[:space:]]*\([a-z0-9]*\).*/\1/p' "$scn" | head -n1)
-  config=()
-  [ "$plant" = lip ] || config=(--config "$src/models/$robot/gait.conf")
   tag=$name
   [ "$plant" = lip ] || tag=${name}_$plant
   log="$out/daemons_$tag.lcm"
@@ -36,12 +35,12 @@ for scn in "$@"; do
   rm -f "$log"
   /usr/bin/lcm-logger --lcm-url="$LCM_DEFAULT_URL" -f -q "$log" &
   logger=$!
-  "$build/ismpcd" --lockstep "${open_loop[@]}" --robot "$robot" "${config[@]}" -q &
+  "$build/ismpcd" --lockstep "${open_loop[@]}" --robot "$robot" -q &
   gait=$!
   "$build/ismpc-cmd" --scenario "$scn" -q &
   cmd=$!
   rc=0
-  "$build/simd" --lockstep --plant "$plant" --robot "$robot" --scenario "$scn" "${config[@]}" || rc=$?
+  "$build/simd" --lockstep --plant "$plant" --robot "$robot" --scenario "$scn" || rc=$?
   wait "$cmd" || true
   kill -TERM "$gait" 2>/dev/null || true
   wait "$gait" || true
