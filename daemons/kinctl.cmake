@@ -12,6 +12,7 @@ add_library(ismpc_kinctl STATIC
   daemons/kinctl/kinctl.cpp
   daemons/kinctl/foot_force.cpp
   daemons/kinctl/dcm_feedback.cpp
+  daemons/kinctl/stabilizer.cpp
 )
 target_include_directories(ismpc_kinctl PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/daemons/kinctl)
 target_compile_features(ismpc_kinctl PRIVATE cxx_std_17)

@@ -12,8 +12,7 @@
 
 #include <ode/ode.h>
 
-#include "dcm_feedback.h"
-#include "foot_force.h"
+#include "stabilizer.h"
 #include "kin_model.h"
 #include "kinctl.h"
 #include "ode_contact.h"
@@ -59,14 +58,8 @@ struct OdePlant {
     int fallen = 0;
     char why[256];
     kinctl_report_t last_report;
-    double com_int[2] = {0.0, 0.0}, com_ref_prev[2] = {0.0, 0.0}, com_vel_prev[2] = {0.0, 0.0};  // CoM integrator (ode_apply_plan)
-    int com_int_valid = 0;
-    foot_force_config_t ff_cfg;  // foot force difference control (ode_apply_plan), if opt.foot_force_tc > 0
-    foot_force_t ff = {{0.0, 0.0}, 0.5};
-    dcm_feedback_config_t df_cfg;  // DCM feedback (ode_apply_plan), if opt.dcm_fb_gain > 0
-    dcm_feedback_t df = {{0.0, 0.0}, {0.0, 0.0}, {0.0, 0.0}, {0.0, 0.0}};
-    double dcm_ref_prev[2] = {0.0, 0.0};  // the previous plan's DCM reference for now
-    int dcm_ref_valid = 0;
+    stabilizer_config_t stab_cfg;  // the robot-side stabilizer (ode_apply_plan), from opt's gains
+    stabilizer_t stab;
 
     // measured over the last period
     double zmp[3], foot_force[2][3];

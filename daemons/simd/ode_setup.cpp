@@ -30,6 +30,7 @@ namespace {
 const double MU = 0.7;
 const double SOLE_SINK = 0.5e-3;    // m, static sink of one sole under the robot's weight
 const double DCM_FEEDBACK_MAX_OFFSET = 0.05; // m, bound of the DCM feedback's CoM offset (safety)
+const double COM_INT_MAX = 0.05;             // m, bound of the CoM integrator per axis (safety)
 const double FOOT_FORCE_MAX_OFFSET = 10.0 * SOLE_SINK; // m, bound of the soles' height offset:
                                                        // ten times what moves the whole weight
 const double DAMPING_RATIO = 1.0;   // of the vertical contact mode in single support
@@ -137,12 +138,7 @@ ismpc_status ode_plant_build_world(OdePlant *p, char *err, size_t errlen)
     }
     ode_targets_hold(&p->targets, p->robot.num_joints, p->opt.period, 1.0 / p->substeps, q);
     p->tick = 0;
-    p->com_int[0] = p->com_int[1] = 0.0;
-    p->com_int_valid = 0;
-    p->ff.offset[0] = p->ff.offset[1] = 0.0;
-    p->ff.left_share = 0.5;
-    p->df = dcm_feedback_t{{0.0, 0.0}, {0.0, 0.0}, {0.0, 0.0}, {0.0, 0.0}};
-    p->dcm_ref_valid = 0;
+    stabilizer_reset(&p->stab);
     p->n_push = 0;
     p->pushed_last_step = 0;
     p->fallen = 0;
@@ -167,21 +163,27 @@ static void contact_surface(OdePlant *p)
     p->surface.mu = MU;
     p->surface.erp = p->h * kp / (p->h * kp + kd);
     p->surface.cfm = 1.0 / (p->h * kp + kd);
-    // the foot force difference control on the same contact: a sole's stiffness is the weight
-    // over its sink; the ZMP region of a sole is the gait generator's ZMP box
-    p->ff_cfg.period = p->opt.period;
-    p->ff_cfg.time_constant = p->opt.foot_force_tc;
-    p->ff_cfg.stiffness = p->weight / SOLE_SINK;
-    p->ff_cfg.max_offset = FOOT_FORCE_MAX_OFFSET;
-    p->ff_cfg.zmp_half[0] = 0.5 * p->opt.params.d_zx;
-    p->ff_cfg.zmp_half[1] = 0.5 * p->opt.params.d_zy;
+    // the stabilizer (stabilizer.h) on the same contact: the foot force difference control's sole
+    // stiffness is the weight over its sink; a sole's ZMP region is the gait generator's ZMP box
+    stabilizer_config_t *sc = &p->stab_cfg;
+    sc->period = p->opt.period;
+    sc->omega = std::sqrt(p->opt.params.g / p->opt.params.h_c);
+    sc->com_int_gain = p->opt.com_int_gain;
+    sc->com_int_dcm = p->opt.com_int_dcm;
+    sc->com_int_max = COM_INT_MAX;
+    sc->force.period = p->opt.period;
+    sc->force.time_constant = p->opt.foot_force_tc;
+    sc->force.stiffness = p->weight / SOLE_SINK;
+    sc->force.max_offset = FOOT_FORCE_MAX_OFFSET;
+    sc->force.zmp_half[0] = 0.5 * p->opt.params.d_zx;
+    sc->force.zmp_half[1] = 0.5 * p->opt.params.d_zy;
     // the DCM feedback's offset is bounded like the CoM integrator's
-    p->df_cfg.period = p->opt.period;
-    p->df_cfg.omega = std::sqrt(p->opt.params.g / p->opt.params.h_c);
-    p->df_cfg.gain = p->opt.dcm_fb_gain;
-    p->df_cfg.max_shift = p->opt.dcm_fb_max;
-    p->df_cfg.max_offset = DCM_FEEDBACK_MAX_OFFSET;
-    p->df_cfg.filter_tc = p->opt.dcm_fb_filter;
+    sc->dcm.period = p->opt.period;
+    sc->dcm.omega = sc->omega;
+    sc->dcm.gain = p->opt.dcm_fb_gain;
+    sc->dcm.max_shift = p->opt.dcm_fb_max;
+    sc->dcm.max_offset = DCM_FEEDBACK_MAX_OFFSET;
+    sc->dcm.filter_tc = p->opt.dcm_fb_filter;
 }
 
 ismpc_status ode_plant_check_options(const simd_plant_options_t *opt, char *err, size_t errlen)
@@ -310,14 +312,10 @@ ismpc_status ode_plant_load(OdePlant *p, char *err, size_t errlen)
     p->h = p->opt.period / p->substeps;
     contact_surface(p);
     // the controllers' settings as derived from the options and the model
-    if (p->opt.foot_force_tc > 0.0 && foot_force_check(&p->ff_cfg) != 0) {
-        ode_plant_say(err, errlen, "ode plant: foot force control: setting %d of foot_force.h out of range "
-            "(model mass %g kg, period %g s)", -foot_force_check(&p->ff_cfg), p->mass, p->opt.period);
-        return ISMPC_ERR_PARAM;
-    }
-    if (p->opt.dcm_fb_gain > 0.0 && dcm_feedback_check(&p->df_cfg) != 0) {
-        ode_plant_say(err, errlen, "ode plant: DCM feedback: setting %d of dcm_feedback.h out of range "
-            "(period %g s, h_c %g m)", -dcm_feedback_check(&p->df_cfg), p->opt.period, p->opt.params.h_c);
+    if (stabilizer_check(&p->stab_cfg) != 0) {
+        ode_plant_say(err, errlen, "ode plant: stabilizer: setting %d of stabilizer.h out of range "
+            "(model mass %g kg, period %g s, h_c %g m)", -stabilizer_check(&p->stab_cfg), p->mass,
+            p->opt.period, p->opt.params.h_c);
         return ISMPC_ERR_PARAM;
     }
     return ISMPC_OK;

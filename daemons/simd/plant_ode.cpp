@@ -28,46 +28,10 @@
  * start's static values: ZMP under the CoM, the weight shared equally. CoM and its velocity are
  * the mass-weighted sums over the ODE bodies at the end of the period.
  *
- * CoM integrator (stabilizer.conf com_integrator G, 0: off): kinctl's CoM target is the plan's plus
- * I_k = I_{k-1} + G (c_ref(t_k) - c_meas(t_k)) per axis (x, y), c_ref(t_k) the previous plan's CoM
- * reference for now, bounded to +-COM_INT_MAX. kinctl solves on its own model, whose CoM leads the
- * simulated robot's (servo lag, contact compliance: mm, and more while the swing leg moves); the
- * closed-loop MPC re-anchors on the measured CoM every tick, so that lead reads as a disturbance
- * every tick and the footsteps drift to their bounds. With the integrator the measured CoM meets
- * the plan to tens of um per tick. It is for closed-loop walking (models/<robot>/stabilizer.conf gives G =
- * 0.5 for HRP-4 and 0.3 for NAO, which rings at higher gains; 1 would deadbeat the error); against an open-loop plan, which ignores where the
- * robot is, it would hold the robot onto the LIP trajectory against the physics (the measured ZMP
- * differs from the LIP's by cm in single support) and is left off. com_integrator_dcm K
- * (default 0) integrates the error of c + K v / omega instead, omega = sqrt(g / h_c) (K = 1: the
- * divergent component of motion): a velocity error, such as the 4-7 mm/s NAO's CoM gains at
- * lift-off, is then corrected before it shows as a position error, and before the MPC, which
- * re-anchors on the measured CoM, has to take it with the landing footstep. models/<robot>/stabilizer.conf
- * gives K = 0.5 for NAO (nao_diagonal and nao_l then walk without a soft-fallback QP); HRP-4 keeps
- * 0 (at 0.2 its cusp walk needs the fallback, at 0.5 it falls).
- *
- * Foot force difference control (stabilizer.conf foot_force_tc TAU, 0: off; foot_force.h): in
- * double support the robot's weight is shared between the soles as the contact compliance and
- * the legs' kinematics make it, not as the plan means: measured, the sole the plan lifts still
- * carries a quarter of the weight at lift-off (NAO 14 of 52 N, HRP-4 90 of 373 N) with the plan's
- * ZMP already on the other sole; that load moves to the support sole within 50 ms, the measured
- * ZMP jumps 15-30 mm outwards and the CoM gains 10-20 mm/s towards the swing side, which the MPC
- * of a long single support cannot absorb. In the double support before a lift-off the control
- * raises the reference of the sole that lifts (at most 5 mm) while it carries more than the
- * share of the plan's ZMP; it is for closed-loop walking (models/<robot>/stabilizer.conf gives TAU = 0.03 s).
- *
- * DCM feedback (stabilizer.conf dcm_feedback K, 0: off; dcm_feedback.h): the MPC keeps its ZMP inside
- * the d_z box (NAO +-15 mm around the sole centre, the sole itself is 0.160 x 0.088 m), and in
- * a long single support at the box's inner edge, so a DCM error towards the swing side is left
- * to the landing footstep, where it has grown by e^(omega T_ss) (x100 in NAO's turn in place).
- * The feedback asks for a ZMP shift K (xi_meas - xi_ref) beyond the plan's (bounded by
- * dcm_feedback_max, 20 mm per world axis: NAO's box edge plus 20 mm is 9 mm inside the sole) and
- * realises it by moving kinctl's CoM target along the LIP driven by the shift; the error is
- * low-pass filtered (dcm_feedback_filter, 0.05 s: NAO's CoM velocity rings at 4-5 Hz by
- * several mm/s, which an unfiltered gain excites), and while the plan stands the offset returns to
- * zero. The reference the CoM integrator holds the robot to includes the offset.
- * models/<robot>/stabilizer.conf gives K = 1.3 for NAO (nao_rotate then walks; 2 and unfiltered made
- * nao_circle fall); HRP-4 keeps 0 (hrp4_rotate fell with it at K 1.3-3; it walks with ismpcd's
- * pullback instead, lib/ismpc_mpc.h).
+ * The references kinctl solves for are the plan's, through the robot-side stabilizer
+ * (daemons/kinctl/stabilizer.h: DCM feedback, CoM integrator, foot force difference control) fed
+ * with the measured CoM and the soles' contacts and forces, its gains from the robot's
+ * configuration (models/<robot>/stabilizer.conf; models/README.md says why each has its value).
  *
  * A fall: a link other than the soles touches the ground, the torso frame drops below 50 % of
  * its standing height, or tilts more than 45 degrees from upright, or the state goes non-finite.
@@ -105,7 +69,6 @@ const double CONTACT_FRACTION = 0.02; // of the weight: a sole's contact thresho
 const double FALL_HEIGHT_FRACTION = 0.5;
 const double FALL_TILT = M_PI / 4.0;
 const double TIME_EPS = 1e-9;
-const double COM_INT_MAX = 0.05;     // m, bound of the CoM integrator per axis (a safety bound)
 
 int ode_users = 0;            // plants alive: dInitODE2 with the first, dCloseODE after the last
 long long ode_messages = 0;   // ODE's messages, counted instead of printed
@@ -226,52 +189,9 @@ ismpc_status ode_apply_plan(void *self, const ismpc_plan_t *plan)
     case ISMPC_ROBOT_STATE_T_SUPPORT_RIGHT: ref.support = KINCTL_SUPPORT_RIGHT; break;
     default: return ISMPC_ERR_ARG;
     }
-    // CoM tracking integrator: kinctl's CoM target is the plan's plus the integral of the
-    // measured CoM's error against the previous plan's reference for now (t_k), at gain
-    // com_int_gain per period, so that the physical CoM, not only kinctl's model, meets the plan
-    // (kinctl's model leads the robot: servo lag, contact compliance). See the top of the file.
-    double lead[3] = {0.0, 0.0, 0.0}, lead_vel[3] = {0.0, 0.0, 0.0};
-    double mcom[3] = {0.0, 0.0, 0.0}, mvel[3] = {0.0, 0.0, 0.0};  // the measured CoM, once
-    if (p->opt.dcm_fb_gain > 0.0 || p->opt.com_int_gain > 0.0)
-        ode_robot_com(&p->robot, mcom, mvel);
-    if (p->opt.dcm_fb_gain > 0.0) {
-        // DCM feedback (dcm_feedback.h): the measured DCM's error against the previous plan's
-        // reference for now shifts the ZMP, through an offset of the CoM reference along the
-        // LIP; while the plan stands the offset returns to zero
-        double err[2] = {0.0, 0.0};
-        const double omega = p->df_cfg.omega;
-        for (int a = 0; a < 2; a++) {
-            if (p->dcm_ref_valid)
-                err[a] = mcom[a] + mvel[a] / omega - p->dcm_ref_prev[a];
-            p->dcm_ref_prev[a] = plan->com_pos[a] + plan->com_vel[a] / omega;
-        }
-        if (p->dcm_ref_valid)
-            dcm_feedback_update(&p->df, &p->df_cfg, err,
-                                plan->gait_mode != ISMPC_PLAN_T_GAIT_STANDING);
-        p->dcm_ref_valid = 1;
-        for (int a = 0; a < 2; a++) {
-            lead[a] = p->df.offset[a];
-            lead_vel[a] = p->df.offset_vel[a];
-        }
-    }
-    if (p->opt.com_int_gain > 0.0) {
-        // with com_integrator_dcm K the error is that of c + K v / omega (K = 1: the DCM)
-        const double tv = p->opt.com_int_dcm / p->df_cfg.omega; // omega = sqrt(g / h_c)
-        for (int a = 0; a < 2; a++) {
-            if (p->com_int_valid)
-                p->com_int[a] = std::clamp(p->com_int[a] + p->opt.com_int_gain * (p->com_ref_prev[a] - mcom[a] +
-                                                                                  tv * (p->com_vel_prev[a] - mvel[a])),
-                                           -COM_INT_MAX, COM_INT_MAX);
-            // the reference the integrator holds the robot to includes the DCM feedback's offset
-            p->com_ref_prev[a] = plan->com_pos[a] + lead[a];
-            p->com_vel_prev[a] = plan->com_vel[a] + lead_vel[a];
-            lead[a] += p->com_int[a];
-        }
-        p->com_int_valid = 1;
-    }
     for (int a = 0; a < 3; a++) {
-        ref.com[a] = plan->com_pos[a] + lead[a];
-        ref.com_vel[a] = plan->com_vel[a] + lead_vel[a];
+        ref.com[a] = plan->com_pos[a];
+        ref.com_vel[a] = plan->com_vel[a];
         ref.foot_pos[0][a] = plan->lfoot_pos[a];
         ref.foot_pos[1][a] = plan->rfoot_pos[a];
         ref.foot_vel[0][a] = plan->lfoot_vel[a];
@@ -279,28 +199,26 @@ ismpc_status ode_apply_plan(void *self, const ismpc_plan_t *plan)
     }
     ref.foot_yaw[0] = plan->lfoot_yaw;
     ref.foot_yaw[1] = plan->rfoot_yaw;
-    if (p->opt.foot_force_tc > 0.0) {
-        // foot force difference control (foot_force.h): the sole the plan's ZMP is leaving is
-        // unloaded while both are down, so that its lift-off moves no load (see the top)
-        foot_force_input_t in;
-        const int next = plan->num_steps > 1 ? plan->step_foot[1] : ISMPC_PLAN_T_FOOT_NONE;
-        if (ref.support != KINCTL_SUPPORT_DOUBLE) {
-            in.phase = FOOT_FORCE_SINGLE;
-            in.sole = ref.support == KINCTL_SUPPORT_LEFT ? 1 : 0;
-        } else if (plan->gait_mode == ISMPC_PLAN_T_GAIT_STANDING || next == ISMPC_PLAN_T_FOOT_NONE) {
-            in.phase = FOOT_FORCE_STANDING;
-            in.sole = -1;
-        } else {
-            in.phase = FOOT_FORCE_DOUBLE; // the next footstep's foot is the one that lifts
-            in.sole = next == ISMPC_PLAN_T_FOOT_LEFT ? 0 : 1;
-        }
-        in.swing_in_contact = in.phase == FOOT_FORCE_SINGLE && p->contact[in.sole];
-        in.left_share = foot_force_left_share(&p->ff_cfg, plan->zmp, ref.foot_pos, ref.foot_yaw);
-        in.force_z[0] = p->foot_force[0][2];
-        in.force_z[1] = p->foot_force[1][2];
-        foot_force_update(&p->ff, &p->ff_cfg, &in);
-        foot_force_apply(&p->ff, ref.foot_pos);
+    // the stabilizer (stabilizer.h) on the measured CoM and the soles' contacts and forces
+    stabilizer_plan_t sp;
+    stabilizer_measured_t sm;
+    const int next = plan->num_steps > 1 ? plan->step_foot[1] : ISMPC_PLAN_T_FOOT_NONE;
+    for (int a = 0; a < 3; a++) {
+        sp.com[a] = plan->com_pos[a];
+        sp.com_vel[a] = plan->com_vel[a];
+        sm.com[a] = sm.com_vel[a] = 0.0;
     }
+    sp.zmp[0] = plan->zmp[0];
+    sp.zmp[1] = plan->zmp[1];
+    sp.standing = plan->gait_mode == ISMPC_PLAN_T_GAIT_STANDING;
+    sp.next_foot = next == ISMPC_PLAN_T_FOOT_LEFT ? 0 : next == ISMPC_PLAN_T_FOOT_RIGHT ? 1 : -1;
+    if (p->stab_cfg.dcm.gain > 0.0 || p->stab_cfg.com_int_gain > 0.0)
+        ode_robot_com(&p->robot, sm.com, sm.com_vel);
+    for (int k = 0; k < 2; k++) {
+        sm.contact[k] = p->contact[k];
+        sm.force_z[k] = p->foot_force[k][2];
+    }
+    stabilizer_update(&p->stab, &p->stab_cfg, &sp, &sm, &ref);
     ref.foot_yaw_rate[0] = plan->lfoot_yaw_rate;
     ref.foot_yaw_rate[1] = plan->rfoot_yaw_rate;
     ref.torso_yaw = plan->torso_yaw;

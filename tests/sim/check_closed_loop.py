@@ -449,9 +449,9 @@ def main():
                    f"max {isd.tick_max_us:.0f} us (last window)")
     if not args.realtime:
         c.check("ismpcd answered every state simd published (the daemons' tick counts)",
-                isd is not None and sim is not None and isd.ticks == sim.ticks,
+                isd is not None and sim is not None and 0 <= isd.ticks - sim.ticks <= (0 if survived else 1),
                 f"ismpcd {isd.ticks if isd is not None else '?'}, simd {sim.ticks if sim is not None else '?'}",
-                "equal")
+                "equal; ismpcd one more after a fall (the fallen state)")
     lcmtest.check_final_faults(c, log.last_status("ismpcd"), "ismpcd")
     lcmtest.check_final_faults(c, log.last_status("simd"), "simd")
 
