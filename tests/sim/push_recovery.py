@@ -89,22 +89,17 @@ class Runner:
         self.trials = 0
 
     def files(self, robot, adaptation):
-        """The walk's scenario and the --config: models/ROBOT/gait.conf (required for a robot
-        model plant, used by the LIP plant when present) plus beta = inf without adaptation."""
+        """The walk's scenario and the --config over the robot's configuration (which both
+        daemons load themselves): none with adaptation, beta = inf without."""
         scn = os.path.join(self.out, f"{robot}_push_walk.scn")
         with open(scn, "w") as f:
             f.write(PUSH_WALKS[robot])
-        gait = os.path.join(SRC, "models", robot, "gait.conf")
-        have = os.path.isfile(gait)
-        if not have and self.plant != "lip":
-            sys.exit(f"push_recovery: {gait} missing (the {self.plant} plant needs it)")
         extra = ADAPTATION[adaptation][1]
         if not extra:
-            return scn, gait if have else None
-        text = open(gait).read() if have else ""
+            return scn, None
         conf = os.path.join(self.out, f"{robot}_adaptation_{adaptation}.conf")
         with open(conf, "w") as f:
-            f.write(text + ("\n" if text and not text.endswith("\n") else "") + extra)
+            f.write(extra)
         return scn, conf
 
     def run(self, name, robot, scn, conf, push=None, expect_fall=True, echo=False):
