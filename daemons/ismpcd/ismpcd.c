@@ -6,8 +6,8 @@
  * on transitions. One tick = one call of ismpc_gait_tick(): footsteps, the IS-MPC QP, swing.
  *
  * Lockstep (--lockstep): one tick per received state, answering its seq; robot time is the
- * state's utime. Real-time (default): ticks on a fixed-rate timer (clock_nanosleep, TIMER_ABSTIME)
- * at 1/delta, on the latest state.
+ * state's utime. Real-time (default): a tick as soon as a fresh state arrives, and 1.5 periods
+ * after the last tick on the model's own state when none comes (run_realtime()).
  * Closed loop (default): each tick starts from the measured CoM position and velocity of the
  * state, the ZMP from the model's own prediction (Sec. VI-B). --open-loop: the model's own state.
  * --observer-gain L < 1: a state observer instead, x^ = x_pred + L (x_meas - x_pred) for the CoM
