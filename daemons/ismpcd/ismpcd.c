@@ -327,7 +327,7 @@ static int start_gait(ismpcd_t *d, const ismpc_robot_state_t *st)
     memset(&d->swing_filter, 0, sizeof d->swing_filter);
     d->last_good = d->plan;
     d->restart_gait = 0;
-    if (d->cmd_pending) {
+    if (d->cmd_pending && !d->fallen) { /* fallen: it waits for the robot to be up again */
         /* a fresh generator takes any profile that passed ismpcd_check_command() */
         (void)apply_command(d, &d->cmd, 0.0);
         d->cmd_pending = 0;

@@ -25,7 +25,12 @@ MODE=(--lockstep)
 [ "$REALTIME" = 1 ] && MODE=()
 GEN_NICE=$LOCKSTEP_NICE
 [ "$REALTIME" = 1 ] && GEN_NICE=0
-NICE=$GEN_NICE start ismpcd 120 "$ISMPCD" "${MODE[@]}" --robot nao --cmd-timeout 0 --stats-interval 0.1
+# --realtime: simd paces itself to the wall clock. ismpcd stays in lockstep (one tick per state,
+# as in daemon_stale_command) except for the stall, which is about its real-time loop: its own
+# timer would make the run depend on the machine's load (a stalled tick is a fall)
+GEN_MODE=(--lockstep)
+[ "$CASE" = stall ] && GEN_MODE=()
+NICE=$GEN_NICE start ismpcd 120 "$ISMPCD" "${GEN_MODE[@]}" --robot nao --cmd-timeout 0 --stats-interval 0.1
 wait_status ismpcd READY 10 || exit 1
 pid=$(child_pid ismpcd)
 [ -n "$pid" ] || setup_error "cannot find the pid of ismpcd"
