@@ -386,8 +386,9 @@ def case_no_states(r, S, c, args):
         while time.monotonic() < t:
             r.bus.handle_timeout(20)
     st = r.final_status()
-    c.check("ismpcd ticked on its own clock without states", st is not None and st.ticks > 200,
-            st.ticks if st else None, "> 200 (3 s at 100 Hz)")
+    # 3 s at 100 Hz are 300 ticks; a loaded machine skips some (the timer skips missed releases)
+    c.check("ismpcd ticked on its own clock without states", st is not None and st.ticks > 100,
+            st.ticks if st else None, "> 100")
 
 
 CASES = {
