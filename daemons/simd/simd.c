@@ -51,6 +51,8 @@
 #define NUM_FAULTS 16
 #define SCENARIO_MAX_BYTES (1L << 20) /* a CMD_RESET scenario file: regular, at most 1 MiB */
 #define PUSH_MAX_G 1000.0    /* the largest push simd applies: 1000 robot weights (NAO 52 kN) */
+#define SECOND_PUBLISHER_BACKS 3    /* plan seq going back this often ... */
+#define SECOND_PUBLISHER_WINDOW 100 /* ... within this many plans: two publishers */
 #define BRIDGE_AFTER 5       /* real time: ticks without a plan before simd bridges the stall */
 
 typedef struct {
@@ -89,6 +91,9 @@ typedef struct {
     long no_plan_ticks;  /* real time: consecutive ticks without a fresh plan */
     int64_t bridged_ticks; /* real time: ticks stepped on a bridge plan (see bridge_plan()) */
     int64_t old_epoch_plans; /* plans answering a state of before the last reset: dropped */
+    int64_t last_plan_seq;   /* seq of the last plan decoded (-1: none) */
+    int plans_in_window, seq_backs_in_window; /* second-publisher detection (on_plan()) */
+    int uncounted_printed;
     long awaiting;       /* lockstep: seq of the state waiting for its answer, -1: none */
     int controller_ready;
 
@@ -157,12 +162,25 @@ static int is_condition(int32_t code)
 static void raise_fault(simd_t *s, int32_t code, const char *fmt, ...)
 {
     double now;
-    if (code <= 0 || code >= NUM_FAULTS)
+    if (code <= 0)
         return;
     s->fault_code = code;
     s->fault_utime = robot_us(s);
-    s->fault_count[code]++;
     s->status_due = 1;
+    if (code >= NUM_FAULTS) {
+        /* a code without a counter in status_t: fault_code says it; print its first line only */
+        if (!s->uncounted_printed && fmt) {
+            va_list ap;
+            fprintf(stderr, "simd: t = %.3f s: ", 1e-6 * (double)robot_us(s));
+            va_start(ap, fmt);
+            vfprintf(stderr, fmt, ap);
+            va_end(ap);
+            fputc('\n', stderr);
+            s->uncounted_printed = 1;
+        }
+        return;
+    }
+    s->fault_count[code]++;
     now = simd_monotonic_s();
     if (!is_condition(code)) {
         if (now - s->fault_print_wall[code] >= 1.0) {
@@ -273,6 +291,17 @@ static void on_plan(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
                     s->ch_plan, (unsigned)rbuf->data_size);
         return;
     }
+    /* each ismpcd numbers its plans; plans whose seq goes back again and again come from two
+     * publishers (a restarted ismpcd goes back once) */
+    if (s->last_plan_seq >= 0 && s->plan_rx.seq <= s->last_plan_seq &&
+        ++s->seq_backs_in_window == SECOND_PUBLISHER_BACKS)
+        raise_fault(s, ISMPC_STATUS_T_FAULT_SECOND_PUBLISHER,
+                    "plans on %s from more than one publisher (their seq went back %d times within "
+                    "%d plans): is a second ismpcd running on this bus and prefix?", s->ch_plan,
+                    SECOND_PUBLISHER_BACKS, SECOND_PUBLISHER_WINDOW);
+    s->last_plan_seq = s->plan_rx.seq;
+    if (++s->plans_in_window >= SECOND_PUBLISHER_WINDOW)
+        s->plans_in_window = s->seq_backs_in_window = 0;
     if (s->opt.lockstep) {
         if (s->awaiting < 0 || s->plan_rx.state_seq != s->awaiting || s->plan_fresh) {
             s->strays++;
@@ -983,6 +1012,7 @@ int main(int argc, char **argv)
     s.period_us = (int64_t)llround(s.setup.plant.period * 1e6);
     s.total_ticks = ticks_of(s.setup.duration, s.setup.plant.period);
     s.awaiting = -1;
+    s.last_plan_seq = -1;
     s.run_state = ISMPC_STATUS_T_STATE_STARTING;
     snprintf(s.ch_state, sizeof s.ch_state, "%sSTATE", s.opt.prefix);
     snprintf(s.ch_status, sizeof s.ch_status, "%sSTATUS_SIMD", s.opt.prefix);

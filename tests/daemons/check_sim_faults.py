@@ -9,6 +9,7 @@ statuses (their own counters), simd's exit code, and what the case requires.
                                accepted (a new epoch in ismpcd), simd kept publishing states
   push                         ODE: the push scaled (FAULT_CMD_CLAMPED x1), the robot fell cleanly
                                (FAULT_FALL, exit 3, a final STOPPING status), ismpcd still running
+  second_publisher             two ismpcd (lockstep): simd and ismpcd raise FAULT_SECOND_PUBLISHER
   stall                        real time: the stall bridged (FAULT_LOCKSTEP_TIMEOUT >= 1, simd's
                                fallbacks >= 20 ticks without a plan), the robot never fell (exit 0)
 """
@@ -70,6 +71,13 @@ def main():
         c.check("ismpcd was told of the fall (FAULT_FALL) or dropped the fallen states",
                 gf[S.FAULT_FALL] + gf[S.FAULT_STATE_IMPLAUSIBLE] + gf[S.FAULT_STATE_NONFINITE] >= 1,
                 lcmtest.faults_str(gf), "FAULT_FALL or a dropped state")
+    if args.case == "second_publisher":
+        c.check("simd ran its duration (exit 0)", args.simd_rc == 0, args.simd_rc, "0")
+        c.check("simd reports FAULT_SECOND_PUBLISHER (fault_code)", sim["fault_code"] == S.FAULT_SECOND_PUBLISHER,
+                sim["fault_code"], f"== {S.FAULT_SECOND_PUBLISHER}")
+        c.check("ismpcd reports FAULT_SECOND_PUBLISHER (fault_code)", gen["fault_code"] == S.FAULT_SECOND_PUBLISHER,
+                gen["fault_code"], f"== {S.FAULT_SECOND_PUBLISHER}")
+        count(sf, S.FAULT_FALL, 0, "simd")
     if args.case == "stall":
         c.check("simd ran its duration (exit 0, never fell)", args.simd_rc == 0, args.simd_rc, "0")
         count(sf, S.FAULT_FALL, 0, "simd")

@@ -8,6 +8,7 @@ shell to check together with the exit codes.
   reset_paths  CMD_RESET naming a FIFO, /dev/zero, a directory, a 2 MiB file and a missing file
                (each refused), then a scenario file (accepted)
   push         a push of 1e200 N on the torso for 0.1 s
+  second_publisher  nothing: test_sim_faults.sh runs a second ismpcd on the bus
   stall        SIGSTOP to --pid (ismpcd) for --stall s (0.2) of wall time, then SIGCONT
 """
 
@@ -25,7 +26,7 @@ import lcmtest  # noqa: E402
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--types", required=True)
-    ap.add_argument("--case", required=True, choices=("reset", "reset_paths", "push", "stall"))
+    ap.add_argument("--case", required=True, choices=("reset", "reset_paths", "push", "stall", "second_publisher"))
     ap.add_argument("--at", type=float, default=2.0, help="s, robot time of the case's input")
     ap.add_argument("--dir", required=True, help="a directory for the files reset_paths names")
     ap.add_argument("--scenario", help="reset_paths: the scenario file the last reset names")
@@ -106,6 +107,8 @@ def main():
             time.sleep(args.stall)
             os.kill(args.pid, signal.SIGCONT)
             seen["sent"].append(f"SIGSTOP {args.stall} s")
+        elif args.case == "second_publisher":
+            seen["sent"].append("nothing (a second ismpcd runs)")
     # the statuses published at exit
     t_end = time.monotonic() + 0.5
     while time.monotonic() < t_end:

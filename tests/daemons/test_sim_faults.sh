@@ -1,7 +1,8 @@
 #!/bin/bash
 # sim_faults: one simd case of the fault battery (drive_sim_faults.py sends the input,
 # check_sim_faults.py checks the daemons' own counters and exit codes).
-# Usage: test_sim_faults.sh COMMON-OPTIONS --case reset|reset_paths|push|stall [--realtime]
+# Usage: test_sim_faults.sh COMMON-OPTIONS --case reset|reset_paths|push|stall|second_publisher
+#        [--realtime]
 #        [--plant lip|ode] [--duration S] [--at T] [--stall S]
 . "$(dirname "$0")/lib.sh"
 CASE= REALTIME=0 PLANT=lip DURATION=4 AT=2.0 STALL=0.2
@@ -30,6 +31,10 @@ GEN_NICE=$LOCKSTEP_NICE
 # timer would make the run depend on the machine's load (a stalled tick is a fall)
 GEN_MODE=(--lockstep)
 [ "$CASE" = stall ] && GEN_MODE=()
+if [ "$CASE" = second_publisher ]; then
+    NICE=$GEN_NICE start ismpcd_b 120 "$ISMPCD" "${GEN_MODE[@]}" --robot nao --cmd-timeout 0 --stats-interval 0.1
+    wait_status ismpcd READY 10 || exit 1
+fi
 NICE=$GEN_NICE start ismpcd 120 "$ISMPCD" "${GEN_MODE[@]}" --robot nao --cmd-timeout 0 --stats-interval 0.1
 wait_status ismpcd READY 10 || exit 1
 pid=$(child_pid ismpcd)
@@ -44,6 +49,7 @@ finish simd 0 3
 finish driver 0
 cat "$OUT/driver.out"
 stop ismpcd INT 0 3
+[ "$CASE" = second_publisher ] && stop ismpcd_b INT 0
 check check_sim_faults.py --case "$CASE" --result "$OUT/result.json" --simd-rc "$RC_simd" \
     --ismpcd-rc "$RC_ismpcd"
 exit "$FAILED"
