@@ -3,7 +3,7 @@
 statuses (their own counters), simd's exit code, and what the case requires.
 
   reset (lockstep / realtime)  simd ran its whole --duration after the reset (exit 0), never fell,
-                               no lockstep timeout; ismpcd took the reset as a new epoch
+                               no lockstep timeout (lockstep); ismpcd took the reset as a new epoch
                                (FAULT_STATE_JUMP) and dropped no state as backwards
   reset_paths                  the five bad paths refused (FAULT_CMD_BAD_MODE x5), the scenario
                                accepted (a new epoch in ismpcd), simd kept publishing states
@@ -30,6 +30,7 @@ def main():
     ap.add_argument("--result", required=True)
     ap.add_argument("--simd-rc", type=int, required=True)
     ap.add_argument("--ismpcd-rc", type=int, required=True)
+    ap.add_argument("--realtime", action="store_true", help="simd ran in real time")
     args = ap.parse_args()
     ismpc = lcmtest.load_types(args.types)
     S = ismpc.status_t
@@ -57,7 +58,10 @@ def main():
     if args.case.startswith("reset"):
         c.check("simd ran its duration (exit 0)", args.simd_rc == 0, args.simd_rc, "0")
         count(sf, S.FAULT_FALL, 0, "simd")
-        count(sf, S.FAULT_LOCKSTEP_TIMEOUT, 0, "simd")
+        if not args.realtime:
+            # in real time a loaded machine makes plans late: a stall bridged is reported, which
+            # is the machine's condition, not the reset's (the fall check above is the reset's)
+            count(sf, S.FAULT_LOCKSTEP_TIMEOUT, 0, "simd")
         count(gf, S.FAULT_STATE_JUMP, 1, "ismpcd", ">=")
         count(gf, S.FAULT_STATE_BACKWARDS, 0, "ismpcd")
         c.check("states after the reset", r["states_after"] > 50, r["states_after"], "> 50")

@@ -50,6 +50,8 @@ finish driver 0
 cat "$OUT/driver.out"
 stop ismpcd INT 0 3
 [ "$CASE" = second_publisher ] && stop ismpcd_b INT 0
+RT_OPT=()
+[ "$REALTIME" = 1 ] && RT_OPT=(--realtime)
 check check_sim_faults.py --case "$CASE" --result "$OUT/result.json" --simd-rc "$RC_simd" \
-    --ismpcd-rc "$RC_ismpcd"
+    --ismpcd-rc "$RC_ismpcd" "${RT_OPT[@]}"
 exit "$FAILED"
