@@ -364,8 +364,9 @@ def case_second_publisher(r, S, c, args):
     c.check("each reports FAULT_SECOND_PUBLISHER",
             sum(1 for st in r.by_pid.values() if st.fault_code == S.FAULT_SECOND_PUBLISHER) == 2,
             {pid: st.fault_code for pid, st in r.by_pid.items()}, f"fault_code {S.FAULT_SECOND_PUBLISHER} x2")
-    twice = sum(1 for k in range(60) if len(r.plans.get(k, [])) == 2)
-    r.bus.handle_timeout(100)
+    end = time.monotonic() + r.timeout * 5  # the slower of the two may lag on a loaded machine
+    while sum(1 for k in range(60) if len(r.plans.get(k, [])) >= 2) < 60 and time.monotonic() < end:
+        r.bus.handle_timeout(50)
     twice = sum(1 for k in range(60) if len(r.plans.get(k, [])) == 2)
     c.check("every state answered by both", twice == 60, twice, "== 60")
 
