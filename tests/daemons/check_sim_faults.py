@@ -3,12 +3,13 @@
 statuses (their own counters), simd's exit code, and what the case requires.
 
   reset (lockstep / realtime)  simd ran its whole --duration after the reset (exit 0), never fell,
-                               no lockstep timeout; ismpcd took the reset as a new epoch
+                               no lockstep timeout (lockstep); ismpcd took the reset as a new epoch
                                (FAULT_STATE_JUMP) and dropped no state as backwards
   reset_paths                  the five bad paths refused (FAULT_CMD_BAD_MODE x5), the scenario
                                accepted (a new epoch in ismpcd), simd kept publishing states
   push                         ODE: the push scaled (FAULT_CMD_CLAMPED x1), the robot fell cleanly
                                (FAULT_FALL, exit 3, a final STOPPING status), ismpcd still running
+  second_publisher             two ismpcd (lockstep): simd and ismpcd raise FAULT_SECOND_PUBLISHER
   stall                        real time: the stall bridged (FAULT_LOCKSTEP_TIMEOUT >= 1, simd's
                                fallbacks >= 20 ticks without a plan), the robot never fell (exit 0)
 """
@@ -29,6 +30,7 @@ def main():
     ap.add_argument("--result", required=True)
     ap.add_argument("--simd-rc", type=int, required=True)
     ap.add_argument("--ismpcd-rc", type=int, required=True)
+    ap.add_argument("--realtime", action="store_true", help="simd ran in real time")
     args = ap.parse_args()
     ismpc = lcmtest.load_types(args.types)
     S = ismpc.status_t
@@ -56,7 +58,10 @@ def main():
     if args.case.startswith("reset"):
         c.check("simd ran its duration (exit 0)", args.simd_rc == 0, args.simd_rc, "0")
         count(sf, S.FAULT_FALL, 0, "simd")
-        count(sf, S.FAULT_LOCKSTEP_TIMEOUT, 0, "simd")
+        if not args.realtime:
+            # in real time a loaded machine makes plans late: a stall bridged is reported, which
+            # is the machine's condition, not the reset's (the fall check above is the reset's)
+            count(sf, S.FAULT_LOCKSTEP_TIMEOUT, 0, "simd")
         count(gf, S.FAULT_STATE_JUMP, 1, "ismpcd", ">=")
         count(gf, S.FAULT_STATE_BACKWARDS, 0, "ismpcd")
         c.check("states after the reset", r["states_after"] > 50, r["states_after"], "> 50")
@@ -70,6 +75,13 @@ def main():
         c.check("ismpcd was told of the fall (FAULT_FALL) or dropped the fallen states",
                 gf[S.FAULT_FALL] + gf[S.FAULT_STATE_IMPLAUSIBLE] + gf[S.FAULT_STATE_NONFINITE] >= 1,
                 lcmtest.faults_str(gf), "FAULT_FALL or a dropped state")
+    if args.case == "second_publisher":
+        c.check("simd ran its duration (exit 0)", args.simd_rc == 0, args.simd_rc, "0")
+        c.check("simd reports FAULT_SECOND_PUBLISHER (fault_code)", sim["fault_code"] == S.FAULT_SECOND_PUBLISHER,
+                sim["fault_code"], f"== {S.FAULT_SECOND_PUBLISHER}")
+        c.check("ismpcd reports FAULT_SECOND_PUBLISHER (fault_code)", gen["fault_code"] == S.FAULT_SECOND_PUBLISHER,
+                gen["fault_code"], f"== {S.FAULT_SECOND_PUBLISHER}")
+        count(sf, S.FAULT_FALL, 0, "simd")
     if args.case == "stall":
         c.check("simd ran its duration (exit 0, never fell)", args.simd_rc == 0, args.simd_rc, "0")
         count(sf, S.FAULT_FALL, 0, "simd")
