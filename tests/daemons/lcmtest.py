@@ -176,9 +176,13 @@ def check_lockstep(c, log, allow_repeated=(), max_recorder_loss=0.0):
     """
     seqs = [s.seq for s in log.states()]
     distinct = sorted(set(seqs))
-    n = distinct[-1] + 1 if distinct else 0
-    lost_states = n - len(distinct)
     answers = [p.state_seq for p in log.plans()]
+    n = distinct[-1] + 1 if distinct else 0
+    if max_recorder_loss > 0.0 and answers and distinct:
+        # the recorder may have lost the last states but not their answers: the run went as far
+        # as the last state anything in the log refers to
+        n = max(n, min(max(answers), distinct[-1] + int(max_recorder_loss * n) + 1) + 1)
+    lost_states = n - len(distinct)
     counts = collections.Counter(answers)
     lost_plans = n - len(counts.keys() & set(range(n)))
     allowed = int(max_recorder_loss * n)

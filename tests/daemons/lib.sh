@@ -160,7 +160,16 @@ start_logger() {
 # lcm-logger 1.3.1 drops what it has queued when signalled: 400 ms (>= its 100 ms flush
 # interval plus margin) after the last message first
 stop_logger() {
-    sleep 0.4
+    # lcm-logger drops what it has queued when signalled: wait until the log stops growing (it
+    # has written what the kernel buffered), at most 10 s (scaled)
+    local size=-1 now stable=0 end
+    end=$(awk -v n="$(date +%s.%N)" -v s="$(scaled 10)" 'BEGIN { printf "%.3f", n + s }')
+    while [ "$stable" -lt 2 ] && awk -v n="$(date +%s.%N)" -v e="$end" 'BEGIN { exit !(n < e) }'; do
+        sleep 0.2
+        now=$(stat -c %s "$LOG" 2>/dev/null || echo 0)
+        if [ "$now" = "$size" ]; then stable=$((stable + 1)); else stable=0; fi
+        size=$now
+    done
     cat /proc/net/udp >"$OUT/udp-sockets.txt" 2>/dev/null # "drops": the kernel's, per socket
     stop logger INT 0
 }

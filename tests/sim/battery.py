@@ -6,7 +6,7 @@ segments of 1.5-4.5 s each, with change times at random phases of the gait (draw
 continuous distribution, so never on a step boundary): forward, backward, lateral, turning and
 combined commands up to the robot's command limits (models/<robot>/robot.conf), stops and
 restarts mid-walk (a zero command, then a new segment), generator pauses, and a final stop with
-time to come to rest. Each walk is one run of run_closed_loop.sh (ismpcd + simd on the robot's
+time to come to rest (SETTLE_S). Each walk is one run of run_closed_loop.sh (ismpcd + simd on the robot's
 shipped configuration, ismpc-cmd playing the schedule), checked by check_closed_loop.py with the
 bounds the scenario tests use; the end of the walk is compared with the offline generator's own
 run of the same schedule.
@@ -37,7 +37,10 @@ import ismpc_robot  # noqa: E402
 SEGMENTS = (2, 5)          # segments per walk
 SEGMENT_S = (1.5, 4.5)     # s, each segment's length
 FIRST_S = (0.2, 1.0)       # s, the first command's time
-SETTLE_S = 3.0             # s after the final stop: the last steps and coming to rest
+# s after the final stop: the last steps and coming to rest. The last, in-place step takes the
+# longest step duration of rule (1) (v = 0: Ts_bar (alpha + v_bar) / alpha, NAO 1.25 s, HRP-4
+# 2 s), after a step under way; then the CoM comes to rest between the feet.
+SETTLE_S = {"nao": 3.5, "hrp4": 5.0}
 PAUSE_S = (0.5, 1.5)       # s, a generator pause's length
 # kinds of segment and their weights
 KINDS = (("forward", 3), ("backward", 1.5), ("lateral", 1.5), ("turn", 1.5), ("combined", 2),
@@ -80,7 +83,7 @@ def schedule(robot, seed, index):
         t = round(t + dur, 3)
     lines.append(f"vel = {t:.3f} 0 0 0")
     parts.append(f"stop@{t:.2f}")
-    duration = math.ceil(10.0 * (t + SETTLE_S)) / 10.0  # whole ticks at either rate
+    duration = math.ceil(10.0 * (t + SETTLE_S[robot])) / 10.0  # whole ticks at either rate
     lines += [f"pause = {a:.3f} {b:.3f}" for a, b in pauses]
     head = [f"# battery walk {index}, seed {seed}: {' '.join(parts)}", f"robot = {robot}",
             f"duration = {duration:g}"]
