@@ -253,3 +253,27 @@ int ismpc_conf_apply_file(const char *path, ismpc_params_t *p, const ismpc_conf_
     free(text);
     return rc;
 }
+
+int ismpc_conf_apply_robot(const char *models_dir, const char *robot, const char *const *files,
+                           int n_files, const char *config, ismpc_params_t *p,
+                           const ismpc_conf_subject_t *subjects, int n_subjects, char *err,
+                           size_t errlen)
+{
+    char path[1024], why[400];
+    int i;
+    for (i = 0; i < n_files; i++) {
+        if (!ismpc_robot_file(models_dir, robot, files[i], path, sizeof path)) {
+            say(err, errlen, "--models %s: path too long", models_dir ? models_dir : "");
+            return -1;
+        }
+        if (ismpc_conf_apply_file(path, p, subjects, n_subjects, why, sizeof why) != 0) {
+            say(err, errlen, "robot configuration: %s", why);
+            return -1;
+        }
+    }
+    if (config && ismpc_conf_apply_file(config, p, subjects, n_subjects, why, sizeof why) != 0) {
+        say(err, errlen, "--config: %s", why);
+        return -1;
+    }
+    return 0;
+}

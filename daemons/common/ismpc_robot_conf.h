@@ -123,6 +123,18 @@ int ismpc_conf_route(const char *text, const char *source, const ismpc_conf_subj
 int ismpc_conf_apply_file(const char *path, ismpc_params_t *p, const ismpc_conf_subject_t *subjects,
                           int n_subjects, char *err, size_t errlen);
 
+/**
+ * Apply the robot's configuration files @p files [n_files] (names in models_dir/robot/, in that
+ * order) and then @p config (NULL: none), as ismpc_conf_apply_file() does.
+ * @param models_dir  NULL: ismpc_models_dir()
+ * @param[out] err    "robot configuration: <file>:<line>: ..." or "--config: ..."
+ * @return 0, or -1 with @p err set.
+ */
+int ismpc_conf_apply_robot(const char *models_dir, const char *robot, const char *const *files,
+                           int n_files, const char *config, ismpc_params_t *p,
+                           const ismpc_conf_subject_t *subjects, int n_subjects, char *err,
+                           size_t errlen);
+
 /** Every figure set (no key missing: NaN marks unset). @return 0, or -1 naming the first unset key
  *  of @p file. */
 int ismpc_conf_check_set(const ismpc_conf_key_t *keys, int n_keys, const void *base,

@@ -768,26 +768,16 @@ static int load_params(ismpcd_t *d)
         {ismpc_generator_keys, ismpc_generator_key_count, &gen},
         {ismpc_stabilizer_keys, ismpc_stabilizer_key_count, NULL}, /* simd's: skipped */
     };
-    char err[400], path[1024];
-    size_t i;
+    char err[480];
     ismpc_params_preset(&d->p, d->robot);
     d->p.beta = 1e4;                        /* footstep adaptation on */
     d->p.fallback = ISMPC_FALLBACK_SOFT;    /* documented fallback, reported in plan and status */
     d->p.pullback = ISMPC_PULLBACK_PREDICTION; /* before it, in closed loop (ismpc_mpc_solve()) */
     ismpc_conf_unset(ismpc_robot_figure_keys, ismpc_robot_figure_key_count, &fig);
     gen.observer_gain = 1.0;
-    for (i = 0; i < sizeof robot_files / sizeof robot_files[0]; i++) {
-        if (!ismpc_robot_file(d->models, d->robot, robot_files[i], path, sizeof path)) {
-            fprintf(stderr, "ismpcd: --models %s: path too long\n", d->models ? d->models : "");
-            return -1;
-        }
-        if (ismpc_conf_apply_file(path, &d->p, subjects, 3, err, sizeof err) != 0) {
-            fprintf(stderr, "ismpcd: robot configuration: %s\n", err);
-            return -1;
-        }
-    }
-    if (d->config && ismpc_conf_apply_file(d->config, &d->p, subjects, 3, err, sizeof err) != 0) {
-        fprintf(stderr, "ismpcd: --config: %s\n", err);
+    if (ismpc_conf_apply_robot(d->models, d->robot, robot_files, 3, d->config, &d->p, subjects, 3,
+                               err, sizeof err) != 0) {
+        fprintf(stderr, "ismpcd: %s\n", err);
         return -1;
     }
     if (ismpc_conf_check_set(ismpc_robot_figure_keys, ismpc_robot_figure_key_count, &fig,

@@ -335,25 +335,12 @@ static int load_robot_config(const simd_options_t *o, simd_plant_options_t *po, 
         {ismpc_stabilizer_keys, ismpc_stabilizer_key_count, &stab},
         {ismpc_generator_keys, ismpc_generator_key_count, NULL}, /* ismpcd's: skipped */
     };
-    char path[1024], why[400];
-    size_t i;
+    char why[400];
     ismpc_conf_unset(ismpc_robot_figure_keys, ismpc_robot_figure_key_count, &fig);
     ismpc_conf_unset(ismpc_stabilizer_keys, ismpc_stabilizer_key_count, &stab);
-    for (i = 0; i < sizeof robot_files / sizeof robot_files[0]; i++) {
-        if (!ismpc_robot_file(o->models_dir, po->params.robot, robot_files[i], path, sizeof path)) {
-            snprintf(err, errlen, "--models %s: path too long", o->models_dir ? o->models_dir : "");
-            return -1;
-        }
-        if (ismpc_conf_apply_file(path, &po->params, subjects, 3, why, sizeof why) != 0) {
-            snprintf(err, errlen, "robot configuration: %s", why);
-            return -1;
-        }
-    }
-    if (o->config_path &&
-        ismpc_conf_apply_file(o->config_path, &po->params, subjects, 3, why, sizeof why) != 0) {
-        snprintf(err, errlen, "--config: %s", why);
+    if (ismpc_conf_apply_robot(o->models_dir, po->params.robot, robot_files, 3, o->config_path,
+                               &po->params, subjects, 3, err, errlen) != 0)
         return -1;
-    }
     if (ismpc_conf_check_set(ismpc_robot_figure_keys, ismpc_robot_figure_key_count, &fig,
                              "robot.conf", why, sizeof why) != 0 ||
         ismpc_conf_check_set(ismpc_stabilizer_keys, ismpc_stabilizer_key_count, &stab,

@@ -33,6 +33,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 SRC = os.path.abspath(os.path.join(HERE, "..", ".."))
 sys.path.insert(0, os.path.join(SRC, "tools"))
 import ismpc_robot  # noqa: E402
+sys.path.insert(0, HERE)
+from push_recovery import in_private_netns  # noqa: E402
 
 SEGMENTS = (2, 5)          # segments per walk
 SEGMENT_S = (1.5, 4.5)     # s, each segment's length
@@ -88,15 +90,6 @@ def schedule(robot, seed, index):
     head = [f"# battery walk {index}, seed {seed}: {' '.join(parts)}", f"robot = {robot}",
             f"duration = {duration:g}"]
     return "\n".join(head + lines) + "\n", " ".join(parts)
-
-
-def in_private_netns():
-    """As lib.sh's require_netns: LCM_DEFAULT_URL set and lo the only interface."""
-    if not os.environ.get("LCM_DEFAULT_URL"):
-        return False
-    out = subprocess.run(["ip", "-o", "link"], capture_output=True, text=True).stdout
-    links = {x.split(": ")[1].split("@")[0] for x in out.splitlines() if ": " in x}
-    return links == {"lo"}
 
 
 def run_walk(args, index, out_root):
