@@ -420,6 +420,12 @@ void ismpc_gait_set_clock(ismpc_gait_t *g, ismpc_clock_us_fn clock, void *ctx)
         ismpc_mpc_set_clock(g->mpc, clock, ctx);
 }
 
+void ismpc_gait_set_deadline(ismpc_gait_t *g, double deadline_us)
+{
+    if (g)
+        ismpc_mpc_set_deadline(g->mpc, deadline_us);
+}
+
 const ismpc_mpc_t *ismpc_gait_mpc(const ismpc_gait_t *g)
 {
     return g ? g->mpc : NULL;

@@ -151,6 +151,11 @@ ISMPC_EXPORT void ismpc_gait_template(const ismpc_gait_t *g, double pose[3]);
 /** Time the QP solves with @p clock (the result's mpc.qp_us; NULL: no timing). */
 ISMPC_EXPORT void ismpc_gait_set_clock(ismpc_gait_t *g, ismpc_clock_us_fn clock, void *ctx);
 
+/** Deadline of the next ticks' QP solves, us on the clock of ismpc_gait_set_clock() (+INFINITY:
+ *  none); see ismpc_mpc_set_deadline(). A tick that runs out of time answers with the last plan
+ *  shifted on (out->mpc.deadline). NULL @p g is ignored. */
+ISMPC_EXPORT void ismpc_gait_set_deadline(ismpc_gait_t *g, double deadline_us);
+
 /** @return the MPC workspace (QP dumps, feasibility analysis). */
 ISMPC_EXPORT const ismpc_mpc_t *ismpc_gait_mpc(const ismpc_gait_t *g);
 

@@ -59,9 +59,18 @@ struct ismpc_mpc {
     double *center_sum;  /* [max_free + 1] scratch of the ZMP-centring cost: suffix sums */
     double *free_state;  /* [3] */
 
-    /* prediction of the last solve */
-    double *pred[2];     /* [(C+1)*3] each */
+    /* prediction of the last answer (a solve, or the shifted plan of a deadline tick) */
+    double *pred[2];     /* [(C+1)*3] each, the states at t_{pred_tick} .. t_{pred_tick + C} */
     int have_pred;
+    long pred_tick;
+    /* the last answer's variables, for the deadline: the plan shifted on by one tick */
+    double *last_x;      /* [max_n] */
+    long *last_land;     /* [max_free] touchdown ticks of its footstep variables */
+    int last_n_free;
+    double deadline_us;  /* on the clock; +INFINITY: none (ismpc_mpc_set_deadline()) */
+    int shifted_run;     /* consecutive deadline ticks answered with the shifted plan */
+    int armed;           /* the deadline applies to this tick (arm_deadline()) */
+    int restore_factor;  /* the last tick did not end solved: put the kept factor back first */
 
     /* working set across ticks */
     active_entry_t *saved;
@@ -172,6 +181,7 @@ static size_t layout(const ismpc_params_t *p, void *mem, size_t cap, ismpc_mpc_t
     TAKE(free_state, 3);
     TAKE(pred[0], 3 * (C + 1));
     TAKE(pred[1], 3 * (C + 1));
+    TAKE(last_x, n);
 #undef TAKE
     {
         void *t1 = arena_take(&a, m * sizeof(active_entry_t));
@@ -185,7 +195,8 @@ static size_t layout(const ismpc_params_t *p, void *mem, size_t cap, ismpc_mpc_t
         void *t9 = arena_take(&a, (2 * (size_t)s.max_free + 2) * sizeof(int));
         void *t10 = arena_take(&a, ((size_t)s.max_free + 1) * sizeof(long));
         void *t11 = arena_take(&a, ((size_t)s.max_free + 1) * sizeof(long));
-        if (!t1 || !t2 || !t3 || !t4 || !t5 || !t6 || !t7 || !t8 || !t9 || !t10 || !t11)
+        void *t12 = arena_take(&a, ((size_t)s.max_free + 1) * sizeof(long));
+        if (!t1 || !t2 || !t3 || !t4 || !t5 || !t6 || !t7 || !t8 || !t9 || !t10 || !t11 || !t12)
             return 0;
         if (base) {
             w->saved = (active_entry_t *)t1;
@@ -199,6 +210,7 @@ static size_t layout(const ismpc_params_t *p, void *mem, size_t cap, ismpc_mpc_t
             w->free_map = (int *)t9;
             w->free_land = (long *)t10;
             w->saved_land = (long *)t11;
+            w->last_land = (long *)t12;
         }
     }
     if (s.structured) {
@@ -363,6 +375,12 @@ ismpc_status ismpc_mpc_init(ismpc_mpc_t **mpc, void *mem, size_t mem_size, const
     w->saved_tick = 0;
     w->saved_n_free = w->saved_nf = 0;
     w->have_pred = 0;
+    w->pred_tick = 0;
+    w->last_n_free = 0;
+    w->deadline_us = INFINITY;
+    w->shifted_run = 0;
+    w->armed = 0;
+    w->restore_factor = 0;
     w->built = 0;
     w->clock = NULL;
     w->clock_ctx = NULL;
@@ -826,9 +844,16 @@ static void save_working_set(ismpc_mpc_t *w)
     }
 }
 
+/* The prediction of the answer in w->x from s at t_{w->tick}, and that answer kept for a deadline
+ * tick (ismpc_mpc_solve()). */
 static void predict(ismpc_mpc_t *w, const ismpc_mpc_state_t *s)
 {
     int axis, i;
+    memcpy(w->last_x, w->x, (size_t)(2 * w->C + 2 * w->n_free) * sizeof(double));
+    for (i = 0; i < w->n_free; i++)
+        w->last_land[i] = w->free_land[i];
+    w->last_n_free = w->n_free;
+    w->pred_tick = w->tick;
     for (axis = 0; axis < 2; axis++) {
         double *pr = w->pred[axis];
         const double *st = axis == 0 ? s->x : s->y;
@@ -869,7 +894,7 @@ static ismpc_status pull_back(ismpc_mpc_t *w, long tick, const ismpc_mpc_state_t
     double d[2], gap;
     int axis;
     ismpc_status st;
-    if (!w->have_pred || w->saved_tick != tick - 1)
+    if (!w->have_pred || w->pred_tick != tick - 1)
         return ISMPC_OK;
     for (axis = 0; axis < 2; axis++) {
         const double *given = axis == 0 ? s->x : s->y;
@@ -900,6 +925,69 @@ static ismpc_status pull_back(ismpc_mpc_t *w, long tick, const ismpc_mpc_state_t
     return st == ISMPC_ERR_NUMERIC ? ISMPC_OK : st;
 }
 
+/* This tick has a deadline and the clock has reached it. */
+static int past_deadline(const ismpc_mpc_t *w)
+{
+    return w->armed && w->clock(w->clock_ctx) >= w->deadline_us;
+}
+
+/* Hand the deadline to the solver for this tick, when there is a plan to shift on (the last
+ * answer was at tick - 1) and the run of shifted ticks is not too long; else no deadline. */
+static void arm_deadline(ismpc_mpc_t *w, long tick)
+{
+    const double dl = (w->armed = w->clock && w->deadline_us < INFINITY && w->have_pred
+                                  && w->pred_tick == tick - 1 && w->shifted_run < ISMPC_MPC_MAX_SHIFTED)
+                          ? w->deadline_us
+                          : INFINITY;
+    if (w->structured)
+        ismpc_qps_set_deadline(w->qps, w->clock, w->clock_ctx, dl);
+    else
+        ismpc_qp_set_deadline(w->qp, w->clock, w->clock_ctx, dl);
+}
+
+/*
+ * The answer of a tick whose solve ran out of time: the last answer (at tick - 1) shifted on by
+ * one tick. Its ZMP velocities move one sample forward (the last one 0: the ZMP stays where that
+ * plan left it at t_{k-1+C}), each footstep variable keeps the position the last answer gave it
+ * (a footstep new to the horizon its candidate), and it starts from that answer's own prediction
+ * for t_k, from which it is the same trajectory: the MPC's own plan, feasible when it was solved
+ * (recursive feasibility, Sec. VII), continued without the measurement for this tick.
+ */
+static void shift_last_answer(ismpc_mpc_t *w, const ismpc_footplan_t *plan, ismpc_mpc_result_t *res)
+{
+    const int C = w->C, F = w->n_free, F0 = w->last_n_free;
+    int axis, i, f, g;
+    for (axis = 0; axis < 2; axis++) {
+        for (i = 0; i + 1 < C; i++)
+            w->x[axis * C + i] = w->last_x[axis * C + i + 1];
+        w->x[axis * C + C - 1] = 0.0;
+    }
+    for (f = 0; f < F; f++) {
+        const ismpc_footstep_t *fs = &plan->step[w->first_free + f];
+        double px = fs->x, py = fs->y;
+        for (g = 0; g < F0; g++)
+            if (w->last_land[g] == w->free_land[f]) {
+                px = w->last_x[2 * C + g];
+                py = w->last_x[2 * C + F0 + g];
+            }
+        w->x[2 * C + f] = px;
+        w->x[2 * C + F + f] = py;
+    }
+    memset(w->y_eq, 0, 2 * sizeof(double));
+    memset(w->y_in, 0, (size_t)w->max_m * sizeof(double));
+    for (i = 0; i < 3; i++) {
+        res->state.x[i] = w->pred[0][3 + i];
+        res->state.y[i] = w->pred[1][3 + i];
+    }
+    res->qp.status = ISMPC_QP_SOLVED;
+    res->qp.n_active = 0;
+    res->deadline = 1;
+    res->fallback = 0;
+    res->pulled_back = 0;
+    res->pullback_dcm = 0.0;
+    res->n_variables = 2 * C + 2 * F;
+}
+
 ismpc_status ismpc_mpc_solve(ismpc_mpc_t *w, long tick, const ismpc_mpc_state_t *s,
                              const ismpc_footplan_t *plan, ismpc_mpc_result_t *res)
 {
@@ -914,9 +1002,12 @@ ismpc_status ismpc_mpc_solve(ismpc_mpc_t *w, long tick, const ismpc_mpc_state_t 
     st = build_qp(w, tick, s, plan);
     if (st != ISMPC_OK)
         return st;
+    arm_deadline(w, tick);
+    if (w->structured && w->restore_factor)
+        ismpc_qps_restore_factor(w->qps); /* the last tick failed: its start is the last solved */
     restore_working_set(w);
-    if (w->structured && w->p.pullback == ISMPC_PULLBACK_PREDICTION)
-        ismpc_qps_keep_factor(w->qps); /* for the pullback's solve if this one fails */
+    if (w->structured && (w->p.pullback == ISMPC_PULLBACK_PREDICTION || w->deadline_us < INFINITY))
+        ismpc_qps_keep_factor(w->qps); /* for the pullback's solve, or the next tick, if this fails */
     st = run_solver(w, res);
     res->first_free = w->first_free;
     res->n_free = w->n_free;
@@ -927,13 +1018,13 @@ ismpc_status ismpc_mpc_solve(ismpc_mpc_t *w, long tick, const ismpc_mpc_state_t 
     res->hard_status = res->qp.status;
     res->state = *s;
     if (res->qp.status == ISMPC_QP_INFEASIBLE && w->p.pullback == ISMPC_PULLBACK_PREDICTION &&
-        w->prob.dims.meq > 0) {
+        w->prob.dims.meq > 0 && !past_deadline(w)) {
         st = pull_back(w, tick, s, res);
         if (st != ISMPC_OK)
             return st;
     }
     if (res->qp.status == ISMPC_QP_INFEASIBLE && w->p.fallback == ISMPC_FALLBACK_SOFT &&
-        w->prob.dims.meq > 0) {
+        w->prob.dims.meq > 0 && !past_deadline(w)) {
         /* warm start the soft problem from the previous tick's working set too: its inequality
          * rows are the hard problem's, and in a run of fallback ticks (a push, a fall) the set of
          * the last soft solve is close to this one; a cold start costs hundreds of iterations */
@@ -948,11 +1039,22 @@ ismpc_status ismpc_mpc_solve(ismpc_mpc_t *w, long tick, const ismpc_mpc_state_t 
         if (st != ISMPC_OK && st != ISMPC_ERR_NUMERIC)
             return st;
     }
-    if (res->qp.status != ISMPC_QP_SOLVED) {
+    if (res->qp.status != ISMPC_QP_SOLVED && w->armed
+        && (res->qp.status == ISMPC_QP_TIME_LIMIT || past_deadline(w))) {
+        /* out of time (in the hard solve, or after it failed): the last answer shifted on */
+        shift_last_answer(w, plan, res);
+        w->shifted_run++;
+        w->restore_factor = 1;
+        st = ISMPC_OK;
+    } else if (res->qp.status != ISMPC_QP_SOLVED) {
         /* keep the working set of the last good solve for the next attempt */
+        w->restore_factor = 1;
         return st;
+    } else {
+        save_working_set(w);
+        w->shifted_run = 0;
+        w->restore_factor = 0;
     }
-    save_working_set(w);
     res->zmp_velocity[0] = w->x[0];
     res->zmp_velocity[1] = w->x[w->C];
     for (i = 0; i < w->n_free; i++) {
@@ -1045,6 +1147,13 @@ void ismpc_mpc_set_clock(ismpc_mpc_t *w, ismpc_clock_us_fn clock, void *ctx)
         return;
     w->clock = clock;
     w->clock_ctx = ctx;
+}
+
+void ismpc_mpc_set_deadline(ismpc_mpc_t *w, double deadline_us)
+{
+    if (!w)
+        return;
+    w->deadline_us = deadline_us < INFINITY ? deadline_us : INFINITY; /* NaN: none */
 }
 
 ismpc_status ismpc_mpc_last_solution(const ismpc_mpc_t *w, const double **x, const double **y_eq,

@@ -89,11 +89,23 @@ typedef struct {
     double pullback_dcm;         /**< m, DCM distance (x-y) between the given state and the
                                       prediction, left out when pulled back */
     ismpc_mpc_state_t state;     /**< the state the solution starts from: the given one, or the
-                                      prediction's CoM position and velocity when pulled back */
+                                      prediction's CoM position and velocity when pulled back, or
+                                      the whole predicted state (CoM, velocity, ZMP) with deadline */
+    int deadline;                /**< 1: the deadline of ismpc_mpc_set_deadline() passed before a
+                                      QP was solved, and the answer is the last answer shifted on
+                                      by one tick (see ismpc_mpc_set_deadline()); qp.status is then
+                                      ISMPC_QP_SOLVED (an answer to apply), qp.iterations those of
+                                      the solve that was stopped, hard_status the hard QP's verdict
+                                      (ISMPC_QP_TIME_LIMIT if it was the one stopped) */
 } ismpc_mpc_result_t;
 
-/** Monotonic clock in microseconds, supplied by the caller (the library has no clock of its own). */
-typedef double (*ismpc_clock_us_fn)(void *ctx);
+/** Monotonic clock in microseconds, supplied by the caller (the library has no clock of its own);
+ *  the same type as the solvers' ismpc_qp_clock_us_fn. */
+typedef ismpc_qp_clock_us_fn ismpc_clock_us_fn;
+
+/** Most consecutive ticks a deadline answers with the shifted plan (ismpc_mpc_set_deadline());
+ *  the next tick then solves without a deadline. */
+#define ISMPC_MPC_MAX_SHIFTED 8
 
 /** Opaque workspace. */
 typedef struct ismpc_mpc ismpc_mpc_t;
@@ -172,8 +184,26 @@ ISMPC_EXPORT ismpc_status ismpc_mpc_last_solution(const ismpc_mpc_t *mpc, const 
 /** Forget the QP working set: the next solve starts cold. */
 ISMPC_EXPORT void ismpc_mpc_reset(ismpc_mpc_t *mpc);
 
-/** Time the QP solves with @p clock (NULL: no timing). */
+/** Time the QP solves with @p clock (NULL: no timing); the deadline reads it too. */
 ISMPC_EXPORT void ismpc_mpc_set_clock(ismpc_mpc_t *mpc, ismpc_clock_us_fn clock, void *ctx);
+
+/**
+ * Deadline of the next solves, in us on the clock of ismpc_mpc_set_clock() (+INFINITY or NaN:
+ * none, the default; it holds until changed, e.g. set every tick to release time + budget).
+ * The solver reads the clock before every working-set change (ismpc_qps_set_deadline()) and
+ * stops when the deadline has passed; the pullback and the soft fallback are not started after it.
+ * The tick then answers with the last answer shifted on by one tick (res->deadline): the ZMP
+ * velocities of the last answer from its second sample on (the last one 0), its footstep
+ * positions (a footstep new to the horizon at its candidate), from that answer's prediction for
+ * t_k, so that the trajectory is the one already planned, continued without the given state. That
+ * costs O(C + F), allocates nothing, and the next tick warm starts from the last solved working
+ * set and factor as if the deadline tick had not run. The deadline applies only when the last
+ * answer was at tick - 1 and fewer than ISMPC_MPC_MAX_SHIFTED ticks in a row were answered so;
+ * otherwise (the first tick, after a failed tick, after a long run of shifted ticks) the solve
+ * runs to its end: there is no plan to continue. The dense solver's Cholesky factorisation (the
+ * standard MPC, a ZMP-centring term) is not interrupted.
+ */
+ISMPC_EXPORT void ismpc_mpc_set_deadline(ismpc_mpc_t *mpc, double deadline_us);
 
 /**
  * The stability constraint of the last build for one axis, in the form of the file comment with

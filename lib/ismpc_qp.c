@@ -58,6 +58,9 @@ struct ismpc_qp {
     int q;           /* working-set size */
     int q_eq;        /* equalities at the front of the working set */
     int n;           /* dimension of the current solve (leading dimension of J, R) */
+    ismpc_qp_clock_us_fn clock; /* deadline of ismpc_qp_set_deadline(): NULL, none */
+    void *clock_ctx;
+    double deadline_us;
 };
 
 /* ---------------------------------------------------------------------------------------------
@@ -277,6 +280,16 @@ ismpc_status ismpc_qp_init(ismpc_qp_t **qp, void *mem, size_t mem_size,
     return ISMPC_OK;
 }
 
+void ismpc_qp_set_deadline(ismpc_qp_t *qp, ismpc_qp_clock_us_fn clock, void *ctx, double deadline_us)
+{
+    if (qp == NULL) {
+        return;
+    }
+    qp->clock = deadline_us < INFINITY ? clock : NULL;
+    qp->clock_ctx = ctx;
+    qp->deadline_us = deadline_us;
+}
+
 ismpc_status ismpc_qp_set_settings(ismpc_qp_t *qp, const ismpc_qp_settings_t *settings)
 {
     if (qp == NULL || settings == NULL) {
@@ -345,6 +358,7 @@ const char *ismpc_qp_result_str(ismpc_qp_result_t s)
     case ISMPC_QP_INFEASIBLE: return "infeasible";
     case ISMPC_QP_ITERATION_LIMIT: return "iteration_limit";
     case ISMPC_QP_BAD_INPUT: return "bad_input";
+    case ISMPC_QP_TIME_LIMIT: return "time_limit";
     }
     return "unknown";
 }
@@ -612,6 +626,21 @@ typedef struct {
     int iterations;
 } run_state_t;
 
+/* The iteration cap or the deadline: @return 1 (and the verdict in st) when the solver must stop
+ * before its next working-set change. */
+static int must_stop(const ismpc_qp_t *qp, run_state_t *st)
+{
+    if (st->iterations >= qp->settings.max_iterations) {
+        st->status = ISMPC_QP_ITERATION_LIMIT;
+        return 1;
+    }
+    if (qp->clock != NULL && qp->clock(qp->clock_ctx) >= qp->deadline_us) {
+        st->status = ISMPC_QP_TIME_LIMIT;
+        return 1;
+    }
+    return 0;
+}
+
 /* Equalities first, with full GI steps (their multipliers are free and never bound the step). */
 static int add_equalities(ismpc_qp_t *qp, const ismpc_qp_problem_t *p, run_state_t *st)
 {
@@ -633,8 +662,7 @@ static int add_equalities(ismpc_qp_t *qp, const ismpc_qp_problem_t *p, run_state
             st->status = ISMPC_QP_INFEASIBLE;
             return 0;
         }
-        if (st->iterations >= qp->settings.max_iterations) {
-            st->status = ISMPC_QP_ITERATION_LIMIT;
+        if (must_stop(qp, st)) {
             return 0;
         }
         solve_r(qp, qp->d, qp->r);
@@ -724,8 +752,9 @@ static int warm_start(ismpc_qp_t *qp, const ismpc_qp_problem_t *p, run_state_t *
         if ((sign > 0 && !isfinite(p->lb[row])) || (sign < 0 && !isfinite(p->ub[row]))) {
             continue;
         }
-        if (st->iterations >= qp->settings.max_iterations) {
-            break;
+        if (st->iterations >= qp->settings.max_iterations
+            || (qp->clock != NULL && qp->clock(qp->clock_ctx) >= qp->deadline_us)) {
+            break; /* the rows left out are found again if violated, and the checks stop there */
         }
         compute_dz(qp, p->A + (size_t)row * n, sign, qp->d, qp->z);
         alpha = norm2(qp->d + qp->q, n - qp->q);
@@ -759,8 +788,7 @@ static int drop_wrong_signs(ismpc_qp_t *qp, const ismpc_qp_problem_t *p, run_sta
         if (worst < 0) {
             return 1;
         }
-        if (st->iterations >= qp->settings.max_iterations) {
-            st->status = ISMPC_QP_ITERATION_LIMIT;
+        if (must_stop(qp, st)) {
             return 0;
         }
         drop_constraint(qp, worst);
@@ -781,8 +809,7 @@ static int move_to_requested_set(ismpc_qp_t *qp, const ismpc_qp_problem_t *p, ru
     for (k = qp->q - 1; k >= qp->q_eq; --k) {
         if (qp->want[qp->ws_row[k]] == qp->ws_sign[k])
             continue;
-        if (st->iterations >= qp->settings.max_iterations) {
-            st->status = ISMPC_QP_ITERATION_LIMIT;
+        if (must_stop(qp, st)) {
             return 0;
         }
         drop_constraint(qp, k);
@@ -832,8 +859,7 @@ static void dual_iterations(ismpc_qp_t *qp, const ismpc_qp_problem_t *p, run_sta
                 st->status = ISMPC_QP_INFEASIBLE;
                 return;
             }
-            if (st->iterations >= qp->settings.max_iterations) {
-                st->status = ISMPC_QP_ITERATION_LIMIT;
+            if (must_stop(qp, st)) {
                 return;
             }
             t = t1 < t2 ? t1 : t2;

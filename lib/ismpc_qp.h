@@ -101,9 +101,15 @@ typedef enum {
     ISMPC_QP_INFEASIBLE,        /**< the constraints admit no point (x is the last iterate) */
     ISMPC_QP_ITERATION_LIMIT,   /**< max_iterations reached; x is the last (dual-feasible,
                                      primal-infeasible) iterate, never returned as a solution */
-    ISMPC_QP_BAD_INPUT          /**< NaN/inf in the data, NaN bound, lb > ub, lb = +inf, ub = -inf,
+    ISMPC_QP_BAD_INPUT,         /**< NaN/inf in the data, NaN bound, lb > ub, lb = +inf, ub = -inf,
                                      or H not (numerically) positive definite */
+    ISMPC_QP_TIME_LIMIT         /**< the deadline of ismpc_qp_set_deadline() (or
+                                     ismpc_qps_set_deadline()) passed before the solver finished;
+                                     x is the last iterate, as at the iteration limit */
 } ismpc_qp_result_t;
+
+/** Monotonic clock in microseconds, supplied by the caller (the library has no clock of its own). */
+typedef double (*ismpc_qp_clock_us_fn)(void *ctx);
 
 /** Outcome of one solve. */
 typedef struct {
@@ -176,6 +182,18 @@ ISMPC_EXPORT ismpc_status ismpc_qp_set_active_set(ismpc_qp_t *qp, const int *row
 /** Forget the stored working set: the next solve starts cold. */
 ISMPC_EXPORT void ismpc_qp_reset(ismpc_qp_t *qp);
 
+/**
+ * Give the solves a deadline: before every working-set change the solver reads @p clock, and once
+ * it reads at least @p deadline_us it stops with ISMPC_QP_TIME_LIMIT (the iterate and the stored
+ * working set as at the iteration limit). The deadline holds for every solve until it is changed.
+ * @param clock        monotonic clock (us); NULL: no deadline
+ * @param ctx          handed to @p clock
+ * @param deadline_us  us on @p clock's scale; +INFINITY (or NaN): no deadline
+ * NULL @p qp is ignored.
+ */
+ISMPC_EXPORT void ismpc_qp_set_deadline(ismpc_qp_t *qp, ismpc_qp_clock_us_fn clock, void *ctx,
+                                        double deadline_us);
+
 /** KKT residuals of a candidate solution (absolute, unscaled); every field is >= 0 and 0 at an
  *  exact optimum. */
 typedef struct {
@@ -196,7 +214,8 @@ ISMPC_EXPORT ismpc_status ismpc_qp_kkt_residual(const ismpc_qp_problem_t *prob, 
                                                 const double *y_eq, const double *y_in,
                                                 ismpc_qp_kkt_t *kkt);
 
-/** @return a static name for @p s: "solved", "infeasible", "iteration_limit", "bad_input". */
+/** @return a static name for @p s: "solved", "infeasible", "iteration_limit", "bad_input",
+ *  "time_limit". */
 ISMPC_EXPORT const char *ismpc_qp_result_str(ismpc_qp_result_t s);
 
 #ifdef __cplusplus

@@ -86,6 +86,9 @@ struct ismpc_qps {
     double *kept_M;        /* [k_max(k_max+1)/2] */
     int *kept_kind, *kept_row, *kept_sign; /* [k_max] */
     int kept_k, kept_keq, have_kept;
+    ismpc_qp_clock_us_fn clock; /* deadline of ismpc_qps_set_deadline(): NULL, none */
+    void *clock_ctx;
+    double deadline_us;
 };
 
 /* A row being added: its multiplier is not in mu yet but is part of the iterate. */
@@ -100,6 +103,13 @@ typedef struct {
     int refreshed; /* the multipliers were recomputed after a failed final check */
     pending_t pend;
 } run_state_t;
+
+/* The deadline has passed (read before every working-set change: one clock call per
+ * iteration, against an iteration's O(n + k^2)). */
+static int out_of_time(const ismpc_qps_t *w)
+{
+    return w->clock != NULL && w->clock(w->clock_ctx) >= w->deadline_us;
+}
 
 /* ---------------------------------------------------------------------------------------------
  * Sizes, settings, memory
@@ -276,6 +286,16 @@ ismpc_status ismpc_qps_set_shift(ismpc_qps_t *qp, int ramp_shift, const int *new
         qp->free_map[e] = free_map[e];
     qp->shift = ramp_shift;
     return ISMPC_OK;
+}
+
+void ismpc_qps_set_deadline(ismpc_qps_t *qp, ismpc_qp_clock_us_fn clock, void *ctx,
+                            double deadline_us)
+{
+    if (qp == NULL)
+        return;
+    qp->clock = deadline_us < INFINITY ? clock : NULL;
+    qp->clock_ctx = ctx;
+    qp->deadline_us = deadline_us;
 }
 
 void ismpc_qps_reset(ismpc_qps_t *qp)
@@ -837,9 +857,12 @@ static int add_row(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t *st
         }
         if (indep)
             t2 = viol > 0.0 ? viol / pivot : 0.0;
-        if ((block < 0 && !indep) || st->iterations >= w->settings.max_iterations) {
-            /* n_p is a combination of the working set with no multiplier to release, or the cap */
-            st->status = block < 0 && !indep ? ISMPC_QP_INFEASIBLE : ISMPC_QP_ITERATION_LIMIT;
+        if ((block < 0 && !indep) || st->iterations >= w->settings.max_iterations || out_of_time(w)) {
+            /* n_p is a combination of the working set with no multiplier to release, the cap, or
+             * the deadline */
+            st->status = block < 0 && !indep ? ISMPC_QP_INFEASIBLE
+                         : st->iterations >= w->settings.max_iterations ? ISMPC_QP_ITERATION_LIMIT
+                                                                        : ISMPC_QP_TIME_LIMIT;
             if (updated)
                 compute_x(w, p, &st->pend);
             return 0;
@@ -918,11 +941,12 @@ static int drop_wrong_signs(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_st
             fresh = 1;
             continue;
         }
-        if (worst < 0 || st->iterations >= w->settings.max_iterations) {
+        if (worst < 0 || st->iterations >= w->settings.max_iterations || out_of_time(w)) {
             compute_x(w, p, NULL);
             if (worst < 0)
                 return 1;
-            st->status = ISMPC_QP_ITERATION_LIMIT;
+            st->status = st->iterations >= w->settings.max_iterations ? ISMPC_QP_ITERATION_LIMIT
+                                                                      : ISMPC_QP_TIME_LIMIT;
             return 0;
         }
         memcpy(w->r, w->mu, (size_t)w->k * sizeof(double));
@@ -1208,8 +1232,8 @@ static int append_rows(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t
         if (row >= p->dims.min || w->in_ws[row] != 0 || w->row_norm[row] == 0.0
             || !isfinite(side > 0 ? p->ub[row] : p->lb[row]))
             continue;
-        if (st->iterations >= w->settings.max_iterations)
-            break;
+        if (st->iterations >= w->settings.max_iterations || out_of_time(w))
+            break; /* the rows left out are found again if violated, and the checks stop there */
         nn = prepare_candidate(w, p, &p->in[row], side);
         apply_m(w, w->v, w->wv);
         pivot = nn;
@@ -1334,6 +1358,10 @@ static void run(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t *st)
             st->status = ISMPC_QP_INFEASIBLE;
             return;
         }
+    }
+    if (out_of_time(w)) {
+        st->status = ISMPC_QP_TIME_LIMIT; /* x is the unconstrained minimiser, the set empty */
+        return;
     }
     carried = w->settings.warm_start && carry(w, p, st);
     for (i = 0; i < p->dims.meq && !carried; ++i) {

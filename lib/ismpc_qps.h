@@ -231,6 +231,21 @@ ISMPC_EXPORT ismpc_status ismpc_qps_set_shift(ismpc_qps_t *qp, int ramp_shift, c
 ISMPC_EXPORT void ismpc_qps_reset(ismpc_qps_t *qp);
 
 /**
+ * Give the solves a deadline, as ismpc_qp_set_deadline(): the solver reads @p clock before every
+ * working-set change (and before carrying a factor) and stops with ISMPC_QP_TIME_LIMIT once it
+ * reads at least @p deadline_us; x, the multipliers and the stored working set are then those of
+ * the iteration limit (last iterate, never a solution), and the factor cannot be carried (see
+ * ismpc_qps_keep_factor()). The time between two checks is one iteration, O(n + k^2), or one
+ * carry, O(k^2). The deadline holds for every solve until it is changed.
+ * @param clock        monotonic clock (us); NULL: no deadline
+ * @param ctx          handed to @p clock
+ * @param deadline_us  us on @p clock's scale; +INFINITY (or NaN): no deadline
+ * NULL @p qp is ignored.
+ */
+ISMPC_EXPORT void ismpc_qps_set_deadline(ismpc_qps_t *qp, ismpc_qp_clock_us_fn clock, void *ctx,
+                                         double deadline_us);
+
+/**
  * Keep a copy of the last solve's factor and working set (what a time shift carries), so that a
  * solve that fails after it (infeasible, iteration cap) need not lose it: O(k^2) copy of the
  * k(k+1)/2 factor entries. Nothing is kept when the last solve did not end solved. NULL is ignored.

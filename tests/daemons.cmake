@@ -74,5 +74,9 @@ if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay)
   #    (its worst tick 2.3-3.4 ms of the 5 ms period on the idle machine, see the README).
   ismpc_daemon_test(daemon_timing_nao 7738 120 test_timing.sh --robot nao --seconds 20)
   ismpc_daemon_test(daemon_timing_hrp4 7739 120 test_timing.sh --robot hrp4 --seconds 20)
-  set_tests_properties(daemon_timing_nao daemon_timing_hrp4 PROPERTIES RUN_SERIAL ON)
+  #    The deadline guard: HRP-4 with a budget of 10 % of the period (0.5 ms), under its slow
+  #    ticks, so that those answer with the plan shifted on, and none is missed.
+  ismpc_daemon_test(daemon_timing_guard 7740 120 test_timing.sh --robot hrp4 --seconds 8
+                    --tick-budget 0.1)
+  set_tests_properties(daemon_timing_nao daemon_timing_hrp4 daemon_timing_guard PROPERTIES RUN_SERIAL ON)
 endif()

@@ -764,6 +764,179 @@ START_TEST(staggered_rotated_standing_on_both_paths)
 }
 END_TEST
 
+/* A clock that advances by one microsecond per reading, so that a budget of B us runs out at the
+ * B-th reading after the deadline is set: the solver's progress decides when, not the machine. */
+typedef struct {
+    double now;
+} fake_clock_t;
+
+static double fake_clock_us(void *ctx)
+{
+    fake_clock_t *c = ctx;
+    return c->now++;
+}
+
+/* Two NAO generators with footstep variables, walking forward in lockstep on their own model
+ * (bit-identical). At a tick whose solve needs at least a few iterations the second one is given
+ * a deadline half-way through the clock readings the first one made for that tick: its solver
+ * stops mid-solve, and the tick answers with the last answer shifted on by one tick, flagged. */
+static void deadline_on_path(ismpc_qp_solver_t solver)
+{
+    ismpc_params_t p;
+    ismpc_gait_start_t start;
+    ismpc_velocity_segment_t v = {0.0, 0.1, 0.0, 0.0};
+    ismpc_gait_output_t out[2];
+    ismpc_mpc_state_t s[2], next[2];
+    fake_clock_t clk[2] = {{0.0}, {0.0}};
+    ismpc_gait_t *g[2];
+    void *mem[2];
+    double last_x[2 * ISMPC_MPC_MAX_FREE + 400], pred_old[2][3 * 201];
+    long land_old[ISMPC_MPC_MAX_FREE], k, k_cut = -1;
+    const ismpc_footplan_t *fp;
+    int q, i, axis, C, f, n_free_old = 0, first_free_old = 0, iter_ref = 0;
+    ck_assert_int_eq(ismpc_params_preset(&p, "nao"), ISMPC_OK);
+    p.beta = 1e4;
+    p.qp_solver = solver;
+    memset(&start, 0, sizeof start);
+    start.left[1] = 0.5 * p.ell;
+    start.right[1] = -0.5 * p.ell;
+    for (q = 0; q < 2; q++) {
+        mem[q] = malloc(ismpc_gait_work_size(&p));
+        ck_assert_int_eq(ismpc_gait_init(&g[q], mem[q], ismpc_gait_work_size(&p), &p, &start, NULL, 0),
+                         ISMPC_OK);
+        ck_assert_int_eq(ismpc_gait_set_velocity(g[q], &v, 1), ISMPC_OK);
+        ismpc_gait_set_clock(g[q], fake_clock_us, &clk[q]);
+        ismpc_gait_set_deadline(g[q], 1e300); /* never reached, but the solvers read the clock */
+        memset(&s[q], 0, sizeof s[q]);
+    }
+    C = ismpc_mpc_control_ticks(ismpc_gait_mpc(g[0]));
+    ck_assert_int_le(C, 200);
+    for (k = 0; k < 400 && k_cut < 0; k++) {
+        const double before = clk[0].now;
+        ck_assert_int_eq(ismpc_gait_tick(g[0], k, &s[0], NULL, &next[0], NULL, &out[0]), ISMPC_OK);
+        ck_assert_int_eq(out[0].mpc.qp.status, ISMPC_QP_SOLVED);
+        if (k > 120 && out[0].mpc.n_free > 0 && out[0].mpc.qp.iterations >= 6) {
+            /* the cut: the same tick on the twin with half of those readings as its budget */
+            const ismpc_mpc_t *m = ismpc_gait_mpc(g[1]);
+            const double *x, *ye, *yi;
+            const double budget = 0.5 * (clk[0].now - before);
+            ck_assert_int_eq(ismpc_mpc_last_solution(m, &x, &ye, &yi), ISMPC_OK);
+            for (i = 0; i < 2 * C + 2 * n_free_old; i++)
+                last_x[i] = x[i];
+            for (axis = 0; axis < 2; axis++)
+                memcpy(pred_old[axis], ismpc_mpc_prediction(m, axis), 3 * (size_t)(C + 1) * sizeof(double));
+            iter_ref = out[0].mpc.qp.iterations;
+            ismpc_gait_set_deadline(g[1], clk[1].now + budget);
+            k_cut = k;
+        }
+        ck_assert_int_eq(ismpc_gait_tick(g[1], k, &s[1], NULL, &next[1], NULL, &out[1]), ISMPC_OK);
+        if (k_cut < 0) {
+            /* still twins */
+            ck_assert_int_eq(out[1].mpc.deadline, 0);
+            ck_assert(memcmp(&next[0], &next[1], sizeof next[0]) == 0);
+            n_free_old = out[1].mpc.n_free;
+            first_free_old = out[1].mpc.first_free;
+            fp = ismpc_gait_plan(g[1]);
+            for (f = 0; f < n_free_old; f++)
+                land_old[f] = fp->step[first_free_old + f].land_tick;
+        }
+        s[0] = next[0];
+        s[1] = next[1];
+    }
+    ck_assert_msg(k_cut > 0, "no tick with %d+ iterations", 6);
+    /* stopped mid-solve, flagged, answered */
+    ck_assert_int_eq(out[1].mpc.deadline, 1);
+    ck_assert_int_eq(out[1].mpc.hard_status, ISMPC_QP_TIME_LIMIT);
+    ck_assert_int_eq(out[1].mpc.qp.status, ISMPC_QP_SOLVED);
+    ck_assert_msg(out[1].mpc.qp.iterations > 0 && out[1].mpc.qp.iterations < iter_ref,
+                  "%d iterations of %d before the deadline",
+                  out[1].mpc.qp.iterations, iter_ref);
+    /* the answer is the last one shifted on: its second input, from its own prediction for t_k */
+    for (axis = 0; axis < 2; axis++) {
+        const double *pr = ismpc_mpc_prediction(ismpc_gait_mpc(g[1]), axis);
+        const double *st = axis == 0 ? out[1].mpc.state.x : out[1].mpc.state.y;
+        const double *nx = axis == 0 ? next[1].x : next[1].y;
+        ck_assert_double_eq(out[1].mpc.zmp_velocity[axis], last_x[axis * C + 1]);
+        for (i = 0; i < 3; i++) {
+            ck_assert_double_eq(st[i], pred_old[axis][3 + i]);
+            ck_assert_double_eq_tol(nx[i], pred_old[axis][6 + i], 1e-9);
+        }
+        for (i = 0; i + 1 <= C; i++) /* the planned trajectory, one tick on */
+            ck_assert_double_eq_tol(pr[3 * i + 2], pred_old[axis][3 * (i + 1) + 2], 1e-12);
+    }
+    /* the footsteps keep the positions the last answer gave them */
+    fp = ismpc_gait_plan(g[1]);
+    for (f = 0; f < out[1].mpc.n_free; f++) {
+        int g0;
+        for (g0 = 0; g0 < n_free_old; g0++)
+            if (land_old[g0] == fp->step[out[1].mpc.first_free + f].land_tick) {
+                ck_assert_double_eq(out[1].mpc.step_x[f], last_x[2 * C + g0]);
+                ck_assert_double_eq(out[1].mpc.step_y[f], last_x[2 * C + n_free_old + g0]);
+            }
+    }
+    /* without a deadline the next ticks solve again, warm started */
+    ismpc_gait_set_deadline(g[1], INFINITY);
+    for (k = k_cut + 1; k < k_cut + 40; k++) {
+        ck_assert_int_eq(ismpc_gait_tick(g[1], k, &s[1], NULL, &next[1], NULL, &out[1]), ISMPC_OK);
+        ck_assert_int_eq(out[1].mpc.qp.status, ISMPC_QP_SOLVED);
+        ck_assert_int_eq(out[1].mpc.deadline, 0);
+        s[1] = next[1];
+    }
+    (void)first_free_old;
+    free(mem[0]);
+    free(mem[1]);
+}
+
+START_TEST(deadline_answers_with_the_shifted_plan)
+{
+    deadline_on_path(ISMPC_QP_SOLVER_STRUCTURED);
+    deadline_on_path(ISMPC_QP_SOLVER_DENSE);
+}
+END_TEST
+
+/* The deadline needs a plan to shift on: on the first tick (none yet) the solve runs to its end,
+ * and so does the tick after ISMPC_MPC_MAX_SHIFTED shifted ones. */
+START_TEST(deadline_without_a_plan_to_shift_is_not_applied)
+{
+    ismpc_params_t p;
+    ismpc_gait_start_t start;
+    ismpc_velocity_segment_t v = {0.0, 0.1, 0.0, 0.0};
+    ismpc_gait_output_t out;
+    ismpc_mpc_state_t s, next;
+    fake_clock_t clk = {0.0};
+    ismpc_gait_t *g;
+    void *mem;
+    long k;
+    int shifted = 0;
+    ck_assert_int_eq(ismpc_params_preset(&p, "nao"), ISMPC_OK);
+    p.beta = 1e4;
+    memset(&start, 0, sizeof start);
+    start.left[1] = 0.5 * p.ell;
+    start.right[1] = -0.5 * p.ell;
+    mem = malloc(ismpc_gait_work_size(&p));
+    ck_assert_int_eq(ismpc_gait_init(&g, mem, ismpc_gait_work_size(&p), &p, &start, NULL, 0), ISMPC_OK);
+    ck_assert_int_eq(ismpc_gait_set_velocity(g, &v, 1), ISMPC_OK);
+    ismpc_gait_set_clock(g, fake_clock_us, &clk);
+    memset(&s, 0, sizeof s);
+    for (k = 0; k < 150; k++) {
+        ismpc_gait_set_deadline(g, clk.now); /* already passed */
+        ck_assert_int_eq(ismpc_gait_tick(g, k, &s, NULL, &next, NULL, &out), ISMPC_OK);
+        ck_assert_int_eq(out.mpc.qp.status, ISMPC_QP_SOLVED);
+        if (k == 0)
+            ck_assert_int_eq(out.mpc.deadline, 0);
+        if (k > 0 && k % (ISMPC_MPC_MAX_SHIFTED + 1) == 0)
+            ck_assert_msg(out.mpc.deadline == 0, "tick %ld: shifted after %d shifted ticks", k,
+                          ISMPC_MPC_MAX_SHIFTED);
+        else if (k > 0)
+            ck_assert_msg(out.mpc.deadline == 1, "tick %ld not shifted", k);
+        shifted += out.mpc.deadline;
+        s = next;
+    }
+    ck_assert_int_gt(shifted, 100);
+    free(mem);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("mpc");
@@ -781,6 +954,8 @@ int main(void)
     tcase_add_test(tc, zmp_centring_cost_term);
     tcase_add_test(tc, standing_region_inside_the_support_polygon);
     tcase_add_test(tc, staggered_rotated_standing_on_both_paths);
+    tcase_add_test(tc, deadline_answers_with_the_shifted_plan);
+    tcase_add_test(tc, deadline_without_a_plan_to_shift_is_not_applied);
     suite_add_tcase(s, tc);
     return tu_run_suite(s);
 }

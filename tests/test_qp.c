@@ -804,6 +804,42 @@ START_TEST(test_iteration_limit)
 }
 END_TEST
 
+/* A clock that advances by one microsecond per reading. */
+static double reading_clock_us(void *ctx)
+{
+    double *now = ctx;
+    return (*now)++;
+}
+
+START_TEST(test_deadline)
+{
+    /* test_bounds_only needs two additions; the clock is read before each working-set change, so a
+     * deadline one reading on stops the solve after the first */
+    const double H[] = {1, 0, 0, 0, 1, 0, 0, 0, 1}, f[] = {-3, 0, 2};
+    const double A[] = {1, 0, 0, 0, 1, 0, 0, 0, 1}, lb[] = {-1, -1, -1}, ub[] = {1, 1, 1};
+    ismpc_qp_problem_t p = make_problem(3, 0, 3, H, f, NULL, NULL, A, lb, ub);
+    solver_t s;
+    double x[3], now = 0.0;
+    ismpc_qp_info_t info;
+    solver_open(&s, 3, 0, 3, NULL);
+    ismpc_qp_set_deadline(s.qp, reading_clock_us, &now, 1.0);
+    ck_assert_int_eq(ismpc_qp_solve(s.qp, &p, x, NULL, NULL, &info), ISMPC_OK);
+    ck_assert_int_eq(info.status, ISMPC_QP_TIME_LIMIT);
+    ck_assert_int_eq(info.iterations, 1);
+    ck_assert(info.max_violation > 0.5);
+    /* no deadline: solved, the clock is not read */
+    ismpc_qp_set_deadline(s.qp, reading_clock_us, &now, INFINITY);
+    ismpc_qp_reset(s.qp);
+    now = 0.0;
+    ck_assert_int_eq(ismpc_qp_solve(s.qp, &p, x, NULL, NULL, &info), ISMPC_OK);
+    ck_assert_int_eq(info.status, ISMPC_QP_SOLVED);
+    ck_assert_int_eq(info.iterations, 2);
+    ck_assert_double_eq(now, 0.0);
+    ismpc_qp_set_deadline(NULL, reading_clock_us, &now, 1.0); /* ignored */
+    solver_close(&s);
+}
+END_TEST
+
 START_TEST(test_iteration_limit_random)
 {
     plant_t q;
@@ -1283,6 +1319,7 @@ START_TEST(test_result_str)
     ck_assert_str_eq(ismpc_qp_result_str(ISMPC_QP_INFEASIBLE), "infeasible");
     ck_assert_str_eq(ismpc_qp_result_str(ISMPC_QP_ITERATION_LIMIT), "iteration_limit");
     ck_assert_str_eq(ismpc_qp_result_str(ISMPC_QP_BAD_INPUT), "bad_input");
+    ck_assert_str_eq(ismpc_qp_result_str(ISMPC_QP_TIME_LIMIT), "time_limit");
     ck_assert_ptr_nonnull(ismpc_qp_result_str((ismpc_qp_result_t)99));
 }
 END_TEST
@@ -1395,6 +1432,7 @@ static Suite *qp_suite(void)
     tcase_add_test(fail, test_zero_row);
     tcase_add_test(fail, test_infeasible_random);
     tcase_add_test(fail, test_iteration_limit);
+    tcase_add_test(fail, test_deadline);
     tcase_add_test(fail, test_iteration_limit_random);
     tcase_add_test(fail, test_bad_input);
     tcase_add_test(fail, test_dims_and_args);

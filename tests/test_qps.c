@@ -1311,6 +1311,69 @@ START_TEST(test_iteration_limit)
 }
 END_TEST
 
+/* A clock that advances by one microsecond per reading. */
+static double reading_clock_us(void *ctx)
+{
+    double *now = ctx;
+    return (*now)++;
+}
+
+START_TEST(test_deadline)
+{
+    /* test_hand_ramp needs two additions. The clock is read once before the solve starts and once
+     * before each working-set change: a deadline two readings on stops it after the first, with
+     * the iterate of the iteration limit (stationary); without a deadline a warm start finishes. */
+    const double profile[] = {1, 1}, f[] = {-3, -3, 0, 0};
+    const double lb[] = {-INFINITY, 1.5}, ub[] = {2, INFINITY};
+    const ismpc_qps_row_t in[] = {{2, 0, {1, 0}, 0, 0}, {1, 0, {1, 0}, 0, 0}};
+    ismpc_qps_problem_t p;
+    ismpc_qps_dims_t d = {2, 0, 1, 0, 2, 0};
+    qps_solver_t s;
+    ismpc_qp_info_t info;
+    double x[4], yin[2], now = 0.0;
+    memset(&p, 0, sizeof(p));
+    p.dims = d;
+    p.profile = profile;
+    p.h_ramp = 1.0;
+    p.f = f;
+    p.in = in;
+    p.lb = lb;
+    p.ub = ub;
+    qps_open(&s, &d, NULL);
+    ismpc_qps_set_deadline(s.qp, reading_clock_us, &now, 2.0);
+    ck_assert_int_eq(ismpc_qps_solve(s.qp, &p, x, NULL, yin, &info), ISMPC_OK);
+    ck_assert_int_eq(info.status, ISMPC_QP_TIME_LIMIT);
+    ck_assert_int_eq(info.iterations, 1);
+    ck_assert(info.max_violation > 0.4);
+    ck_assert_double_eq_tol(x[0] - 3.0 + yin[0] + yin[1], 0.0, 1e-14);
+    ck_assert_double_eq_tol(x[1] - 3.0 + yin[0], 0.0, 1e-14);
+    /* a deadline already passed: not a single change */
+    ismpc_qps_reset(s.qp);
+    ismpc_qps_set_deadline(s.qp, reading_clock_us, &now, now);
+    ck_assert_int_eq(ismpc_qps_solve(s.qp, &p, x, NULL, yin, &info), ISMPC_OK);
+    ck_assert_int_eq(info.status, ISMPC_QP_TIME_LIMIT);
+    ck_assert_int_eq(info.iterations, 0);
+    /* no deadline (NULL clock, +inf, NaN): solved, and the clock is not read */
+    ismpc_qps_set_deadline(s.qp, reading_clock_us, &now, INFINITY);
+    now = 0.0;
+    ck_assert_int_eq(ismpc_qps_solve(s.qp, &p, x, NULL, yin, &info), ISMPC_OK);
+    ck_assert_int_eq(info.status, ISMPC_QP_SOLVED);
+    ck_assert_double_eq_tol(x[0], 1.5, 1e-14);
+    ck_assert_double_eq(now, 0.0);
+    ismpc_qps_reset(s.qp);
+    ismpc_qps_set_deadline(s.qp, reading_clock_us, &now, NAN);
+    ck_assert_int_eq(ismpc_qps_solve(s.qp, &p, x, NULL, yin, &info), ISMPC_OK);
+    ck_assert_int_eq(info.status, ISMPC_QP_SOLVED);
+    ck_assert_int_eq(info.iterations, 2);
+    ismpc_qps_set_deadline(s.qp, NULL, NULL, 0.0);
+    ck_assert_int_eq(ismpc_qps_solve(s.qp, &p, x, NULL, yin, &info), ISMPC_OK);
+    ck_assert_int_eq(info.status, ISMPC_QP_SOLVED);
+    ck_assert_double_eq(now, 0.0);
+    ismpc_qps_set_deadline(NULL, reading_clock_us, &now, 1.0); /* ignored */
+    qps_close(&s);
+}
+END_TEST
+
 START_TEST(test_iteration_limit_random)
 {
     sqp_t q;
@@ -1833,6 +1896,7 @@ static Suite *qps_suite(void)
     tcase_add_test(fail, test_infeasible_ramp);
     tcase_add_test(fail, test_infeasible_zero_row_and_equalities);
     tcase_add_test(fail, test_iteration_limit);
+    tcase_add_test(fail, test_deadline);
     tcase_add_test(fail, test_iteration_limit_random);
     tcase_add_test(fail, test_bad_input);
     tcase_add_test(fail, test_dims_and_args);

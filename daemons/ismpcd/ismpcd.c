@@ -23,6 +23,12 @@
  * it, reported in the plan (pullback_dcm) and counted in the status (pullbacks); else the soft
  * fallback (fallback = soft, also set here), flagged and counted, with the QP_INFEASIBLE fault. A
  * config file can turn either off (pullback = none, fallback = none).
+ * Deadline guard (--tick-budget, default 0.7 of the period in real time): the QP solves of a
+ * tick stop once that much time has passed since its release (ismpc_gait_set_deadline(), read on
+ * the clock the generator times its solves with), and the tick answers with the last plan shifted
+ * on by one tick (the MPC's own prediction, ismpc_mpc_set_deadline()), flagged QP_DEADLINE in the
+ * plan and counted under FAULT_DEADLINE in the status. fault_count[FAULT_DEADLINE] counts these
+ * and the overruns; deadline_misses counts the overruns alone.
  *
  * Nothing is allocated and nothing is printed inside a tick: plans and statuses are encoded into
  * buffers allocated at start-up and handed to lcm_publish(); the generated *_publish() (which
@@ -65,6 +71,8 @@
 
 /** Most QPs --dump-qp writes. */
 #define ISMPCD_MAX_DUMPS 20
+/** The daemon's default time budget of a real-time tick's QP solves, a fraction of the period. */
+#define ISMPCD_DEFAULT_TICK_BUDGET 0.7
 
 #define EXIT_USAGE 1
 #define EXIT_INIT 2
@@ -91,6 +99,7 @@ typedef struct {
     double obs_gain;
     int lockstep, open_loop, mlock, rt_priority, exit_on_fault, quiet;
     double cmd_timeout, stats_interval, duration;
+    double tick_budget;      /* fraction of the period (0: no deadline; < 0: not given) */
 
     /* set-up */
     lcm_t *lcm;
@@ -109,6 +118,7 @@ typedef struct {
     long tick;               /* next gait tick */
     double t0;               /* s, robot time of gait tick 0 */
     int64_t robot_utime;     /* us, robot time of the last tick */
+    double release_us;       /* us, monotonic release time of the real-time tick being run */
     ismpc_mpc_state_t model; /* the model's state at the next tick */
     ismpc_plan_t plan;
     int64_t plan_seq, status_seq;
@@ -422,6 +432,12 @@ static void run_tick(ismpcd_t *d, const ismpc_robot_state_t *st)
     }
     d->robot_utime = st ? st->utime : (int64_t)llround((d->t0 + (double)d->tick * d->p.delta) * 1e6);
     check_stale(d, (double)d->tick * d->p.delta); /* the generator's time of this tick */
+    /* the deadline guard: the solves stop at the budget and the tick answers with the last plan
+     * shifted on (out.mpc.deadline); from the release in real time, from the state in lockstep */
+    ismpc_gait_set_deadline(d->gait, d->tick_budget > 0.0
+                                         ? (d->lockstep ? t_start : d->release_us)
+                                               + d->tick_budget * (double)d->period_us
+                                         : INFINITY);
 
     s = d->model;
     if (st && !d->open_loop) {
@@ -448,6 +464,8 @@ static void run_tick(ismpcd_t *d, const ismpc_robot_state_t *st)
     if (rc == ISMPC_OK) {
         if (out.mpc.pulled_back)
             d->pullbacks++;
+        if (out.mpc.deadline)
+            raise_fault(d, ISMPC_STATUS_T_FAULT_DEADLINE); /* guarded, not overrun */
         if (out.mpc.fallback) {
             d->fallbacks++;
             raise_fault(d, ISMPC_STATUS_T_FAULT_QP_INFEASIBLE);
@@ -475,6 +493,8 @@ static void run_tick(ismpcd_t *d, const ismpc_robot_state_t *st)
         info.solved = solved;
         info.swing = &d->swing_filter;
         ismpcd_fill_plan(&info, &d->plan);
+        if (out.mpc.deadline)
+            d->plan.qp_status = ISMPC_PLAN_T_QP_DEADLINE;
         d->plan.qp_us = out.mpc.qp_us;
     }
     d->plan.utime = d->robot_utime;
@@ -615,6 +635,11 @@ static void usage(FILE *f)
             "      --exit-on-fault      exit (code 3) when a QP cannot be solved\n"
             "      --mlock              lock memory (mlockall); a failure is a warning\n"
             "      --rt-priority N      SCHED_FIFO priority N; a failure is a warning\n"
+            "      --tick-budget F      the QP solves of a tick stop at F x the period after its\n"
+            "                           release (0 < F <= 1; 0: never), and the tick answers with\n"
+            "                           the last plan shifted on (plan QP_DEADLINE, FAULT_DEADLINE)\n"
+            "                           (default %.1f in real time; lockstep: only when given,\n"
+            "                           from the state's arrival)\n"
             "      --dump-qp DIR        debugging: write the QP of each tick whose hard QP was not\n"
             "                           solved (the first %d) as DIR/qp_<tick>.qp (ismpc-qp 1;\n"
             "                           with fallback = soft, the softened problem): file I/O in\n"
@@ -622,7 +647,7 @@ static void usage(FILE *f)
             "  -q, --quiet              no start-up line\n"
             "  -h, --help               this text\n"
             "exit codes: 0 stopped, 1 usage, 2 initialisation failed, 3 fault\n",
-            ismpc_models_dir(), ISMPCD_MAX_DUMPS);
+            ismpc_models_dir(), ISMPCD_DEFAULT_TICK_BUDGET, ISMPCD_MAX_DUMPS);
 }
 
 static int parse_double(const char *opt, const char *s, double lo, double *out)
@@ -642,7 +667,7 @@ static int parse_double(const char *opt, const char *s, double lo, double *out)
 static int parse_options(ismpcd_t *d, int argc, char **argv)
 {
     enum { O_ROBOT = 256, O_CONFIG, O_PREFIX, O_LOCKSTEP, O_OPEN, O_TIMEOUT, O_STATS, O_DURATION,
-           O_EXITF, O_MLOCK, O_RTPRIO, O_DUMP, O_OBS, O_MODELS };
+           O_EXITF, O_MLOCK, O_RTPRIO, O_DUMP, O_OBS, O_MODELS, O_BUDGET };
     static const struct option opts[] = {
         {"lcm-url", required_argument, 0, 'l'}, {"robot", required_argument, 0, O_ROBOT},
         {"config", required_argument, 0, O_CONFIG}, {"channel-prefix", required_argument, 0, O_PREFIX},
@@ -651,7 +676,7 @@ static int parse_options(ismpcd_t *d, int argc, char **argv)
         {"duration", required_argument, 0, O_DURATION}, {"exit-on-fault", no_argument, 0, O_EXITF},
         {"mlock", no_argument, 0, O_MLOCK}, {"rt-priority", required_argument, 0, O_RTPRIO},
         {"dump-qp", required_argument, 0, O_DUMP}, {"observer-gain", required_argument, 0, O_OBS},
-        {"models", required_argument, 0, O_MODELS},
+        {"models", required_argument, 0, O_MODELS}, {"tick-budget", required_argument, 0, O_BUDGET},
         {"quiet", no_argument, 0, 'q'}, {"help", no_argument, 0, 'h'}, {0, 0, 0, 0}};
     int c;
     double v;
@@ -660,6 +685,7 @@ static int parse_options(ismpcd_t *d, int argc, char **argv)
     d->cmd_timeout = 1.0;
     d->stats_interval = 1.0;
     d->duration = -1.0;
+    d->tick_budget = -1.0;
     while ((c = getopt_long(argc, argv, "l:qh", opts, NULL)) != -1) {
         switch (c) {
         case 'l': d->lcm_url = optarg; break;
@@ -684,6 +710,12 @@ static int parse_options(ismpcd_t *d, int argc, char **argv)
         case O_MLOCK: d->mlock = 1; break;
         case O_DUMP: d->dump_dir = optarg; break;
         case O_MODELS: d->models = optarg; break;
+        case O_BUDGET:
+            if (parse_double("tick-budget", optarg, 0.0, &d->tick_budget) || d->tick_budget > 1.0) {
+                fprintf(stderr, "ismpcd: --tick-budget: must be in [0, 1]\n");
+                return -1;
+            }
+            break;
         case O_OBS:
             d->obs_gain_given = 1;
             if (parse_double("observer-gain", optarg, 0.0, &d->obs_gain) || d->obs_gain > 1.0 ||
@@ -708,6 +740,8 @@ static int parse_options(ismpcd_t *d, int argc, char **argv)
         fprintf(stderr, "ismpcd: unexpected argument '%s'\n", argv[optind]);
         return -1;
     }
+    if (d->tick_budget < 0.0) /* lockstep runs stay reproducible unless a budget is asked for */
+        d->tick_budget = d->lockstep ? 0.0 : ISMPCD_DEFAULT_TICK_BUDGET;
     if (ismpcd_limits_for(d->robot, &d->lim) != 0) {
         fprintf(stderr, "ismpcd: --robot: '%s' is not a robot (nao | hrp4)\n", d->robot);
         return -1;
@@ -890,6 +924,7 @@ static void run_realtime(ismpcd_t *d)
             clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &release, NULL);
             continue;
         }
+        d->release_us = ts_us(&release);
         run_tick(d, d->have_state && d->state_fresh && !d->open_loop ? &d->state : NULL);
         d->state_fresh = 0;
         done = mono_us();

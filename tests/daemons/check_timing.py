@@ -28,6 +28,8 @@ def main():
     ap.add_argument("--log", required=True)
     ap.add_argument("--robot", required=True, choices=sorted(PERIOD_US))
     ap.add_argument("--seconds", type=float, required=True)
+    ap.add_argument("--guarded", action="store_true",
+                    help="a tight --tick-budget: expect ticks answered by the deadline guard")
     args = ap.parse_args()
     ismpc = lcmtest.load_types(args.types)
     S = ismpc.status_t
@@ -56,8 +58,13 @@ def main():
     else:
         c.check("no deadline miss (a tick ending more than a period after its release)", miss == 0,
                 f"{miss} of {gen.ticks} ticks ({100 * frac:.2f} %)", "== 0")
-    c.check("FAULT_DEADLINE counts the misses", gen.fault_count[S.FAULT_DEADLINE] == miss,
-            gen.fault_count[S.FAULT_DEADLINE], f"== deadline_misses {miss}")
+    guarded = sum(1 for p in plans if p.qp_status == ismpc.plan_t.QP_DEADLINE)
+    c.info(f"ticks answered by the deadline guard (QP_DEADLINE, the plan shifted on): {guarded}")
+    if args.guarded:
+        c.check("the deadline guard answered ticks", guarded > 0, guarded, "> 0")
+    c.check("FAULT_DEADLINE counts the misses and the guarded ticks",
+            gen.fault_count[S.FAULT_DEADLINE] == miss + guarded, gen.fault_count[S.FAULT_DEADLINE],
+            f"== deadline_misses {miss} + guarded {guarded}")
     other = [i for i, n in enumerate(gen.fault_count) if n and i != S.FAULT_DEADLINE]
     c.check("ismpcd: no other fault", not other, lcmtest.faults_str(gen.fault_count), "FAULT_DEADLINE only")
     tick_max = max(s.tick_max_us for s in running)
@@ -70,7 +77,7 @@ def main():
            f"{gen.tick_p50_us:.0f}, p99 {gen.tick_p99_us:.0f}, max {gen.tick_max_us:.0f} us; "
            f"ticks over the period: {int((t > period).sum())}; QP iterations p50 {np.median(q):.0f}, "
            f"max {q.max()}")
-    lcmtest.check_qp_solved(c, log)
+    lcmtest.check_qp_solved(c, log, allow_deadline=True)
     lcmtest.check_never_fallen(c, log)
     sim = log.last_status("simd")
     if sim:

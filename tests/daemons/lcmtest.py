@@ -229,9 +229,12 @@ def check_never_fallen(c, log):
             "0")
 
 
-def check_qp_solved(c, log, allow_not_run_first=False):
+def check_qp_solved(c, log, allow_not_run_first=False, allow_deadline=False):
+    """Every plan SOLVED; with allow_deadline, QP_DEADLINE too (the tick's budget ran out and it
+    answered with the previous plan shifted on: the deadline guard of a real-time run)."""
     P = _ismpc.plan_t
-    bad = [(p.state_seq, p.qp_status) for p in log.plans() if p.qp_status != P.QP_SOLVED]
+    ok = (P.QP_SOLVED, P.QP_DEADLINE) if allow_deadline else (P.QP_SOLVED,)
+    bad = [(p.state_seq, p.qp_status) for p in log.plans() if p.qp_status not in ok]
     fb = sum(1 for p in log.plans() if p.fallback)
     c.check("every plan's qp_status SOLVED", not bad, f"{len(bad)} not solved {bad[:5]}", "0")
     c.check("no plan used the soft fallback", fb == 0, fb, "0")
