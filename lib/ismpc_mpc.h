@@ -223,6 +223,27 @@ typedef struct {
 ISMPC_EXPORT ismpc_status ismpc_mpc_stability_row(const ismpc_mpc_t *mpc, int axis,
                                                   ismpc_mpc_stability_t *out);
 
+/**
+ * Feasibility of the last build (IS-MPC) as a function of its stability right-hand side.
+ * The ZMP constraints (6) are boxes on the ZMP positions, in each sample's region frame, and the
+ * kinematic constraints (7) boxes on the steps between free footsteps, so the set of right-hand
+ * sides (beq_x, beq_y) of the two stability rows (18)/(25) for which the QP is feasible is the
+ * image of a product of boxes under a linear map: a zonotope in the plane, exact for rotated
+ * regions, the moving double-support region and free footsteps. ismpc_mpc_solve() builds it
+ * (O(C + F^2), allocation free) and does not solve a hard QP (or its pullback) whose beq lies
+ * outside it by more than 1e-9 relative to its size: the verdict is ISMPC_QP_INFEASIBLE with 0
+ * iterations.
+ * @param beq     [2] right-hand sides of the x and y stability rows (those of the last build, or
+ *                others: the pullback changes them by -kappa d)
+ * @param[out] margin distance of @p beq from the boundary of that set, in the units of beq
+ *                (m/s^... as the rows: kappa times a DCM distance), > 0 inside (feasible), < 0
+ *                outside (infeasible)
+ * @return ISMPC_ERR_UNSUPPORTED for the standard MPC, before the first build, or for a build not in
+ *         the layout of the file comment; ISMPC_ERR_ARG for NULL pointers.
+ */
+ISMPC_EXPORT ismpc_status ismpc_mpc_stability_margin(const ismpc_mpc_t *mpc, const double beq[2],
+                                                     double *margin);
+
 #ifdef __cplusplus
 }
 #endif

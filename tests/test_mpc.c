@@ -764,6 +764,84 @@ START_TEST(staggered_rotated_standing_on_both_paths)
 }
 END_TEST
 
+/* The feasible set of the stability right-hand sides (ismpc_mpc_stability_margin()) against the
+ * dense solver: along a walk (free footsteps, rotating regions, the moving double support) every
+ * few ticks, right-hand sides around the built one in eight directions and at growing distances;
+ * a point inside by more than the tolerance is solved, one outside is infeasible. */
+static void feasible_set_agrees(const char *file, int every, int *n_in, int *n_out)
+{
+    static ismpc_scenario_t sc;
+    ismpc_runner_settings_t rs;
+    ismpc_runner_t *r;
+    ismpc_qp_t *dense;
+    ismpc_qp_dims_t dims;
+    ismpc_qp_settings_t qs = ismpc_qp_settings_default();
+    void *mem, *dmem;
+    double *x;
+    long k = 0;
+    tu_load_scenario(&sc, file);
+    memset(&rs, 0, sizeof rs);
+    mem = malloc(ismpc_runner_work_size(&sc));
+    ck_assert_int_eq(ismpc_runner_init(&r, mem, ismpc_runner_work_size(&sc), &sc, &rs, NULL, 0), ISMPC_OK);
+    dims.n = 2 * ismpc_params_control_ticks(&sc.params) + 2 * sc.params.max_footsteps + 2;
+    dims.meq = 2;
+    dims.min = dims.n;
+    qs.warm_start = 0;
+    qs.max_iterations = 100000;
+    dmem = malloc(ismpc_qp_work_size(&dims));
+    x = malloc((size_t)dims.n * sizeof *x);
+    ck_assert_int_eq(ismpc_qp_init(&dense, dmem, ismpc_qp_work_size(&dims), &dims, &qs), ISMPC_OK);
+    while (ismpc_runner_state(r) == ISMPC_RUN_RUNNING) {
+        ismpc_runner_record_t rec;
+        const ismpc_mpc_t *m;
+        const ismpc_qp_problem_t *qp;
+        double margin, size;
+        int dir, rad;
+        ismpc_runner_step(r, &rec);
+        if (k++ % every != 0)
+            continue;
+        m = ismpc_runner_mpc(r);
+        qp = ismpc_mpc_last_qp(m);
+        ck_assert_int_eq(ismpc_mpc_stability_margin(m, qp->beq, &margin), ISMPC_OK);
+        ck_assert_msg(margin > 0.0, "%s tick %ld: a solved QP outside its feasible set by %g", file,
+                      rec.tick, -margin);
+        size = fabs(qp->beq[0]) + fabs(qp->beq[1]) + margin;
+        for (dir = 0; dir < 8; dir++) {
+            for (rad = 0; rad < 4; rad++) {
+                const double radius = size * (rad == 0 ? 0.05 : rad == 1 ? 0.3 : rad == 2 ? 1.0 : 3.0);
+                double beq[2], mg;
+                ismpc_qp_problem_t q2 = *qp;
+                ismpc_qp_info_t info;
+                beq[0] = qp->beq[0] + radius * cos(0.785398163397448 * dir + 0.1);
+                beq[1] = qp->beq[1] + radius * sin(0.785398163397448 * dir + 0.1);
+                ck_assert_int_eq(ismpc_mpc_stability_margin(m, beq, &mg), ISMPC_OK);
+                if (fabs(mg) < 1e-6 * size)
+                    continue; /* on the boundary, to rounding: either verdict */
+                q2.beq = beq;
+                ck_assert_int_eq(ismpc_qp_solve(dense, &q2, x, NULL, NULL, &info), ISMPC_OK);
+                ck_assert_msg((mg > 0.0) == (info.status == ISMPC_QP_SOLVED),
+                              "%s tick %ld, beq (%g, %g): margin %g, dense %s", file, rec.tick, beq[0],
+                              beq[1], mg, ismpc_qp_result_str(info.status));
+                *(mg > 0.0 ? n_in : n_out) += 1;
+            }
+        }
+    }
+    ck_assert_int_eq(ismpc_runner_state(r), ISMPC_RUN_DONE);
+    free(x);
+    free(dmem);
+    free(mem);
+}
+
+START_TEST(feasible_set_decides_as_the_solver)
+{
+    int n_in = 0, n_out = 0;
+    feasible_set_agrees("scenarios/nao_circle.scn", 40, &n_in, &n_out);     /* free, rotating */
+    feasible_set_agrees("scenarios/sim4_anticipative.scn", 40, &n_in, &n_out); /* fixed footsteps */
+    ck_assert_msg(n_in > 100 && n_out > 100, "%d feasible and %d infeasible right-hand sides", n_in,
+                  n_out);
+}
+END_TEST
+
 /* A clock that advances by one microsecond per reading, so that a budget of B us runs out at the
  * B-th reading after the deadline is set: the solver's progress decides when, not the machine. */
 typedef struct {
@@ -954,6 +1032,7 @@ int main(void)
     tcase_add_test(tc, zmp_centring_cost_term);
     tcase_add_test(tc, standing_region_inside_the_support_polygon);
     tcase_add_test(tc, staggered_rotated_standing_on_both_paths);
+    tcase_add_test(tc, feasible_set_decides_as_the_solver);
     tcase_add_test(tc, deadline_answers_with_the_shifted_plan);
     tcase_add_test(tc, deadline_without_a_plan_to_shift_is_not_applied);
     suite_add_tcase(s, tc);

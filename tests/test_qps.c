@@ -1736,7 +1736,33 @@ END_TEST
 typedef struct {
     long compared;
     int max_compare;
+    double max_kkt_abs;   /* stationarity and primal residuals of the MPC's answers */
+    double max_compl_rel; /* complementarity divided by the largest multiplier (1 at least) */
 } mpc_ctx_t;
+
+/* The KKT residuals of the MPC's answer at a solved tick, complementarity relative to the size of
+ * the multipliers: |y_i| times the distance from the bound is what rounding leaves of an active
+ * row, and the soft fallback's slack-weighted rows carry multipliers up to 1e9. */
+static void kkt_of_tick(const ismpc_runner_t *r, const ismpc_runner_record_t *rec, mpc_ctx_t *ctx)
+{
+    const ismpc_mpc_t *m = ismpc_runner_mpc(r);
+    const ismpc_qp_problem_t *dp = ismpc_mpc_last_qp(m);
+    const double *x, *yeq, *yin;
+    ismpc_qp_kkt_t kkt;
+    double ymax = 1.0;
+    int i;
+    if (rec->mpc.qp.status != ISMPC_QP_SOLVED)
+        return;
+    ck_assert_int_eq(ismpc_mpc_last_solution(m, &x, &yeq, &yin), ISMPC_OK);
+    ck_assert_int_eq(ismpc_qp_kkt_residual(dp, x, yeq, yin, &kkt), ISMPC_OK);
+    for (i = 0; i < dp->dims.min; i++)
+        ymax = fmax(ymax, fabs(yin[i]));
+    for (i = 0; i < dp->dims.meq; i++)
+        ymax = fmax(ymax, fabs(yeq[i]));
+    ctx->max_kkt_abs = fmax(ctx->max_kkt_abs, fmax(kkt.stationarity, fmax(kkt.primal_eq, kkt.primal_in)));
+    ctx->max_kkt_abs = fmax(ctx->max_kkt_abs, kkt.dual_sign);
+    ctx->max_compl_rel = fmax(ctx->max_compl_rel, kkt.complementarity / ymax);
+}
 
 /* At ticks whose QP was not solved, used the fallback or every 100th: a cold structured solve of
  * the tick's QP and a dense solve of its expansion agree. */
@@ -1753,6 +1779,7 @@ static void compare_mpc_tick(const ismpc_runner_t *r, const ismpc_runner_record_
     double *x, *xd;
     void *mem;
     size_t size;
+    kkt_of_tick(r, rec, ctx);
     if (ctx->compared >= ctx->max_compare
         || (rec->mpc.qp.status == ISMPC_QP_SOLVED && !rec->mpc.fallback && rec->tick % 100 != 0))
         return;
@@ -1795,7 +1822,7 @@ START_TEST(test_mpc_qps)
         "footstep = 0.4 0.09 0 2.9\nfootstep = 0.5 -0.09 0 3.4\nfootstep = 0.6 0.09 0 3.9\n"
         "footstep = 0.7 -0.09 0 4.4\n";
     ismpc_scenario_t *sc = malloc(sizeof *sc);
-    mpc_ctx_t ctx = {0, 8};
+    mpc_ctx_t ctx = {0, 8, 0.0, 0.0};
     tu_run_t run;
     ck_assert_ptr_nonnull(sc);
     tu_parse_scenario(sc, push);
@@ -1810,9 +1837,12 @@ START_TEST(test_mpc_qps)
     sc->params.fallback = ISMPC_FALLBACK_SOFT;
     ctx.compared = 0;
     ctx.max_compare = 12;
+    ctx.max_kkt_abs = ctx.max_compl_rel = 0.0;
     tu_run(sc, &run, compare_mpc_tick, &ctx);
     ck_assert_int_gt(run.fallbacks, 10);
-    ck_assert_msg(run.max_kkt < 1e-6, "kkt %g", run.max_kkt);
+    ck_assert_msg(ctx.max_kkt_abs < 1e-6 && ctx.max_compl_rel < 1e-13,
+                  "kkt: stationarity/primal %g, complementarity %g of the largest multiplier",
+                  ctx.max_kkt_abs, ctx.max_compl_rel);
     ck_assert_int_eq(ctx.compared, 12);
     free(sc);
 }
@@ -1849,7 +1879,7 @@ static void compare_cold_tick(const ismpc_runner_t *r, const ismpc_runner_record
 START_TEST(test_mpc_carried_equals_cold)
 {
     ismpc_scenario_t *sc = malloc(sizeof *sc);
-    mpc_ctx_t ctx = {0, 0};
+    mpc_ctx_t ctx = {0, 0, 0.0, 0.0};
     tu_run_t run;
     ck_assert_ptr_nonnull(sc);
     tu_load_scenario(sc, "scenarios/hrp4_speedup.scn");

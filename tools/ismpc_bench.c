@@ -12,11 +12,16 @@
  *    largest KKT residual of the structured answer on the dense problem, are printed.
  * 2. Explicit footsteps (regular walking, fixed footsteps and beta 1e4) on both paths.
  * 3. How the structured tick grows with the control horizon: HRP-4 at 200 Hz with C = 50 .. 800.
+ * 4. The slow ticks: the gait generator pushed (NAO, HRP-4 at 200 Hz) with the pullback and the
+ *    soft fallback on, as ismpcd runs it; tick and QP times per kind of tick (feasible, pulled
+ *    back, softened, not solved, and with --budget-us the ticks answered by the deadline guard),
+ *    on the structured path and the dense one.
  *
  * Absolute times on shared machines are noisy; compare ratios and iteration counts across runs.
  * Options: `--quick` shortens every run (a smoke test of the tool itself); `--only TEXT` runs only
  * the runs whose name contains TEXT; `--structured` leaves out the timed dense runs (the dense path
- * takes most of the time at C = 320) and `--no-check` the dense check of the structured runs.
+ * takes most of the time at C = 320) and `--no-check` the dense check of the structured runs;
+ * `--budget-us B` gives the ticks of section 4 a deadline B us after their start.
  */
 #include <math.h>
 #include <stdio.h>
@@ -150,6 +155,109 @@ static int run(const ismpc_scenario_t *sc_in, ismpc_qp_solver_t solver, int chec
     return 0;
 }
 
+/* ---- 4. kinds of ticks ----------------------------------------------------------------------- */
+
+enum { KIND_FEASIBLE, KIND_PULLED, KIND_SOFT, KIND_FAILED, KIND_GUARDED, N_KINDS };
+static const char *const kind_name[N_KINDS] = {"feasible", "pulled back", "softened", "not solved",
+                                               "guarded"};
+
+typedef struct {
+    run_stats_t k[N_KINDS];
+    long ticks;
+    int end_state;
+    double t_end;
+} kinds_t;
+
+static int kind_of(const ismpc_runner_record_t *rec)
+{
+    if (rec->mpc.deadline)
+        return KIND_GUARDED;
+    if (rec->mpc.qp.status != ISMPC_QP_SOLVED)
+        return KIND_FAILED;
+    if (rec->mpc.fallback)
+        return KIND_SOFT;
+    if (rec->mpc.pulled_back)
+        return KIND_PULLED;
+    return KIND_FEASIBLE;
+}
+
+/* Run @p sc (its pushes, pullback and fallback as set) to its end, the ticks sorted by kind; with
+ * @p budget_us > 0 each tick gets the deadline of ismpc_mpc_set_deadline() that long after its
+ * start. */
+static int run_kinds(const ismpc_scenario_t *sc_in, ismpc_qp_solver_t solver, double budget_us,
+                     kinds_t *out)
+{
+    static ismpc_scenario_t sc;
+    ismpc_runner_settings_t rs;
+    ismpc_runner_t *r;
+    void *mem;
+    size_t need;
+    char err[256];
+    memset(out, 0, sizeof *out);
+    sc = *sc_in;
+    sc.params.qp_solver = solver;
+    need = ismpc_runner_work_size(&sc);
+    mem = malloc(need);
+    memset(&rs, 0, sizeof rs);
+    rs.clock = ismpc_tool_now_us;
+    rs.clock_ctx = NULL;
+    rs.analyse_feasibility = 0;
+    if (!mem || ismpc_runner_init(&r, mem, need, &sc, &rs, err, sizeof err) != ISMPC_OK) {
+        fprintf(stderr, "ismpc-bench: %s\n", err);
+        free(mem);
+        return -1;
+    }
+    while (ismpc_runner_state(r) == ISMPC_RUN_RUNNING) {
+        ismpc_runner_record_t rec;
+        run_stats_t *k;
+        /* the runner owns the MPC; the deadline is the caller's to set, as ismpcd does */
+        if (budget_us > 0.0)
+            ismpc_mpc_set_deadline((ismpc_mpc_t *)ismpc_runner_mpc(r), ismpc_tool_now_us(NULL) + budget_us);
+        ismpc_runner_step(r, &rec);
+        out->ticks++;
+        out->t_end = rec.t;
+        k = &out->k[kind_of(&rec)];
+        if (getenv("DBG") && (rec.tick_us > 5000 || rec.mpc.qp.status != ISMPC_QP_SOLVED))
+            fprintf(stderr, "DBG t %.3f kind %s hard %d st %d it %d fb %d pb %d us %.0f viol %g\n", rec.t,
+                    kind_name[kind_of(&rec)], rec.mpc.hard_status, rec.mpc.qp.status, rec.mpc.qp.iterations,
+                    rec.mpc.fallback, rec.mpc.pulled_back, rec.tick_us, rec.mpc.qp.max_violation);
+        k->ticks++;
+        ismpc_samples_push(&k->qp, rec.mpc.qp_us);
+        ismpc_samples_push(&k->tick, rec.tick_us);
+        ismpc_samples_push(&k->iters, rec.mpc.qp.iterations);
+    }
+    out->end_state = ismpc_runner_state(r);
+    free(mem);
+    return 0;
+}
+
+static void print_kinds(const char *name, int C, const char *path, const kinds_t *ks)
+{
+    int i;
+    for (i = 0; i < N_KINDS; i++) {
+        const run_stats_t *s = &ks->k[i];
+        char label[96];
+        if (s->ticks == 0)
+            continue;
+        snprintf(label, sizeof label, "%s: %s", name, kind_name[i]);
+        printf("%-40s %4d %-10s %6ld %8.1f %8.1f %8.1f %9.1f %8.1f %8.1f %5.0f %5.0f\n", label, C, path,
+               s->ticks, ismpc_samples_percentile(&s->qp, 50), ismpc_samples_percentile(&s->qp, 99),
+               ismpc_samples_max(&s->qp), ismpc_samples_percentile(&s->tick, 50),
+               ismpc_samples_percentile(&s->tick, 99), ismpc_samples_max(&s->tick),
+               ismpc_samples_percentile(&s->iters, 50), ismpc_samples_max(&s->iters));
+    }
+    printf("%-40s      %ld ticks, ended %s at t = %.3f s\n", "", ks->ticks, ismpc_run_state_str(ks->end_state),
+           ks->t_end);
+    fflush(stdout);
+}
+
+static void kinds_free(kinds_t *ks)
+{
+    int i;
+    for (i = 0; i < N_KINDS; i++)
+        stats_free(&ks->k[i]);
+}
+
 static void print_header(void)
 {
     printf("%-28s %4s %-10s %6s %8s %8s %8s %9s %8s %8s %5s %5s  %s\n", "run", "C", "path", "ticks",
@@ -172,6 +280,7 @@ static struct {
     const char *only;    /* run only the runs whose name contains this (NULL: all) */
     int structured_only; /* no timed dense runs */
     int no_check;        /* no dense check of the structured runs */
+    double budget_us;    /* section 4: a deadline this long after each tick's start (0: none) */
 } opt;
 
 static int selected(const char *name)
@@ -281,8 +390,11 @@ int main(int argc, char **argv)
             opt.no_check = 1;
         } else if (strcmp(argv[a], "--only") == 0 && a + 1 < argc) {
             opt.only = argv[++a];
+        } else if (strcmp(argv[a], "--budget-us") == 0 && a + 1 < argc) {
+            opt.budget_us = atof(argv[++a]);
         } else {
-            fprintf(stderr, "usage: ismpc-bench [--quick] [--structured] [--no-check] [--only TEXT]\n");
+            fprintf(stderr, "usage: ismpc-bench [--quick] [--structured] [--no-check] [--only TEXT] "
+                            "[--budget-us B]\n");
             return 2;
         }
     }
@@ -351,6 +463,58 @@ int main(int argc, char **argv)
             return 1;
         print_row(name, horizons[i], "structured", &st);
         stats_free(&st);
+    }
+
+    printf("\n4. The slow ticks: the gait generator pushed, pullback and soft fallback on (as in ismpcd)%s:\n",
+           opt.budget_us > 0.0 ? ", with a deadline per tick" : "");
+    if (opt.budget_us > 0.0)
+        printf("   deadline %.0f us after each tick's start\n", opt.budget_us);
+    printf("%-40s %4s %-10s %6s %8s %8s %8s %9s %8s %8s %5s %5s\n", "run: ticks", "C", "path", "ticks",
+           "qp p50", "qp p99", "qp max", "tick p50", "tick p99", "tick max", "it50", "itmax");
+    {
+        static const struct {
+            const char *name, *file;
+            double delta, duration, strength;
+        } pushed[] = {
+            {"pushed nao", "nao_forward.scn", 0.01, 10.0, 1.5},
+            {"pushed hrp4 200Hz", "hrp4_speedup.scn", 0.005, 8.0, 1.0},
+        };
+        int path;
+        for (i = 0; i < sizeof pushed / sizeof pushed[0]; i++) {
+            ismpc_params_t *p = &sc.params;
+            if (!selected(pushed[i].name))
+                continue;
+            if (load(&sc, pushed[i].file) != 0)
+                return 1;
+            p->delta = pushed[i].delta;
+            p->pullback = ISMPC_PULLBACK_PREDICTION;
+            p->fallback = ISMPC_FALLBACK_SOFT;
+            sc.duration = quick ? 3.5 : pushed[i].duration;
+            /* sideways pushes (N per kg of the robot's mass): one the plan absorbs, one that makes
+             * the hard QP infeasible by a little (pulled back), one by more (softened) */
+            sc.n_push = 3;
+            sc.push[0].t = 2.5;
+            sc.push[0].fx = 0.0;
+            sc.push[0].fy = 0.6 * pushed[i].strength * p->mass;
+            sc.push[1].t = 4.5;
+            sc.push[1].fx = 0.0;
+            sc.push[1].fy = -1.4 * pushed[i].strength * p->mass;
+            sc.push[2].t = 6.5;
+            sc.push[2].fx = 0.0;
+            sc.push[2].fy = -1.6 * pushed[i].strength * p->mass;
+            sc.push[0].duration = sc.push[1].duration = sc.push[2].duration = 0.1;
+            for (path = 0; path < 2; path++) {
+                kinds_t ks;
+                const ismpc_qp_solver_t solver = path == 0 ? ISMPC_QP_SOLVER_STRUCTURED : ISMPC_QP_SOLVER_DENSE;
+                if (path == 1 && opt.structured_only)
+                    continue;
+                if (run_kinds(&sc, solver, opt.budget_us, &ks) != 0)
+                    return 1;
+                print_kinds(pushed[i].name, ismpc_params_control_ticks(p), path == 0 ? "structured" : "dense",
+                            &ks);
+                kinds_free(&ks);
+            }
+        }
     }
     return 0;
 }
