@@ -4,8 +4,9 @@
 #   make demo    the main job: the paper's Sims 2 and 4 and HRP-4's cusp walk on the LIP, then
 #                ismpcd + simd walking commands over LCM (LIP plant; then the simulated HRP-4 in
 #                ODE through the cusp, ismpcd open loop), recorded, plotted and rendered
-#   make bench   solve and tick times (median / p99 / max), LCM latency, real-time runs, the
-#                simulation's real-time factor and physics step, push recovery
+#   make bench   solve and tick times (median / p99 / max; by kind of tick: feasible, pulled
+#                back, softened, guarded), DAQP on the same QPs, LCM latency, real-time runs,
+#                the simulation's real-time factor and physics step, push recovery
 #   make report  runs every scenario (offline LIP runs, closed-loop and push tests) and writes an
 #                HTML report: build/release/report/index.html (make test leaves one too)
 # Options: WERROR=ON (CI), JOBS=N.
@@ -46,6 +47,12 @@ test: build asan
 
 bench: build
 	@$(RELEASE)/ismpc-bench
+	@echo; echo "== section 4 again with ismpcd's deadline guard (0.7 x the period per tick)"
+	@$(RELEASE)/ismpc-bench --structured --only pushed --tick-budget 0.7 | sed -n '/^4\./,$$p'
+	@echo; echo "== DAQP (outside anchor) on QPs of section 4's structured runs"
+	@rm -rf $(RELEASE)/bench-qp && mkdir -p $(RELEASE)/bench-qp
+	@$(RELEASE)/ismpc-bench --structured --only pushed --dump-qp $(RELEASE)/bench-qp >/dev/null
+	@.venv/bin/python tools/ismpc_daqp_bench.py $(RELEASE)/bench-qp
 	@echo; echo "== LCM: lockstep answer latency (state published -> plan received, simd's clock)"
 	@tests/daemons/bench_latency.sh $(RELEASE)
 	@echo; echo "== real time: HRP-4 at 200 Hz for 20 s (deadline 5 ms per tick)"

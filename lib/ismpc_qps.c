@@ -1162,6 +1162,8 @@ static int carry(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t *st)
             continue;
         ws_drop(w, j, 0);
         memmove(w->carry_row + j, w->carry_row + j + 1, (size_t)(w->k - j) * sizeof(int));
+        if (out_of_time(w))
+            return carry_abandon(w); /* each drop and downdate is O(k^2): the deadline between */
     }
     /* the ramp samples that left: one downdate per block and sample */
     for (t = 0; t < shift && C > 0; ++t) {
@@ -1175,7 +1177,7 @@ static int carry(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t *st)
                                           : 0.0;
                 any |= z[j] != 0.0;
             }
-            if (any && !downdate(w, z))
+            if ((any && !downdate(w, z)) || out_of_time(w))
                 return carry_abandon(w);
         }
     }
@@ -1193,7 +1195,7 @@ static int carry(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t *st)
             z[j] = w->ws_sign[j] * sum / sqrt(w->old_h_free[e]);
             any |= z[j] != 0.0;
         }
-        if (any && !downdate(w, z))
+        if ((any && !downdate(w, z)) || out_of_time(w))
             return carry_abandon(w);
     }
     /* rounding accumulates over the ticks a row is carried: M S M' = I, checked on one probe */

@@ -856,8 +856,9 @@ static double fake_clock_us(void *ctx)
 
 /* Two NAO generators with footstep variables, walking forward in lockstep on their own model
  * (bit-identical). At a tick whose solve needs at least a few iterations the second one is given
- * a deadline half-way through the clock readings the first one made for that tick: its solver
- * stops mid-solve, and the tick answers with the last answer shifted on by one tick, flagged. */
+ * a deadline three readings short of those the first one made for that tick (the solver reads the
+ * clock before every working-set change): its solver stops mid-solve, after the carried factor
+ * and some iterations, and the tick answers with the last answer shifted on by one tick, flagged. */
 static void deadline_on_path(ismpc_qp_solver_t solver)
 {
     ismpc_params_t p;
@@ -897,7 +898,7 @@ static void deadline_on_path(ismpc_qp_solver_t solver)
             /* the cut: the same tick on the twin with half of those readings as its budget */
             const ismpc_mpc_t *m = ismpc_gait_mpc(g[1]);
             const double *x, *ye, *yi;
-            const double budget = 0.5 * (clk[0].now - before);
+            const double budget = clk[0].now - before - 3.0; /* stops at its third-last check */
             ck_assert_int_eq(ismpc_mpc_last_solution(m, &x, &ye, &yi), ISMPC_OK);
             for (i = 0; i < 2 * C + 2 * n_free_old; i++)
                 last_x[i] = x[i];

@@ -14,14 +14,18 @@
  * 3. How the structured tick grows with the control horizon: HRP-4 at 200 Hz with C = 50 .. 800.
  * 4. The slow ticks: the gait generator pushed (NAO, HRP-4 at 200 Hz) with the pullback and the
  *    soft fallback on, as ismpcd runs it; tick and QP times per kind of tick (feasible, pulled
- *    back, softened, not solved, and with --budget-us the ticks answered by the deadline guard),
+ *    back, softened, not solved, and with --tick-budget the ticks answered by the deadline guard),
  *    on the structured path and the dense one.
  *
  * Absolute times on shared machines are noisy; compare ratios and iteration counts across runs.
  * Options: `--quick` shortens every run (a smoke test of the tool itself); `--only TEXT` runs only
  * the runs whose name contains TEXT; `--structured` leaves out the timed dense runs (the dense path
  * takes most of the time at C = 320) and `--no-check` the dense check of the structured runs;
- * `--budget-us B` gives the ticks of section 4 a deadline B us after their start.
+ * `--tick-budget F` gives the ticks of section 4 a deadline F x the period after their start, as
+ * ismpcd's --tick-budget does. `--dump-qp DIR` writes, along the structured runs of section 4, the
+ * QP of every 40th feasible tick and of the first 10 ticks of every other kind (dense, ismpc-qp 1,
+ * the softened problem on a softened tick) with DIR/index.csv (file, run, kind, qp_us,
+ * iterations), for tools/ismpc_daqp_bench.py to solve them with DAQP.
  */
 #include <math.h>
 #include <stdio.h>
@@ -29,6 +33,7 @@
 #include <string.h>
 
 #include "ismpc.h"
+#include "ismpc_qp_file.h"
 #include "ismpc_stats.h"
 
 typedef struct {
@@ -155,6 +160,19 @@ static int run(const ismpc_scenario_t *sc_in, ismpc_qp_solver_t solver, int chec
     return 0;
 }
 
+static struct {
+    int quick;
+    const char *only;    /* run only the runs whose name contains this (NULL: all) */
+    int structured_only; /* no timed dense runs */
+    int no_check;        /* no dense check of the structured runs */
+    double budget;       /* section 4: a deadline this fraction of the period after each tick's
+                            start (0: none) */
+    const char *dump_dir; /* section 4: write some QPs of the structured runs there */
+} opt;
+
+/* --dump-qp: the index of the written QPs (NULL: not dumping). */
+static FILE *dump_index;
+
 /* ---- 4. kinds of ticks ----------------------------------------------------------------------- */
 
 enum { KIND_FEASIBLE, KIND_PULLED, KIND_SOFT, KIND_FAILED, KIND_GUARDED, N_KINDS };
@@ -182,10 +200,10 @@ static int kind_of(const ismpc_runner_record_t *rec)
 }
 
 /* Run @p sc (its pushes, pullback and fallback as set) to its end, the ticks sorted by kind; with
- * @p budget_us > 0 each tick gets the deadline of ismpc_mpc_set_deadline() that long after its
+ * @p budget > 0 each tick gets the deadline of ismpc_mpc_set_deadline() budget x delta after its
  * start. */
-static int run_kinds(const ismpc_scenario_t *sc_in, ismpc_qp_solver_t solver, double budget_us,
-                     kinds_t *out)
+static int run_kinds(const char *name, const ismpc_scenario_t *sc_in, ismpc_qp_solver_t solver,
+                     double budget, kinds_t *out)
 {
     static ismpc_scenario_t sc;
     ismpc_runner_settings_t rs;
@@ -211,16 +229,27 @@ static int run_kinds(const ismpc_scenario_t *sc_in, ismpc_qp_solver_t solver, do
         ismpc_runner_record_t rec;
         run_stats_t *k;
         /* the runner owns the MPC; the deadline is the caller's to set, as ismpcd does */
-        if (budget_us > 0.0)
-            ismpc_mpc_set_deadline((ismpc_mpc_t *)ismpc_runner_mpc(r), ismpc_tool_now_us(NULL) + budget_us);
+        if (budget > 0.0)
+            ismpc_mpc_set_deadline((ismpc_mpc_t *)ismpc_runner_mpc(r),
+                                   ismpc_tool_now_us(NULL) + budget * sc.params.delta * 1e6);
         ismpc_runner_step(r, &rec);
         out->ticks++;
         out->t_end = rec.t;
         k = &out->k[kind_of(&rec)];
-        if (getenv("DBG") && (rec.tick_us > 5000 || rec.mpc.qp.status != ISMPC_QP_SOLVED))
-            fprintf(stderr, "DBG t %.3f kind %s hard %d st %d it %d fb %d pb %d us %.0f viol %g\n", rec.t,
-                    kind_name[kind_of(&rec)], rec.mpc.hard_status, rec.mpc.qp.status, rec.mpc.qp.iterations,
-                    rec.mpc.fallback, rec.mpc.pulled_back, rec.tick_us, rec.mpc.qp.max_violation);
+        if (dump_index && solver == ISMPC_QP_SOLVER_STRUCTURED && !rec.mpc.deadline
+            && (kind_of(&rec) == KIND_FEASIBLE ? k->ticks % 40 == 0 : k->ticks < 10)) {
+            char path[4096], file[160], werr[256];
+            const ismpc_qp_problem_t *qp = ismpc_mpc_last_qp(ismpc_runner_mpc(r));
+            int c;
+            snprintf(file, sizeof file, "%s_%06ld.qp", name, rec.tick);
+            for (c = 0; file[c]; c++)
+                if (file[c] == ' ')
+                    file[c] = '_';
+            snprintf(path, sizeof path, "%s/%s", opt.dump_dir, file);
+            if (qp && ismpc_qp_file_write(path, qp, werr, sizeof werr) == 0)
+                fprintf(dump_index, "%s,%s,%s,%.3f,%d\n", file, name, kind_name[kind_of(&rec)],
+                        rec.mpc.qp_us, rec.mpc.qp.iterations);
+        }
         k->ticks++;
         ismpc_samples_push(&k->qp, rec.mpc.qp_us);
         ismpc_samples_push(&k->tick, rec.tick_us);
@@ -275,13 +304,6 @@ static void print_row(const char *name, int C, const char *path, const run_stats
     fflush(stdout);
 }
 
-static struct {
-    int quick;
-    const char *only;    /* run only the runs whose name contains this (NULL: all) */
-    int structured_only; /* no timed dense runs */
-    int no_check;        /* no dense check of the structured runs */
-    double budget_us;    /* section 4: a deadline this long after each tick's start (0: none) */
-} opt;
 
 static int selected(const char *name)
 {
@@ -378,6 +400,7 @@ int main(int argc, char **argv)
 {
     static ismpc_scenario_t sc;
     static const int horizons[] = {50, 100, 200, 400, 800};
+    double growth_p50[5], growth_max[5];
     int quick, a;
     size_t i;
 
@@ -390,11 +413,13 @@ int main(int argc, char **argv)
             opt.no_check = 1;
         } else if (strcmp(argv[a], "--only") == 0 && a + 1 < argc) {
             opt.only = argv[++a];
-        } else if (strcmp(argv[a], "--budget-us") == 0 && a + 1 < argc) {
-            opt.budget_us = atof(argv[++a]);
+        } else if (strcmp(argv[a], "--dump-qp") == 0 && a + 1 < argc) {
+            opt.dump_dir = argv[++a];
+        } else if (strcmp(argv[a], "--tick-budget") == 0 && a + 1 < argc) {
+            opt.budget = atof(argv[++a]);
         } else {
             fprintf(stderr, "usage: ismpc-bench [--quick] [--structured] [--no-check] [--only TEXT] "
-                            "[--budget-us B]\n");
+                            "[--tick-budget F] [--dump-qp DIR]\n");
             return 2;
         }
     }
@@ -449,6 +474,7 @@ int main(int argc, char **argv)
     for (i = 0; i < sizeof horizons / sizeof horizons[0]; i++) {
         run_stats_t st;
         char name[64];
+        growth_p50[i] = 0.0;
         if (load(&sc, "hrp4_speedup.scn") != 0)
             return 1;
         sc.params.delta = 0.005;
@@ -462,13 +488,42 @@ int main(int argc, char **argv)
         if (run(&sc, ISMPC_QP_SOLVER_STRUCTURED, 0, &st) != 0)
             return 1;
         print_row(name, horizons[i], "structured", &st);
+        growth_p50[i] = ismpc_samples_percentile(&st.tick, 50);
+        growth_max[i] = ismpc_samples_max(&st.tick);
         stats_free(&st);
     }
+    {
+        /* least-squares slope of log(tick p50) against log(C) over C = 100 .. 800 */
+        double sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0, m = 0.0;
+        for (i = 1; i < sizeof horizons / sizeof horizons[0]; i++) {
+            if (!(growth_p50[i] > 0.0))
+                continue;
+            sx += log((double)horizons[i]);
+            sy += log(growth_p50[i]);
+            sxx += log((double)horizons[i]) * log((double)horizons[i]);
+            sxy += log((double)horizons[i]) * log(growth_p50[i]);
+            m += 1.0;
+        }
+        if (m >= 2.0)
+            printf("%-28s      median tick ~ C^%.2f (least squares, C = 100 .. 800); worst / median "
+                   "tick at C = 800: %.1f\n", "", (m * sxy - sx * sy) / (m * sxx - sx * sx),
+                   growth_p50[4] > 0.0 ? growth_max[4] / growth_p50[4] : 0.0);
+    }
 
+    if (opt.dump_dir) {
+        char path[4096];
+        snprintf(path, sizeof path, "%s/index.csv", opt.dump_dir);
+        dump_index = fopen(path, "w");
+        if (!dump_index) {
+            fprintf(stderr, "ismpc-bench: --dump-qp: cannot write %s\n", path);
+            return 1;
+        }
+        fprintf(dump_index, "file,run,kind,qp_us,iterations\n");
+    }
     printf("\n4. The slow ticks: the gait generator pushed, pullback and soft fallback on (as in ismpcd)%s:\n",
-           opt.budget_us > 0.0 ? ", with a deadline per tick" : "");
-    if (opt.budget_us > 0.0)
-        printf("   deadline %.0f us after each tick's start\n", opt.budget_us);
+           opt.budget > 0.0 ? ", with a deadline per tick" : "");
+    if (opt.budget > 0.0)
+        printf("   deadline %.2f x the period after each tick's start\n", opt.budget);
     printf("%-40s %4s %-10s %6s %8s %8s %8s %9s %8s %8s %5s %5s\n", "run: ticks", "C", "path", "ticks",
            "qp p50", "qp p99", "qp max", "tick p50", "tick p99", "tick max", "it50", "itmax");
     {
@@ -508,7 +563,7 @@ int main(int argc, char **argv)
                 const ismpc_qp_solver_t solver = path == 0 ? ISMPC_QP_SOLVER_STRUCTURED : ISMPC_QP_SOLVER_DENSE;
                 if (path == 1 && opt.structured_only)
                     continue;
-                if (run_kinds(&sc, solver, opt.budget_us, &ks) != 0)
+                if (run_kinds(pushed[i].name, &sc, solver, opt.budget, &ks) != 0)
                     return 1;
                 print_kinds(pushed[i].name, ismpc_params_control_ticks(p), path == 0 ? "structured" : "dense",
                             &ks);
@@ -516,5 +571,7 @@ int main(int argc, char **argv)
             }
         }
     }
+    if (dump_index)
+        fclose(dump_index);
     return 0;
 }
