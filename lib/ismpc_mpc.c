@@ -1320,10 +1320,19 @@ ismpc_status ismpc_mpc_solve(ismpc_mpc_t *w, long tick, const ismpc_mpc_state_t 
     }
     if (res->qp.status != ISMPC_QP_SOLVED && w->armed
         && (res->qp.status == ISMPC_QP_TIME_LIMIT || past_deadline(w))) {
-        /* out of time (in the hard solve, or after it failed): the last answer shifted on */
+        /* out of time (in the hard solve, or after it failed): the last answer shifted on. The
+         * next tick goes on from the working set the stopped solve reached, with its factor,
+         * when it left one (else from the last solved one, restored): a solve longer than the
+         * budget is spread over ticks instead of started again every tick */
+        if (w->structured && ismpc_qps_can_carry(w->qps)
+            && ismpc_qps_active_set(w->qps, NULL, NULL, 0) > 0) {
+            save_working_set(w);
+            w->restore_factor = 0;
+        } else {
+            w->restore_factor = 1;
+        }
         shift_last_answer(w, plan, res);
         w->shifted_run++;
-        w->restore_factor = 1;
         st = ISMPC_OK;
     } else if (res->qp.status != ISMPC_QP_SOLVED) {
         /* keep the working set of the last good solve for the next attempt */

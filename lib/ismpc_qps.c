@@ -325,6 +325,11 @@ void ismpc_qps_keep_factor(ismpc_qps_t *qp)
     qp->kept_keq = qp->carry_keq;
 }
 
+int ismpc_qps_can_carry(const ismpc_qps_t *qp)
+{
+    return qp != NULL && qp->carry_ok;
+}
+
 int ismpc_qps_restore_factor(ismpc_qps_t *qp)
 {
     size_t k;
@@ -865,6 +870,8 @@ static int add_row(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t *st
                                                                         : ISMPC_QP_TIME_LIMIT;
             if (updated)
                 compute_x(w, p, &st->pend);
+            else if (st->status == ISMPC_QP_TIME_LIMIT)
+                st->pend.active = 0; /* not started: the set and its factor as they were */
             return 0;
         }
         t = t1 < t2 ? t1 : t2;
@@ -1411,10 +1418,14 @@ static void keep_for_carry(ismpc_qps_t *w, const ismpc_qps_problem_t *p, const r
 {
     const int C = p->dims.C, np = p->dims.n_profiles, nf = p->dims.nf;
     int j, e = 0;
-    w->carry_ok = st->status == ISMPC_QP_SOLVED && !st->pend.active;
+    /* a solve stopped at the deadline between working-set changes leaves the factor of the set
+     * it reached: the next tick can carry it and go on from there */
+    w->carry_ok = (st->status == ISMPC_QP_SOLVED || st->status == ISMPC_QP_TIME_LIMIT)
+                  && !st->pend.active;
     if (!w->carry_ok)
         return; /* the rows' data stay those of the last solved problem (ismpc_qps_restore_factor()) */
-    w->have_kept = 0; /* a kept copy belongs to an older solve */
+    if (st->status == ISMPC_QP_SOLVED)
+        w->have_kept = 0; /* a kept copy belongs to an older solve */
     w->carry_k = w->k;
     w->carry_keq = w->k_eq;
     for (j = 0; j < w->k; ++j) {

@@ -216,8 +216,8 @@ ISMPC_EXPORT ismpc_status ismpc_qps_set_active_set(ismpc_qps_t *qp, const int *r
  * part is the old one without its first @p ramp_shift samples; old free variable i is the next
  * problem's free variable @p free_map[i] (-1: gone). The solver checks every carried row against
  * the next problem exactly and re-adds the rows that differ the usual way, so a wrong
- * announcement costs time, never accuracy. Ignored (ISMPC_OK) when the last solve did not end
- * solved, @p count or @p nf_old differ from the last solve's, or @p ramp_shift is above 4; it
+ * announcement costs time, never accuracy. Ignored (ISMPC_OK) when the last solve left no factor
+ * to carry (ismpc_qps_can_carry()), @p count or @p nf_old differ from the last solve's, or @p ramp_shift is above 4; it
  * applies to the next solve only.
  * @param new_row  [count] next row of each entry, or -1
  * @param free_map [nf_old] next index of each old free variable, or -1 (may be NULL if nf_old = 0)
@@ -229,6 +229,14 @@ ISMPC_EXPORT ismpc_status ismpc_qps_set_shift(ismpc_qps_t *qp, int ramp_shift, c
 
 /** Forget the stored working set: the next solve starts cold. NULL is ignored. */
 ISMPC_EXPORT void ismpc_qps_reset(ismpc_qps_t *qp);
+
+/**
+ * @return 1 if the last solve left a factor that ismpc_qps_set_shift() can carry: it ended solved,
+ *         or it stopped at the deadline (ISMPC_QP_TIME_LIMIT) between two working-set changes, and
+ *         then the factor is that of the working set it reached (a warm start from it goes on with
+ *         the work); 0 otherwise (NULL too).
+ */
+ISMPC_EXPORT int ismpc_qps_can_carry(const ismpc_qps_t *qp);
 
 /**
  * Give the solves a deadline, as ismpc_qp_set_deadline(): the solver reads @p clock before every

@@ -1347,6 +1347,22 @@ START_TEST(test_deadline)
     ck_assert(info.max_violation > 0.4);
     ck_assert_double_eq_tol(x[0] - 3.0 + yin[0] + yin[1], 0.0, 1e-14);
     ck_assert_double_eq_tol(x[1] - 3.0 + yin[0], 0.0, 1e-14);
+    /* stopped between two changes: the factor of the set reached can be carried, and a warm
+     * start (no shift) goes on from there: one more change */
+    ck_assert_int_eq(ismpc_qps_can_carry(s.qp), 1);
+    ck_assert_int_eq(ismpc_qps_active_set(s.qp, NULL, NULL, 0), 1);
+    {
+        int rows[2], sides[2], newrow[2] = {0, 1};
+        const int n_ws = ismpc_qps_active_set(s.qp, rows, sides, 2);
+        newrow[0] = rows[0];
+        ck_assert_int_eq(ismpc_qps_set_active_set(s.qp, rows, sides, n_ws), ISMPC_OK);
+        ck_assert_int_eq(ismpc_qps_set_shift(s.qp, 0, newrow, n_ws, NULL, 0), ISMPC_OK);
+    }
+    ismpc_qps_set_deadline(s.qp, reading_clock_us, &now, INFINITY);
+    ck_assert_int_eq(ismpc_qps_solve(s.qp, &p, x, NULL, yin, &info), ISMPC_OK);
+    ck_assert_int_eq(info.status, ISMPC_QP_SOLVED);
+    ck_assert_int_eq(info.iterations, 1);
+    ck_assert_double_eq_tol(x[0], 1.5, 1e-14);
     /* a deadline already passed: not a single change */
     ismpc_qps_reset(s.qp);
     ismpc_qps_set_deadline(s.qp, reading_clock_us, &now, now);
