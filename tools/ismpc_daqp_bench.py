@@ -2,9 +2,9 @@
 """DAQP (PyPI `daqp`, a dual active-set QP solver in C) on the IS-MPC QPs that
 `ismpc-bench --dump-qp DIR` wrote, as an outside anchor for the project's own solvers.
 
-Each QP (ismpc-qp 1, dense) is solved cold by DAQP, several times; its time is DAQP's own
-solve time (info["solve_time"], the C solver without the Python call) when it reports one, else
-the wall time of the call. Printed per run and kind of tick (feasible, pulled back, softened):
+Each QP (ismpc-qp 1, dense) is solved cold by DAQP, several times; its time is DAQP's own setup
+and solve time (info["setup_time"] + info["solve_time"], the C solver without the Python call)
+when it reports them, else the wall time of the call. Printed per run and kind of tick (feasible, pulled back, softened):
 DAQP's median / p99 / max and verdicts, the structured solver's QP time of the same tick in the
 closed loop (warm started, from DIR/index.csv) and the ratio DAQP / structured at the median and
 at the worst. The structured time of a pulled-back or softened tick covers every solve of that
@@ -66,8 +66,10 @@ def solve_daqp(q, repeat):
         t0 = time.perf_counter()
         x, fval, flag, info = daqp.solve(H, f, A, bu, bl, sense)
         wall = (time.perf_counter() - t0) * 1e6
-        t = info.get("solve_time") if isinstance(info, dict) else None
-        t = t * 1e6 if t is not None and t > 0 else wall
+        t = None
+        if isinstance(info, dict) and info.get("solve_time") is not None:
+            t = (info["solve_time"] + info.get("setup_time", 0.0)) * 1e6  # a new QP: both
+        t = t if t is not None and t > 0 else wall
         best = t if best is None else min(best, t)
     return best, flag
 
@@ -94,8 +96,7 @@ def main():
             g["daqp"].append(t)
             g["ours"].append(float(row["qp_us"]))
             g["flags"][flag] = g["flags"].get(flag, 0) + 1
-    print(f"DAQP {daqp.__version__ if hasattr(daqp, '__version__') else ''} on the dumped QPs "
-          f"(cold, best of {args.repeat}), against the structured solver's time of the same tick "
+    print(f"DAQP on the dumped QPs (cold: setup + solve, best of {args.repeat}), against the structured solver's time of the same tick "
           "(warm, in the loop); us")
     print(f"{'run: ticks':40s} {'QPs':>4s} {'daqp p50':>9s} {'p99':>8s} {'max':>8s}  "
           f"{'ours p50':>9s} {'p99':>8s} {'max':>8s}  {'x p50':>6s} {'x max':>6s}  daqp exit flags")
