@@ -1261,10 +1261,12 @@ static int append_rows(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t
 /*
  * Warm start: add the stored rows with zero multipliers, then repair the signs. When several
  * multipliers come out negative (the problem changed a lot, e.g. at a touchdown), dropping them
- * one by one costs O(k^2 + n) each; instead the working set is rebuilt from the rows whose
- * multipliers are right (the equality rows stay: truncating the factor to its leading block keeps
- * it valid), up to WARM_REBUILDS times, before the one-by-one repair finishes the job. A rebuild
- * counts its dropped rows as iterations (the kept rows were counted when first added).
+ * one by one with a re-solve each costs O(k^2 + n) each; instead, up to WARM_REBUILDS times
+ * before the one-by-one repair finishes the job, they are all removed at once: when they are
+ * fewer than a quarter of the set by dropping them from the factor (O(k^2) each at most), else by
+ * rebuilding the set from the rows whose multipliers are right (the equality rows stay:
+ * truncating the factor to its leading block keeps it valid; each kept row O(n + k^2)). Both
+ * count the dropped rows as iterations (the kept rows were counted when first added).
  */
 static int warm_start(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t *st, int carried)
 {
@@ -1277,9 +1279,18 @@ static int warm_start(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t 
         mu_solved = 1;
         for (j = 0; j < w->k; ++j)
             wrong += w->ws_kind[j] == KIND_IN && w->mu[j] < 0.0;
-        if (wrong <= 1)
+        if (wrong <= 1 || out_of_time(w))
             break;
         mu_solved = 0;
+        if (4 * wrong < w->k - w->k_eq) {
+            /* a few among many: dropping them from the factor (O(k^2) each at most, from the
+             * back so that the positions before stay valid) is cheaper than re-adding the rest */
+            for (j = w->k - 1; j >= 0; --j)
+                if (w->ws_kind[j] == KIND_IN && w->mu[j] < 0.0)
+                    ws_drop(w, j, 0);
+            st->iterations += wrong;
+            continue;
+        }
         /* the rows to keep, in order (saved_row/saved_side are free scratch now); the equalities
          * (carry_row: scratch too) are kept in front, where truncating the factor keeps them */
         for (j = 0; j < w->k; ++j) {
