@@ -639,7 +639,7 @@ static void usage(FILE *f)
             "                           release (0 < F <= 1; 0: never), and the tick answers with\n"
             "                           the last plan shifted on (plan QP_DEADLINE, FAULT_DEADLINE)\n"
             "                           (default %.1f in real time; lockstep: only when given,\n"
-            "                           from the state's arrival)\n"
+            "                           from the tick's start)\n"
             "      --dump-qp DIR        debugging: write the QP of each tick whose hard QP was not\n"
             "                           solved (the first %d) as DIR/qp_<tick>.qp (ismpc-qp 1;\n"
             "                           with fallback = soft, the softened problem): file I/O in\n"
