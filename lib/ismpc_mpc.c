@@ -1176,6 +1176,10 @@ static ismpc_status pull_back(ismpc_mpc_t *w, long tick, const ismpc_mpc_state_t
     return st == ISMPC_ERR_NUMERIC ? ISMPC_OK : st;
 }
 
+/* Feasibility tolerance of the soft fallback's second carried attempt (relative to the row
+ * norm, as feas_tol): the soft problem is feasible, and 1e-10 of a ZMP row is 1e-10 m. */
+#define SOFT_RETRY_TOL 1e-10
+
 /* This tick has a deadline and the clock has reached it. */
 static int past_deadline(const ismpc_mpc_t *w)
 {
@@ -1306,12 +1310,22 @@ ismpc_status ismpc_mpc_solve(ismpc_mpc_t *w, long tick, const ismpc_mpc_state_t 
         restore_working_set(w);
         st = run_solver(w, res);
         if (w->structured && st == ISMPC_OK && res->qp.status == ISMPC_QP_INFEASIBLE
-            && !past_deadline(w)) {
+            && !past_deadline(w) && ismpc_qps_restore_factor(w->qps)) {
             /* the soft problem is always feasible: with 300+ carried rows the factor's rounding
-             * can leave them off by just over feas_tol; again with every row added afresh (the
-             * failed solve left nothing to carry) */
+             * can leave them off by just over feas_tol (1e-12). Carried again, accepting
+             * SOFT_RETRY_TOL; if that fails too, with every row added afresh (qp_us adds up) */
+            ismpc_qps_settings_t qs = ismpc_qps_settings_default();
+            qs.max_iterations = w->p.qp_max_iterations;
+            qs.feas_tol = SOFT_RETRY_TOL;
+            ismpc_qps_set_settings(w->qps, &qs);
             restore_working_set(w);
-            st = run_solver(w, res); /* (qp_us adds up both) */
+            st = run_solver(w, res);
+            qs.feas_tol = ISMPC_QP_DEFAULT_FEAS_TOL;
+            ismpc_qps_set_settings(w->qps, &qs);
+            if (st == ISMPC_OK && res->qp.status == ISMPC_QP_INFEASIBLE && !past_deadline(w)) {
+                restore_working_set(w);
+                st = run_solver(w, res);
+            }
         }
         res->n_variables = w->prob.dims.n;
         res->fallback = 1;
