@@ -86,6 +86,9 @@ struct ismpc_qps {
     double *kept_M;        /* [k_max(k_max+1)/2] */
     int *kept_kind, *kept_row, *kept_sign; /* [k_max] */
     int kept_k, kept_keq, have_kept;
+    ismpc_qp_clock_us_fn clock; /* deadline of ismpc_qps_set_deadline(): NULL, none */
+    void *clock_ctx;
+    double deadline_us;
 };
 
 /* A row being added: its multiplier is not in mu yet but is part of the iterate. */
@@ -100,6 +103,13 @@ typedef struct {
     int refreshed; /* the multipliers were recomputed after a failed final check */
     pending_t pend;
 } run_state_t;
+
+/* The deadline has passed (read before every working-set change: one clock call per
+ * iteration, against an iteration's O(n + k^2)). */
+static int out_of_time(const ismpc_qps_t *w)
+{
+    return w->clock != NULL && w->clock(w->clock_ctx) >= w->deadline_us;
+}
 
 /* ---------------------------------------------------------------------------------------------
  * Sizes, settings, memory
@@ -278,6 +288,16 @@ ismpc_status ismpc_qps_set_shift(ismpc_qps_t *qp, int ramp_shift, const int *new
     return ISMPC_OK;
 }
 
+void ismpc_qps_set_deadline(ismpc_qps_t *qp, ismpc_qp_clock_us_fn clock, void *ctx,
+                            double deadline_us)
+{
+    if (qp == NULL)
+        return;
+    qp->clock = deadline_us < INFINITY ? clock : NULL;
+    qp->clock_ctx = ctx;
+    qp->deadline_us = deadline_us;
+}
+
 void ismpc_qps_reset(ismpc_qps_t *qp)
 {
     if (qp != NULL) {
@@ -303,6 +323,11 @@ void ismpc_qps_keep_factor(ismpc_qps_t *qp)
     memcpy(qp->kept_sign, qp->ws_sign, k * sizeof(int));
     qp->kept_k = qp->carry_k;
     qp->kept_keq = qp->carry_keq;
+}
+
+int ismpc_qps_can_carry(const ismpc_qps_t *qp)
+{
+    return qp != NULL && qp->carry_ok;
 }
 
 int ismpc_qps_restore_factor(ismpc_qps_t *qp)
@@ -837,11 +862,16 @@ static int add_row(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t *st
         }
         if (indep)
             t2 = viol > 0.0 ? viol / pivot : 0.0;
-        if ((block < 0 && !indep) || st->iterations >= w->settings.max_iterations) {
-            /* n_p is a combination of the working set with no multiplier to release, or the cap */
-            st->status = block < 0 && !indep ? ISMPC_QP_INFEASIBLE : ISMPC_QP_ITERATION_LIMIT;
+        if ((block < 0 && !indep) || st->iterations >= w->settings.max_iterations || out_of_time(w)) {
+            /* n_p is a combination of the working set with no multiplier to release, the cap, or
+             * the deadline */
+            st->status = block < 0 && !indep ? ISMPC_QP_INFEASIBLE
+                         : st->iterations >= w->settings.max_iterations ? ISMPC_QP_ITERATION_LIMIT
+                                                                        : ISMPC_QP_TIME_LIMIT;
             if (updated)
                 compute_x(w, p, &st->pend);
+            else if (st->status == ISMPC_QP_TIME_LIMIT)
+                st->pend.active = 0; /* not started: the set and its factor as they were */
             return 0;
         }
         t = t1 < t2 ? t1 : t2;
@@ -918,11 +948,12 @@ static int drop_wrong_signs(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_st
             fresh = 1;
             continue;
         }
-        if (worst < 0 || st->iterations >= w->settings.max_iterations) {
+        if (worst < 0 || st->iterations >= w->settings.max_iterations || out_of_time(w)) {
             compute_x(w, p, NULL);
             if (worst < 0)
                 return 1;
-            st->status = ISMPC_QP_ITERATION_LIMIT;
+            st->status = st->iterations >= w->settings.max_iterations ? ISMPC_QP_ITERATION_LIMIT
+                                                                      : ISMPC_QP_TIME_LIMIT;
             return 0;
         }
         memcpy(w->r, w->mu, (size_t)w->k * sizeof(double));
@@ -1138,6 +1169,8 @@ static int carry(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t *st)
             continue;
         ws_drop(w, j, 0);
         memmove(w->carry_row + j, w->carry_row + j + 1, (size_t)(w->k - j) * sizeof(int));
+        if (out_of_time(w))
+            return carry_abandon(w); /* each drop and downdate is O(k^2): the deadline between */
     }
     /* the ramp samples that left: one downdate per block and sample */
     for (t = 0; t < shift && C > 0; ++t) {
@@ -1151,7 +1184,7 @@ static int carry(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t *st)
                                           : 0.0;
                 any |= z[j] != 0.0;
             }
-            if (any && !downdate(w, z))
+            if ((any && !downdate(w, z)) || out_of_time(w))
                 return carry_abandon(w);
         }
     }
@@ -1169,7 +1202,7 @@ static int carry(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t *st)
             z[j] = w->ws_sign[j] * sum / sqrt(w->old_h_free[e]);
             any |= z[j] != 0.0;
         }
-        if (any && !downdate(w, z))
+        if ((any && !downdate(w, z)) || out_of_time(w))
             return carry_abandon(w);
     }
     /* rounding accumulates over the ticks a row is carried: M S M' = I, checked on one probe */
@@ -1208,8 +1241,8 @@ static int append_rows(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t
         if (row >= p->dims.min || w->in_ws[row] != 0 || w->row_norm[row] == 0.0
             || !isfinite(side > 0 ? p->ub[row] : p->lb[row]))
             continue;
-        if (st->iterations >= w->settings.max_iterations)
-            break;
+        if (st->iterations >= w->settings.max_iterations || out_of_time(w))
+            break; /* the rows left out are found again if violated, and the checks stop there */
         nn = prepare_candidate(w, p, &p->in[row], side);
         apply_m(w, w->v, w->wv);
         pivot = nn;
@@ -1228,10 +1261,12 @@ static int append_rows(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t
 /*
  * Warm start: add the stored rows with zero multipliers, then repair the signs. When several
  * multipliers come out negative (the problem changed a lot, e.g. at a touchdown), dropping them
- * one by one costs O(k^2 + n) each; instead the working set is rebuilt from the rows whose
- * multipliers are right (the equality rows stay: truncating the factor to its leading block keeps
- * it valid), up to WARM_REBUILDS times, before the one-by-one repair finishes the job. A rebuild
- * counts its dropped rows as iterations (the kept rows were counted when first added).
+ * one by one with a re-solve each costs O(k^2 + n) each; instead, up to WARM_REBUILDS times
+ * before the one-by-one repair finishes the job, they are all removed at once: when they are
+ * fewer than a quarter of the set by dropping them from the factor (O(k^2) each at most), else by
+ * rebuilding the set from the rows whose multipliers are right (the equality rows stay:
+ * truncating the factor to its leading block keeps it valid; each kept row O(n + k^2)). Both
+ * count the dropped rows as iterations (the kept rows were counted when first added).
  */
 static int warm_start(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t *st, int carried)
 {
@@ -1244,9 +1279,18 @@ static int warm_start(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t 
         mu_solved = 1;
         for (j = 0; j < w->k; ++j)
             wrong += w->ws_kind[j] == KIND_IN && w->mu[j] < 0.0;
-        if (wrong <= 1)
+        if (wrong <= 1 || out_of_time(w))
             break;
         mu_solved = 0;
+        if (4 * wrong < w->k - w->k_eq) {
+            /* a few among many: dropping them from the factor (O(k^2) each at most, from the
+             * back so that the positions before stay valid) is cheaper than re-adding the rest */
+            for (j = w->k - 1; j >= 0; --j)
+                if (w->ws_kind[j] == KIND_IN && w->mu[j] < 0.0)
+                    ws_drop(w, j, 0);
+            st->iterations += wrong;
+            continue;
+        }
         /* the rows to keep, in order (saved_row/saved_side are free scratch now); the equalities
          * (carry_row: scratch too) are kept in front, where truncating the factor keeps them */
         for (j = 0; j < w->k; ++j) {
@@ -1335,6 +1379,10 @@ static void run(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t *st)
             return;
         }
     }
+    if (out_of_time(w)) {
+        st->status = ISMPC_QP_TIME_LIMIT; /* x is the unconstrained minimiser, the set empty */
+        return;
+    }
     carried = w->settings.warm_start && carry(w, p, st);
     for (i = 0; i < p->dims.meq && !carried; ++i) {
         const double r = row_value(w, p, &p->eq[i], w->x) - p->beq[i];
@@ -1381,10 +1429,14 @@ static void keep_for_carry(ismpc_qps_t *w, const ismpc_qps_problem_t *p, const r
 {
     const int C = p->dims.C, np = p->dims.n_profiles, nf = p->dims.nf;
     int j, e = 0;
-    w->carry_ok = st->status == ISMPC_QP_SOLVED && !st->pend.active;
+    /* a solve stopped at the deadline between working-set changes leaves the factor of the set
+     * it reached: the next tick can carry it and go on from there */
+    w->carry_ok = (st->status == ISMPC_QP_SOLVED || st->status == ISMPC_QP_TIME_LIMIT)
+                  && !st->pend.active;
     if (!w->carry_ok)
         return; /* the rows' data stay those of the last solved problem (ismpc_qps_restore_factor()) */
-    w->have_kept = 0; /* a kept copy belongs to an older solve */
+    if (st->status == ISMPC_QP_SOLVED)
+        w->have_kept = 0; /* a kept copy belongs to an older solve */
     w->carry_k = w->k;
     w->carry_keq = w->k_eq;
     for (j = 0; j < w->k; ++j) {

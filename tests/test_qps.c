@@ -1311,6 +1311,85 @@ START_TEST(test_iteration_limit)
 }
 END_TEST
 
+/* A clock that advances by one microsecond per reading. */
+static double reading_clock_us(void *ctx)
+{
+    double *now = ctx;
+    return (*now)++;
+}
+
+START_TEST(test_deadline)
+{
+    /* test_hand_ramp needs two additions. The clock is read once before the solve starts and once
+     * before each working-set change: a deadline two readings on stops it after the first, with
+     * the iterate of the iteration limit (stationary); without a deadline a warm start finishes. */
+    const double profile[] = {1, 1}, f[] = {-3, -3, 0, 0};
+    const double lb[] = {-INFINITY, 1.5}, ub[] = {2, INFINITY};
+    const ismpc_qps_row_t in[] = {{2, 0, {1, 0}, 0, 0}, {1, 0, {1, 0}, 0, 0}};
+    ismpc_qps_problem_t p;
+    ismpc_qps_dims_t d = {2, 0, 1, 0, 2, 0};
+    qps_solver_t s;
+    ismpc_qp_info_t info;
+    double x[4], yin[2], now = 0.0;
+    memset(&p, 0, sizeof(p));
+    p.dims = d;
+    p.profile = profile;
+    p.h_ramp = 1.0;
+    p.f = f;
+    p.in = in;
+    p.lb = lb;
+    p.ub = ub;
+    qps_open(&s, &d, NULL);
+    ismpc_qps_set_deadline(s.qp, reading_clock_us, &now, 2.0);
+    ck_assert_int_eq(ismpc_qps_solve(s.qp, &p, x, NULL, yin, &info), ISMPC_OK);
+    ck_assert_int_eq(info.status, ISMPC_QP_TIME_LIMIT);
+    ck_assert_int_eq(info.iterations, 1);
+    ck_assert(info.max_violation > 0.4);
+    ck_assert_double_eq_tol(x[0] - 3.0 + yin[0] + yin[1], 0.0, 1e-14);
+    ck_assert_double_eq_tol(x[1] - 3.0 + yin[0], 0.0, 1e-14);
+    /* stopped between two changes: the factor of the set reached can be carried, and a warm
+     * start (no shift) goes on from there: one more change */
+    ck_assert_int_eq(ismpc_qps_can_carry(s.qp), 1);
+    ck_assert_int_eq(ismpc_qps_active_set(s.qp, NULL, NULL, 0), 1);
+    {
+        int rows[2], sides[2], newrow[2] = {0, 1};
+        const int n_ws = ismpc_qps_active_set(s.qp, rows, sides, 2);
+        newrow[0] = rows[0];
+        ck_assert_int_eq(ismpc_qps_set_active_set(s.qp, rows, sides, n_ws), ISMPC_OK);
+        ck_assert_int_eq(ismpc_qps_set_shift(s.qp, 0, newrow, n_ws, NULL, 0), ISMPC_OK);
+    }
+    ismpc_qps_set_deadline(s.qp, reading_clock_us, &now, INFINITY);
+    ck_assert_int_eq(ismpc_qps_solve(s.qp, &p, x, NULL, yin, &info), ISMPC_OK);
+    ck_assert_int_eq(info.status, ISMPC_QP_SOLVED);
+    ck_assert_int_eq(info.iterations, 1);
+    ck_assert_double_eq_tol(x[0], 1.5, 1e-14);
+    /* a deadline already passed: not a single change */
+    ismpc_qps_reset(s.qp);
+    ismpc_qps_set_deadline(s.qp, reading_clock_us, &now, now);
+    ck_assert_int_eq(ismpc_qps_solve(s.qp, &p, x, NULL, yin, &info), ISMPC_OK);
+    ck_assert_int_eq(info.status, ISMPC_QP_TIME_LIMIT);
+    ck_assert_int_eq(info.iterations, 0);
+    /* no deadline (NULL clock, +inf, NaN): solved, and the clock is not read */
+    ismpc_qps_set_deadline(s.qp, reading_clock_us, &now, INFINITY);
+    now = 0.0;
+    ck_assert_int_eq(ismpc_qps_solve(s.qp, &p, x, NULL, yin, &info), ISMPC_OK);
+    ck_assert_int_eq(info.status, ISMPC_QP_SOLVED);
+    ck_assert_double_eq_tol(x[0], 1.5, 1e-14);
+    ck_assert_double_eq(now, 0.0);
+    ismpc_qps_reset(s.qp);
+    ismpc_qps_set_deadline(s.qp, reading_clock_us, &now, NAN);
+    ck_assert_int_eq(ismpc_qps_solve(s.qp, &p, x, NULL, yin, &info), ISMPC_OK);
+    ck_assert_int_eq(info.status, ISMPC_QP_SOLVED);
+    ck_assert_int_eq(info.iterations, 2);
+    ismpc_qps_set_deadline(s.qp, NULL, NULL, 0.0);
+    ck_assert_int_eq(ismpc_qps_solve(s.qp, &p, x, NULL, yin, &info), ISMPC_OK);
+    ck_assert_int_eq(info.status, ISMPC_QP_SOLVED);
+    ck_assert_double_eq(now, 0.0);
+    ismpc_qps_set_deadline(NULL, reading_clock_us, &now, 1.0); /* ignored */
+    qps_close(&s);
+}
+END_TEST
+
 START_TEST(test_iteration_limit_random)
 {
     sqp_t q;
@@ -1673,7 +1752,33 @@ END_TEST
 typedef struct {
     long compared;
     int max_compare;
+    double max_kkt_abs;   /* stationarity and primal residuals of the MPC's answers */
+    double max_compl_rel; /* complementarity divided by the largest multiplier (1 at least) */
 } mpc_ctx_t;
+
+/* The KKT residuals of the MPC's answer at a solved tick, complementarity relative to the size of
+ * the multipliers: |y_i| times the distance from the bound is what rounding leaves of an active
+ * row, and the soft fallback's slack-weighted rows carry multipliers up to 1e9. */
+static void kkt_of_tick(const ismpc_runner_t *r, const ismpc_runner_record_t *rec, mpc_ctx_t *ctx)
+{
+    const ismpc_mpc_t *m = ismpc_runner_mpc(r);
+    const ismpc_qp_problem_t *dp = ismpc_mpc_last_qp(m);
+    const double *x, *yeq, *yin;
+    ismpc_qp_kkt_t kkt;
+    double ymax = 1.0;
+    int i;
+    if (rec->mpc.qp.status != ISMPC_QP_SOLVED)
+        return;
+    ck_assert_int_eq(ismpc_mpc_last_solution(m, &x, &yeq, &yin), ISMPC_OK);
+    ck_assert_int_eq(ismpc_qp_kkt_residual(dp, x, yeq, yin, &kkt), ISMPC_OK);
+    for (i = 0; i < dp->dims.min; i++)
+        ymax = fmax(ymax, fabs(yin[i]));
+    for (i = 0; i < dp->dims.meq; i++)
+        ymax = fmax(ymax, fabs(yeq[i]));
+    ctx->max_kkt_abs = fmax(ctx->max_kkt_abs, fmax(kkt.stationarity, fmax(kkt.primal_eq, kkt.primal_in)));
+    ctx->max_kkt_abs = fmax(ctx->max_kkt_abs, kkt.dual_sign);
+    ctx->max_compl_rel = fmax(ctx->max_compl_rel, kkt.complementarity / ymax);
+}
 
 /* At ticks whose QP was not solved, used the fallback or every 100th: a cold structured solve of
  * the tick's QP and a dense solve of its expansion agree. */
@@ -1690,6 +1795,7 @@ static void compare_mpc_tick(const ismpc_runner_t *r, const ismpc_runner_record_
     double *x, *xd;
     void *mem;
     size_t size;
+    kkt_of_tick(r, rec, ctx);
     if (ctx->compared >= ctx->max_compare
         || (rec->mpc.qp.status == ISMPC_QP_SOLVED && !rec->mpc.fallback && rec->tick % 100 != 0))
         return;
@@ -1732,7 +1838,7 @@ START_TEST(test_mpc_qps)
         "footstep = 0.4 0.09 0 2.9\nfootstep = 0.5 -0.09 0 3.4\nfootstep = 0.6 0.09 0 3.9\n"
         "footstep = 0.7 -0.09 0 4.4\n";
     ismpc_scenario_t *sc = malloc(sizeof *sc);
-    mpc_ctx_t ctx = {0, 8};
+    mpc_ctx_t ctx = {0, 8, 0.0, 0.0};
     tu_run_t run;
     ck_assert_ptr_nonnull(sc);
     tu_parse_scenario(sc, push);
@@ -1747,9 +1853,12 @@ START_TEST(test_mpc_qps)
     sc->params.fallback = ISMPC_FALLBACK_SOFT;
     ctx.compared = 0;
     ctx.max_compare = 12;
+    ctx.max_kkt_abs = ctx.max_compl_rel = 0.0;
     tu_run(sc, &run, compare_mpc_tick, &ctx);
     ck_assert_int_gt(run.fallbacks, 10);
-    ck_assert_msg(run.max_kkt < 1e-6, "kkt %g", run.max_kkt);
+    ck_assert_msg(ctx.max_kkt_abs < 1e-6 && ctx.max_compl_rel < 1e-13,
+                  "kkt: stationarity/primal %g, complementarity %g of the largest multiplier",
+                  ctx.max_kkt_abs, ctx.max_compl_rel);
     ck_assert_int_eq(ctx.compared, 12);
     free(sc);
 }
@@ -1786,7 +1895,7 @@ static void compare_cold_tick(const ismpc_runner_t *r, const ismpc_runner_record
 START_TEST(test_mpc_carried_equals_cold)
 {
     ismpc_scenario_t *sc = malloc(sizeof *sc);
-    mpc_ctx_t ctx = {0, 0};
+    mpc_ctx_t ctx = {0, 0, 0.0, 0.0};
     tu_run_t run;
     ck_assert_ptr_nonnull(sc);
     tu_load_scenario(sc, "scenarios/hrp4_speedup.scn");
@@ -1833,6 +1942,7 @@ static Suite *qps_suite(void)
     tcase_add_test(fail, test_infeasible_ramp);
     tcase_add_test(fail, test_infeasible_zero_row_and_equalities);
     tcase_add_test(fail, test_iteration_limit);
+    tcase_add_test(fail, test_deadline);
     tcase_add_test(fail, test_iteration_limit_random);
     tcase_add_test(fail, test_bad_input);
     tcase_add_test(fail, test_dims_and_args);
