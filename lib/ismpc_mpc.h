@@ -196,11 +196,14 @@ ISMPC_EXPORT void ismpc_mpc_set_clock(ismpc_mpc_t *mpc, ismpc_clock_us_fn clock,
  * velocities of the last answer from its second sample on (the last one 0), its footstep
  * positions (a footstep new to the horizon at its candidate), from that answer's prediction for
  * t_k, so that the trajectory is the one already planned, continued without the given state. That
- * costs O(C + F), allocates nothing, and the next tick warm starts from the last solved working
- * set and factor as if the deadline tick had not run. The deadline applies only when the last
- * answer was at tick - 1 and fewer than ISMPC_MPC_MAX_SHIFTED ticks in a row were answered so;
- * otherwise (the first tick, after a failed tick, after a long run of shifted ticks) the solve
- * runs to its end: there is no plan to continue. The dense solver's Cholesky factorisation (the
+ * costs O(C + F) and allocates nothing. The next tick warm starts from the working set the stopped
+ * solve reached, carrying its factor (ismpc_qps_can_carry()), so that a solve longer than the
+ * budget goes on over the next ticks; else from the last solved set and factor, restored. The
+ * hard QP's verdict may also be decided before the solver starts (ismpc_mpc_stability_margin()).
+ * The deadline applies only when the last answer was at tick - 1 and fewer than
+ * ISMPC_MPC_MAX_SHIFTED ticks in a row were answered so; otherwise (the first tick, after a failed
+ * tick, after a long run of shifted ticks) the solve runs to its end: there is no plan to
+ * continue. The dense solver's Cholesky factorisation (the
  * standard MPC, a ZMP-centring term) is not interrupted.
  */
 ISMPC_EXPORT void ismpc_mpc_set_deadline(ismpc_mpc_t *mpc, double deadline_us);
@@ -236,8 +239,8 @@ ISMPC_EXPORT ismpc_status ismpc_mpc_stability_row(const ismpc_mpc_t *mpc, int ax
  * @param beq     [2] right-hand sides of the x and y stability rows (those of the last build, or
  *                others: the pullback changes them by -kappa d)
  * @param[out] margin distance of @p beq from the boundary of that set, in the units of beq
- *                (m/s^... as the rows: kappa times a DCM distance), > 0 inside (feasible), < 0
- *                outside (infeasible)
+ *                (m/s: the rows weigh ZMP velocities), > 0 inside (feasible), < 0 outside
+ *                (infeasible)
  * @return ISMPC_ERR_UNSUPPORTED for the standard MPC, before the first build, or for a build not in
  *         the layout of the file comment; ISMPC_ERR_ARG for NULL pointers.
  */

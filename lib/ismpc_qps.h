@@ -217,8 +217,8 @@ ISMPC_EXPORT ismpc_status ismpc_qps_set_active_set(ismpc_qps_t *qp, const int *r
  * problem's free variable @p free_map[i] (-1: gone). The solver checks every carried row against
  * the next problem exactly and re-adds the rows that differ the usual way, so a wrong
  * announcement costs time, never accuracy. Ignored (ISMPC_OK) when the last solve left no factor
- * to carry (ismpc_qps_can_carry()), @p count or @p nf_old differ from the last solve's, or @p ramp_shift is above 4; it
- * applies to the next solve only.
+ * to carry (ismpc_qps_can_carry()), @p count or @p nf_old differ from the last solve's, or
+ * @p ramp_shift is above 4; it applies to the next solve only.
  * @param new_row  [count] next row of each entry, or -1
  * @param free_map [nf_old] next index of each old free variable, or -1 (may be NULL if nf_old = 0)
  * @return ISMPC_ERR_ARG for a NULL @p qp, negative counts or shift, NULL arrays that are needed;
@@ -242,9 +242,11 @@ ISMPC_EXPORT int ismpc_qps_can_carry(const ismpc_qps_t *qp);
  * Give the solves a deadline, as ismpc_qp_set_deadline(): the solver reads @p clock before every
  * working-set change (and before carrying a factor) and stops with ISMPC_QP_TIME_LIMIT once it
  * reads at least @p deadline_us; x, the multipliers and the stored working set are then those of
- * the iteration limit (last iterate, never a solution), and the factor cannot be carried (see
- * ismpc_qps_keep_factor()). The time between two checks is one iteration, O(n + k^2), or one
- * carry, O(k^2). The deadline holds for every solve until it is changed.
+ * the iteration limit (last iterate, never a solution). Stopped between two working-set changes,
+ * the solve leaves the factor of the set it reached for the next one to carry
+ * (ismpc_qps_can_carry()); stopped within a row's addition, none (ismpc_qps_keep_factor() keeps
+ * an older one). The time between two checks is one iteration, O(n + k^2), or one drop or
+ * downdate of a carried factor, O(k^2). The deadline holds for every solve until it is changed.
  * @param clock        monotonic clock (us); NULL: no deadline
  * @param ctx          handed to @p clock
  * @param deadline_us  us on @p clock's scale; +INFINITY (or NaN): no deadline
