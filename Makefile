@@ -71,6 +71,8 @@ bench: build
 	@.venv/bin/python tests/sim/push_recovery.py --build $(RELEASE) --plant lip --out $(RELEASE)/push-recovery-lip
 	@echo; echo "== push recovery: largest push survived (ODE robots, closed loop)"
 	@.venv/bin/python tests/sim/push_recovery.py --build $(RELEASE) --plant ode --out $(RELEASE)/push-recovery-ode
+	@echo; echo "== pushes at any gait phase: 8 directions x 4 phases (ODE robots, closed loop, adaptation on)"
+	@.venv/bin/python tests/sim/push_phases.py --build $(RELEASE) --out $(RELEASE)/push-phases
 
 demo: build
 	@mkdir -p $(DEMO)
