@@ -1,5 +1,5 @@
 #!/bin/bash
-# render_live: ismpc-render --live on a running simulation. ismpcd --lockstep --open-loop and simd
+# render_live: ismpc-render --live on a running simulation. ismpcd --lockstep (closed loop) and simd
 # --lockstep --plant ode walk HRP-4 forward for 3.5 s (ismpc-cmd playing hrp4_forward_backward),
 # recorded by lcm-logger, while two renderers listen:
 #   - snapshots at 1 s and 2.5 s and a composite up to 3 s (--at, --strobe, --to): it stops by
@@ -26,9 +26,8 @@ done
 MAX_DIFFER_FRACTION=0.002
 ROBOT=hrp4
 SCENARIO=$SRC/tests/scenarios/hrp4_forward_backward.scn
-CONFIG=$SRC/models/hrp4/gait.conf
 DURATION=3.5
-require_files "$ISMPCD" "$SIMD" "$CMD" "$RENDER" "$PNG_CHECK" "$SCENARIO" "$CONFIG"
+require_files "$ISMPCD" "$SIMD" "$CMD" "$RENDER" "$PNG_CHECK" "$SCENARIO"
 : "${GALLIUM_DRIVER:=llvmpipe}" "${LP_NUM_THREADS:=1}"
 export GALLIUM_DRIVER LP_NUM_THREADS
 prepare
@@ -56,15 +55,14 @@ looks_drawn() {
 
 mkdir -p "$OUT/live" "$OUT/whole" "$OUT/fromlog" "$OUT/nosim"
 start_logger
-NICE=$LOCKSTEP_NICE start ismpcd 120 "$ISMPCD" --lockstep --open-loop --robot "$ROBOT" \
-    --config "$CONFIG" --duration 6
+NICE=$LOCKSTEP_NICE start ismpcd 120 "$ISMPCD" --lockstep --robot "$ROBOT" --duration 6
 wait_status ismpcd READY 10 && wait_logging 5 || exit 1
 start render 120 "$RENDER" --live "${PICTURES[@]}" --out "$OUT/live" -v
 start whole 120 "$RENDER" --live "${WHOLE[@]}" --idle 1 --out "$OUT/whole" -v
 wait_err render "listening on" && wait_err whole "listening on" || exit 1
 start cmd 120 "$CMD" --scenario "$SCENARIO"
 NICE=$LOCKSTEP_NICE start simd 120 "$SIMD" --lockstep --plant ode --robot "$ROBOT" \
-    --scenario "$SCENARIO" --config "$CONFIG" --duration "$DURATION" \
+    --scenario "$SCENARIO" --duration "$DURATION" \
     --lockstep-timeout-ms "$((2000 * SCALE))"
 finish simd 0
 finish render 0
