@@ -31,6 +31,8 @@ ALPHA, V_BAR, T_INIT_DS = 0.1, 0.15, 1.0
 END_TOL = 0.1  # m, see the module docstring
 REST_SPEED = 0.01  # m/s: "at rest" at the end
 FIRST_CMD_TICKS = 10  # the first command applied within this many ticks of the start
+# Fraction of the states / plans the recording may miss (as tests/sim/check_closed_loop.py).
+RECORDER_LOSS = 0.25
 
 
 def read_scenario(path):
@@ -85,9 +87,14 @@ def main():
                    f"{len(states)} states, {len(plans)} plans", "> 0 each"):
         return c.done()
 
-    n = lcmtest.check_lockstep(c, log)
+    # lcm-logger may lose messages on a busy machine (a burst of 37 was seen): the protocol is
+    # checked from the daemons' own counters below, and the log's losses are reported, not failed
+    n = lcmtest.check_lockstep(c, log, max_recorder_loss=RECORDER_LOSS)
     ticks = round(args.duration / PRESETS[args.robot]["delta"])
-    c.check("simd ran its whole --duration", n == ticks, f"{n} states", f"== {ticks}")
+    sim_status = log.last_status("simd")
+    sim_ticks = sim_status.ticks if sim_status is not None else n
+    c.check("simd ran its whole --duration (its status' ticks)", sim_ticks == ticks, f"{sim_ticks} ticks",
+            f"== {ticks}")
     lcmtest.check_decodes(c, log)
     lcmtest.check_qp_solved(c, log)
     lcmtest.check_never_fallen(c, log)
@@ -99,11 +106,12 @@ def main():
     lcmtest.check_final_faults(c, sim, "simd")
     if gen:
         cmds = log.ch("GAIT_CMD")
-        c.check("ismpcd received every state and command (msgs_rx)", gen.msgs_rx == n + len(cmds),
-                gen.msgs_rx, f"== {n} states + {len(cmds)} commands in the log")
+        c.check("ismpcd received every state and command (msgs_rx)", gen.msgs_rx >= sim_ticks + len(cmds),
+                gen.msgs_rx, f">= {sim_ticks} states (simd's ticks) + {len(cmds)} commands in the log")
         c.check("ismpcd's last status is STOPPING", gen.state == S.STATE_STOPPING, gen.state,
                 f"== {S.STATE_STOPPING}")
-        c.check("ismpcd ticks", gen.ticks == n, gen.ticks, f"== {n}")
+        c.check("ismpcd ticks (one per state simd published)", gen.ticks == sim_ticks, gen.ticks,
+                f"== {sim_ticks}")
         if cmds:
             c.check("the last plan carries the last command (all accepted)",
                     plans[-1].cmd_seq == cmds[-1].seq, plans[-1].cmd_seq, f"== {cmds[-1].seq}")
