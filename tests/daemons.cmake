@@ -118,7 +118,12 @@ if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay)
   ismpc_daemon_test(daemon_timing_hrp4 7739 120 test_timing.sh --robot hrp4 --seconds 20)
   #    The deadline guard: HRP-4 with a budget of 10 % of the period (0.5 ms), under its slow
   #    ticks, so that those answer with the plan shifted on, and none is missed.
-  ismpc_daemon_test(daemon_timing_guard 7740 120 test_timing.sh --robot hrp4 --seconds 8
-                    --tick-budget 0.1)
-  set_tests_properties(daemon_timing_nao daemon_timing_hrp4 daemon_timing_guard PROPERTIES RUN_SERIAL ON)
+  #    Not in the sanitizer build: there a tick is ten times slower, a 0.5 ms budget guards nearly
+  #    every tick, and the shifted plans run out (ISMPC_MPC_MAX_SHIFTED) into 60-220 ms solves.
+  set_tests_properties(daemon_timing_nao daemon_timing_hrp4 PROPERTIES RUN_SERIAL ON)
+  if(NOT ISMPC_SANITIZE)
+    ismpc_daemon_test(daemon_timing_guard 7740 120 test_timing.sh --robot hrp4 --seconds 8
+                      --tick-budget 0.1)
+    set_tests_properties(daemon_timing_guard PROPERTIES RUN_SERIAL ON)
+  endif()
 endif()
