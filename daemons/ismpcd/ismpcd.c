@@ -957,12 +957,12 @@ static void run_realtime(ismpcd_t *d)
         double start, done;
         wait_for_state(d, release);
         start = mono_us();
-        if (start >= next_status) {
-            publish_status(d);
-            next_status = start + (d->gait ? d->stats_interval * 1e6 : READY_PERIOD_US);
-        }
         if (!d->gait && !d->open_loop && !d->have_state) {
             /* closed loop: the generator starts where the first state puts the robot */
+            if (start >= next_status) {
+                publish_status(d);
+                next_status = start + READY_PERIOD_US;
+            }
             release = start + period;
             continue;
         }
@@ -976,6 +976,10 @@ static void run_realtime(ismpcd_t *d)
         if (done - start > period) {
             d->deadline_misses++;
             raise_fault(d, ISMPC_STATUS_T_FAULT_DEADLINE);
+        }
+        if (done >= next_status) { /* after the tick: the status is not part of its deadline */
+            publish_status(d);
+            next_status = done + d->stats_interval * 1e6;
         }
         release = start + FALLBACK_PERIODS * period;
     }
