@@ -58,7 +58,7 @@ bench: build
 	@echo; echo "== LCM: lockstep answer latency (state published -> plan received, simd's clock)"
 	@tests/daemons/bench_latency.sh $(RELEASE)
 	@echo; echo "== real time: HRP-4 at 200 Hz for 20 s (deadline 5 ms per tick)"
-	@cd $(RELEASE) && ctest -R daemon_timing_hrp4 -V 2>&1 | grep -E 'ok |FAIL|info ' || true
+	@cd $(RELEASE) && ctest -R 'daemon_timing_hrp4|daemon_timing_guard' -V 2>&1 | grep -E 'ok |FAIL|info ' || true
 	@echo; echo "== simulation: real-time factor and physics step (ODE plant, lockstep, ismpcd in the loop)"
 	@tests/sim/bench_sim.sh $(RELEASE)
 	@echo; echo "== randomized walk battery, lockstep (ODE robots, the shipped configuration, seed 1)"

@@ -121,9 +121,12 @@ if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay)
   #    Not in the sanitizer build: there a tick is ten times slower, a 0.5 ms budget guards nearly
   #    every tick, and the shifted plans run out (ISMPC_MPC_MAX_SHIFTED) into 60-220 ms solves.
   set_tests_properties(daemon_timing_nao daemon_timing_hrp4 PROPERTIES RUN_SERIAL ON)
+  #    In make bench, not make test: with a 0.5 ms budget a single late release of the process on
+  #    a shared machine is a miss (3 in 1610 ticks seen in one of four fresh-clone runs); the guard's
+  #    behaviour is asserted deterministically by the unit tests (a clock that ticks per reading).
   if(NOT ISMPC_SANITIZE)
     ismpc_daemon_test(daemon_timing_guard 7740 120 test_timing.sh --robot hrp4 --seconds 8
                       --tick-budget 0.1)
-    set_tests_properties(daemon_timing_guard PROPERTIES RUN_SERIAL ON)
+    set_tests_properties(daemon_timing_guard PROPERTIES RUN_SERIAL ON LABELS "daemons;bench")
   endif()
 endif()
