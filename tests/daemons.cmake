@@ -9,16 +9,16 @@
 # Artefacts (log.lcm, each process's stdout/stderr, the checker's report) stay in
 # <build>/daemon-tests/<test>/. All tests carry the label `daemons` (ctest -L daemons).
 #
-# Every daemon test is RUN_SERIAL: lcm-logger 1.3.1 loses messages when starved, and the timing
-# tests would see other load as deadline misses.
+# Every daemon test is RUN_SERIAL: the timing and real-time tests would see other load as
+# deadline misses, and the lockstep walks' commands (ismpc-cmd, in robot time) land on time.
 
-if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay)
+if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay AND TARGET ismpc-record)
   set(dt_src ${CMAKE_CURRENT_SOURCE_DIR}/tests/daemons)
   set(dt_out ${CMAKE_CURRENT_BINARY_DIR}/daemon-tests)
   set(dt_python ${CMAKE_CURRENT_SOURCE_DIR}/.venv/bin/python)
   set(dt_common
     --ismpcd $<TARGET_FILE:ismpcd> --simd $<TARGET_FILE:simd> --cmd $<TARGET_FILE:ismpc-cmd>
-    --replay $<TARGET_FILE:ismpc-replay> --python ${dt_python} --types ${ISMPC_LCMGEN}/python
+    --replay $<TARGET_FILE:ismpc-replay> --record $<TARGET_FILE:ismpc-record> --python ${dt_python} --types ${ISMPC_LCMGEN}/python
     --src ${CMAKE_CURRENT_SOURCE_DIR})
   # ctest's own bound on a test (s); the drivers' waits are x20 in the sanitizer build, so is this
   set(dt_timeout_scale 1)
@@ -32,10 +32,7 @@ if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay)
     add_test(NAME ${name}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/netns-run ${dt_src}/${script}
                      --out ${dt_out}/${name} ${dt_common} ${ARGN})
-    # RUN_SERIAL: lcm-logger 1.3.1 drops messages when its process is starved for a few tens of
-    # ms (LCM's per-subscription queue holds 30 messages; a lockstep walk publishes ~1600 per
-    # second), which the checks would report as missing states. Alone on the machine (and with
-    # the daemons at nice 10, see lib.sh) it keeps up.
+    # RUN_SERIAL: see the top of this file
     set_tests_properties(${name} PROPERTIES ENVIRONMENT "ISMPC_LCM_PORT=${port}"
                          SKIP_RETURN_CODE 77 TIMEOUT ${t} LABELS daemons RUN_SERIAL ON)
   endfunction()
@@ -69,6 +66,9 @@ if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay)
 
   # 4. ismpcd killed mid-walk and restarted; simd waits and republishes
   ismpc_daemon_test(daemon_restart 7737 120 test_restart.sh)
+
+  # 5. the recorder every test reads keeps a burst whole while it is stopped for 0.5 s
+  ismpc_daemon_test(daemon_record 7757 60 test_record.sh)
 
   # 6. the fault battery: one test per fault a fuzzing campaign found (daemons/README.md has the
   #    fault table). ismpcd's cases: drive_faults.py plays the robot and checks ismpcd's own

@@ -40,7 +40,7 @@ if(ISMPC_HAVE_RENDER)
                        LABELS render)
 
   # render_live: --live on a running simulation (ismpcd + simd, ODE HRP-4) inside netns-run, its
-  # pictures against those of the recorded log; RUN_SERIAL like the daemon tests (lcm-logger)
+  # pictures against those of the recorded log; RUN_SERIAL like the daemon tests
   if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd)
     math(EXPR t "120 * ${dt_timeout_scale}")
     add_test(NAME render_live

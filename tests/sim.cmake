@@ -1,13 +1,13 @@
 # Closed-loop scenario tests (tests/sim/, included from the ISMPC_TESTS block of CMakeLists.txt):
 # ismpcd --lockstep + simd --lockstep --plant ${sim_plant} + ismpc-cmd --scenario, recorded by
-# lcm-logger and checked by tests/sim/check_closed_loop.py (no fall, CoM tracking, ZMP in the
+# ismpc-record and checked by tests/sim/check_closed_loop.py (no fall, CoM tracking, ZMP in the
 # support polygon, feet landing on the planned footsteps, where the robot ends; see
 # tests/sim/README.md). One test per scenario, sim_<scenario>, and one push test per robot,
 # sim_push_<robot>. Label `sim` (ctest -L sim). Artefacts in <build>/sim-tests/<test>/.
 #
 # As the daemon tests (tests/daemons.cmake): each driver runs in tools/netns-run (a private
 # network namespace, exit 77 = skip), with its own ISMPC_LCM_PORT (7760 + n), RUN_SERIAL
-# (lcm-logger 1.3.1 loses messages when starved), ISMPC_SANITIZED=1 scales the drivers' waits
+# (the real-time runs must have the machine), ISMPC_SANITIZED=1 scales the drivers' waits
 # and dt_timeout_scale this file's timeouts by 20.
 #
 # Three sets of the 14 scenarios (NAO: circle, diagonal, forward, forward_backward, l, pause,
@@ -25,14 +25,14 @@
 # open-loop ODE runs below; the closed-loop ones that do not pass yet (sim_ode_closed_failing)
 # keep the label `known_failing`.
 
-if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay)
+if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay AND TARGET ismpc-record)
   set(sim_src ${CMAKE_CURRENT_SOURCE_DIR}/tests/sim)
   set(sim_scn ${CMAKE_CURRENT_SOURCE_DIR}/tests/scenarios)
   set(sim_out ${CMAKE_CURRENT_BINARY_DIR}/sim-tests)
   set(sim_python ${CMAKE_CURRENT_SOURCE_DIR}/.venv/bin/python)
   set(sim_common
     --ismpcd $<TARGET_FILE:ismpcd> --simd $<TARGET_FILE:simd> --cmd $<TARGET_FILE:ismpc-cmd>
-    --replay $<TARGET_FILE:ismpc-replay> --python ${sim_python} --types ${ISMPC_LCMGEN}/python
+    --replay $<TARGET_FILE:ismpc-replay> --record $<TARGET_FILE:ismpc-record> --python ${sim_python} --types ${ISMPC_LCMGEN}/python
     --src ${CMAKE_CURRENT_SOURCE_DIR})
   set(sim_timeout_scale 1)
   if(ISMPC_SANITIZE)

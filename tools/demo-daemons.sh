@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # make demo, daemon part: ismpcd + simd in lockstep walk a scenario's command sequence played by
-# ismpc-cmd, lcm-logger records every channel, ismpc-plot draws the log; with the ODE plant,
+# ismpc-cmd, ismpc-record records every channel, ismpc-plot draws the log; with the ODE plant,
 # ismpc-render also draws a stroboscopic view of the robot.
 # Runs itself inside tools/netns-run (a private network namespace: nothing leaves this machine).
 #   tools/demo-daemons.sh BUILD_DIR OUT_DIR [--plant lip|ode] [--open-loop] SCENARIO...
@@ -33,7 +33,7 @@ for scn in "$@"; do
   log="$out/daemons_$tag.lcm"
   echo "== daemons: $name ($robot, lockstep, $plant plant${open_loop[*]:+, ismpcd open loop})"
   rm -f "$log"
-  /usr/bin/lcm-logger --lcm-url="$LCM_DEFAULT_URL" -f -q "$log" &
+  "$build/ismpc-record" -f -q "$log" &
   logger=$!
   "$build/ismpcd" --lockstep "${open_loop[@]}" --robot "$robot" -q &
   gait=$!
@@ -44,8 +44,7 @@ for scn in "$@"; do
   wait "$cmd" || true
   kill -TERM "$gait" 2>/dev/null || true
   wait "$gait" || true
-  sleep 0.4 # lcm-logger 1.3.1 drops what it has queued when signalled: let it flush first
-  kill -INT "$logger" 2>/dev/null || true
+  kill -INT "$logger" 2>/dev/null || true # it writes everything received, then exits
   wait "$logger" || true
   [ "$rc" -eq 0 ] || { echo "demo: simd ended with exit code $rc on $name" >&2; exit "$rc"; }
   "$build/ismpc-plot" "$log" -o "$out/daemons_$tag" --title "$name: ismpcd + simd ($plant), lockstep"

@@ -338,7 +338,7 @@ def parse_args(argv):
         prog=PROG,
         description="Plot an LCM log of a walk: OUT_top.png, OUT_xy.png, OUT_timing.png.",
         epilog="Exit: 0 written, 2 bad input (nothing written).")
-    parser.add_argument("log", metavar="LOG", help="LCM log (lcm-logger)")
+    parser.add_argument("log", metavar="LOG", help="LCM log (ismpc-record or lcm-logger)")
     parser.add_argument("-o", "--out", required=True, metavar="OUT_PREFIX",
                         help="output prefix: writes OUT_PREFIX_{top,xy,timing}.png")
     parser.add_argument("--types", default=DEFAULT_TYPES, metavar="DIR",

@@ -1,11 +1,16 @@
 # The LCM tools (included by the top-level CMakeLists.txt when present):
 #   ismpc-cmd     gait commands: one command, a scenario's schedule in robot time, or stdin
+#   ismpc-record  the bus recorded into an LCM log without dropping messages (lcm-logger's format)
 #   ismpc-replay  a recorded log fed to a fresh ismpcd in lockstep, its plans compared bit by bit
 #   ismpc-plot    wrapper script: the venv's Python on tools/ismpc_plot.py with this build's types
 # tools/netns-run (a script, nothing to build) runs any of them in a private network namespace.
 
 add_executable(ismpc-cmd tools/ismpc_cmd.c)
 target_link_libraries(ismpc-cmd ismpc_toolsupport ismpc_lcmtypes)
+
+add_executable(ismpc-record tools/ismpc_record.c)
+target_compile_definitions(ismpc-record PRIVATE _POSIX_C_SOURCE=200809L)
+target_link_libraries(ismpc-record ismpc_lcmtypes)
 
 add_executable(ismpc-replay tools/ismpc_replay.c)
 target_compile_definitions(ismpc-replay PRIVATE _POSIX_C_SOURCE=200809L)

@@ -32,7 +32,7 @@ END_TOL = 0.1  # m, see the module docstring
 REST_SPEED = 0.01  # m/s: "at rest" at the end
 FIRST_CMD_TICKS = 10  # the first command applied within this many ticks of the start
 # Fraction of the states / plans the recording may miss (as tests/sim/check_closed_loop.py).
-RECORDER_LOSS = 0.25
+RECORDER_LOSS = 0.0
 
 
 def read_scenario(path):
@@ -87,8 +87,8 @@ def main():
                    f"{len(states)} states, {len(plans)} plans", "> 0 each"):
         return c.done()
 
-    # lcm-logger may lose messages on a busy machine (a burst of 37 was seen): the protocol is
-    # checked from the daemons' own counters below, and the log's losses are reported, not failed
+    # the protocol from the log (which ismpc-record keeps whole) and from the daemons' own
+    # counters below
     n = lcmtest.check_lockstep(c, log, max_recorder_loss=RECORDER_LOSS)
     ticks = round(args.duration / PRESETS[args.robot]["delta"])
     sim_status = log.last_status("simd")

@@ -120,7 +120,7 @@ def main():
     while step[0] < len(schedule) and time.monotonic() - last_rx[0] < args.timeout:
         bus.handle_timeout(100)
     # stay until the walk is over: exiting (interpreter teardown) while the lockstep pair runs
-    # competes with lcm-logger for the CPU
+    # competes with the recorder for the CPU
     while time.monotonic() - last_rx[0] < 0.5:
         bus.handle_timeout(100)
     with open(args.manifest, "w") as f:

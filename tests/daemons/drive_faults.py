@@ -6,7 +6,7 @@ on ISMPC_STATE and waits for the plan answering each. Between them it sends the 
 case (below), and at the end it waits for an ismpcd status that has received every message sent
 (status_t.msgs_rx), then checks ismpcd's own counters against what was sent: the fault counts per
 code, msgs_dropped, the ticks, that every good state was answered by one plan and no bad one, that
-every plan is finite, and that ismpcd is still RUNNING. No lcm-logger: nothing is counted from a
+every plan is finite, and that ismpcd is still RUNNING. No recorder: nothing is counted from a
 recording that may lose messages.
 
 Cases (the defects a fuzzing campaign found):

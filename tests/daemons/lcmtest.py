@@ -5,7 +5,7 @@
 - The bus: bus_url() is LCM_DEFAULT_URL (set by tools/netns-run; refused when missing, so that
   nothing here ever talks on the host's network) with a larger receive buffer, because the
   lockstep runs publish thousands of messages a second.
-- Logs: Log reads an lcm-logger file, decodes every ISMPC_* channel with its type and counts
+- Logs: Log reads an LCM log file (ismpc-record, lcm-logger), decodes every ISMPC_* channel with its type and counts
   what does not decode.
 - Checks: Checks.check() prints one line per assertion, with the measured value and the bound,
   and Checks.done() gives the exit status (0 all passed, 1 some failed).
@@ -65,7 +65,7 @@ class Event:
 
 
 class Log:
-    """An lcm-logger file, decoded.
+    """An LCM log file, decoded.
 
     events: every event of an ISMPC_* channel in log order; by_channel[ch]: the decoded ones;
     undecodable[ch]: how many did not decode (msg None in events); unknown: other channels.
@@ -80,7 +80,7 @@ class Log:
         self.undecodable = {ch: 0 for ch in types}
         self.unknown = {}
         if not os.path.isfile(path) or os.path.getsize(path) == 0:
-            raise SystemExit(f"lcmtest: {path}: no log (was lcm-logger running?)")
+            raise SystemExit(f"lcmtest: {path}: no log (was the recorder running?)")
         for ev in lcm.EventLog(path, "r"):
             t = types.get(ev.channel)
             if t is None:
@@ -168,8 +168,8 @@ def check_lockstep(c, log, allow_repeated=(), max_recorder_loss=0.0):
     allow_repeated: state seqs that may be published more than once (simd's republication while
     it waits for a restarted ismpcd); every other seq must appear once.
     max_recorder_loss: fraction of the states (and of the plans) that may be missing from the log
-    (0: none). lcm-logger 1.3.1 drops messages when it is starved of CPU for a few tens of ms; a
-    caller that allows it must check the protocol from the daemons' own statuses too (simd in
+    (0: none; a recorder that drops messages, as lcm-logger 1.3.1 does when starved of CPU for a
+    few tens of ms, needs more). A caller that allows it must check the protocol from the daemons' own statuses too (simd in
     lockstep faults every state it does not get its answer to: check_final_faults). With a loss,
     what is in the log must still be consistent: states and answers strictly increasing, nothing
     answered twice, nothing answered that simd did not publish as far as the log shows.
@@ -188,7 +188,7 @@ def check_lockstep(c, log, allow_repeated=(), max_recorder_loss=0.0):
     allowed = int(max_recorder_loss * n)
     if max_recorder_loss > 0.0 and (lost_states or lost_plans):
         print(f"info: the log misses {lost_states} of {n} states and {lost_plans} plans "
-              f"(lcm-logger dropped them); allowed: {allowed} each, the protocol is checked "
+              f"(the recorder dropped them); allowed: {allowed} each, the protocol is checked "
               "from the daemons' statuses")
     c.check("states are seq 0..N-1 without gaps" +
             (" (but for the recorder's losses)" if max_recorder_loss else ""),

@@ -2,11 +2,11 @@
 #
 # A driver runs inside tools/netns-run (ctest starts it so; it refuses to run elsewhere), starts
 # the daemons bounded by their own --duration and a timeout(1) wrapper, waits for READY by
-# reading status messages (lcmwait.py), records the bus with Debian's lcm-logger and hands the
+# reading status messages (lcmwait.py), records the bus with ismpc-record and hands the
 # log to a Python checker that prints each measured value against its bound.
 #
 # Common options (from tests/daemons.cmake): --out DIR (artefacts; emptied first) --ismpcd P
-# --simd P --cmd P --replay P --python P (the venv's) --types DIR (<build>/lcmgen/python)
+# --simd P --cmd P --replay P --record P --python P (the venv's) --types DIR (<build>/lcmgen/python)
 # --src DIR (the source tree). Anything else is left in ARGS for the driver.
 # Environment: ISMPC_SANITIZED=1 (sanitizer build): every timeout x20 (SCALE).
 # Exit status of a driver: 0 pass, 1 fail, 2 set-up error; never 77 (reserved for netns-run's
@@ -16,7 +16,7 @@ set -u
 
 HERE=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 TEST_NAME=$(basename "$0" .sh)
-OUT= ISMPCD= SIMD= CMD= REPLAY= PY= TYPES= SRC=
+OUT= ISMPCD= SIMD= CMD= REPLAY= RECORD= PY= TYPES= SRC=
 ARGS=()
 while [ $# -gt 0 ]; do
     case "$1" in
@@ -25,6 +25,7 @@ while [ $# -gt 0 ]; do
     --simd) SIMD=$2; shift 2 ;;
     --cmd) CMD=$2; shift 2 ;;
     --replay) REPLAY=$2; shift 2 ;;
+    --record) RECORD=$2; shift 2 ;;
     --python) PY=$2; shift 2 ;;
     --types) TYPES=$2; shift 2 ;;
     --src) SRC=$2; shift 2 ;;
@@ -70,10 +71,9 @@ require_files() {
 prepare() {
     require_netns
     [ -n "$OUT" ] || setup_error "--out DIR missing"
-    require_files "$PY" "$TYPES"
+    require_files "$PY" "$TYPES" "$RECORD"
     rm -rf "$OUT" && mkdir -p "$OUT" || setup_error "cannot create $OUT"
     LOG="$OUT/log.lcm"
-    LOG_URL="$LCM_DEFAULT_URL$(case "$LCM_DEFAULT_URL" in *\?*) echo '&' ;; *) echo '?' ;; esac)recv_buf_size=4194304"
     say "artefacts in $OUT; LCM $LCM_DEFAULT_URL; timeouts x$SCALE"
     trap on_exit EXIT
 }
@@ -82,11 +82,8 @@ prepare() {
 # KILL 5 s later); stdout and stderr in $OUT/NAME.{out,err}; the pid (timeout's, which passes
 # INT and TERM on to CMD) in PID_NAME. With NICE=N in the environment, at that niceness.
 #
-# Lockstep daemons run at NICE=$LOCKSTEP_NICE: the pair runs flat out, thousands of messages a
-# second, and lcm-logger 1.3.1 loses messages whenever its dispatching thread falls 30 messages
-# behind (liblcm's fixed per-subscription queue, lcm.c default_max_num_queued_messages = 30,
-# which lcm-logger never raises; the kernel socket shows no drops, see udp-sockets.txt). Run
-# below the logger (and below ismpc-cmd, whose commands then land on time), they let it keep up.
+# Lockstep daemons run at NICE=$LOCKSTEP_NICE: the pair runs flat out, and below ismpc-cmd its
+# commands land on time (in robot time) even on a loaded machine.
 LOCKSTEP_NICE=10
 BG_NAMES=()
 start() {
@@ -153,24 +150,17 @@ stop() {
     finish "$name" "${@:-0}"
 }
 
+# the recorder: ismpc-record, which queues what it cannot write yet instead of dropping it
+# (lcm-logger 1.3.1 drops past 30 queued messages, i.e. whenever it is starved for a few tens of
+# ms during a lockstep walk, and discards its queue when signalled)
 start_logger() {
-    start logger 120 /usr/bin/lcm-logger --lcm-url="$LOG_URL" -c 'ISMPC_.*' -f -q "$LOG"
+    start logger 120 "$RECORD" -c 'ISMPC_.*' -f "$LOG"
 }
 
-# lcm-logger 1.3.1 drops what it has queued when signalled: 400 ms (>= its 100 ms flush
-# interval plus margin) after the last message first
+# the recorder writes everything it has received before it exits (it drains until the bus has
+# been quiet for 100 ms); the kernel's per-socket drop counts are kept for diagnosis
 stop_logger() {
-    # lcm-logger drops what it has queued when signalled: wait until the log stops growing (it
-    # has written what the kernel buffered), at most 10 s (scaled)
-    local size=-1 now stable=0 end
-    end=$(awk -v n="$(date +%s.%N)" -v s="$(scaled 10)" 'BEGIN { printf "%.3f", n + s }')
-    while [ "$stable" -lt 2 ] && awk -v n="$(date +%s.%N)" -v e="$end" 'BEGIN { exit !(n < e) }'; do
-        sleep 0.2
-        now=$(stat -c %s "$LOG" 2>/dev/null || echo 0)
-        if [ "$now" = "$size" ]; then stable=$((stable + 1)); else stable=0; fi
-        size=$now
-    done
-    cat /proc/net/udp >"$OUT/udp-sockets.txt" 2>/dev/null # "drops": the kernel's, per socket
+    cat /proc/net/udp >"$OUT/udp-sockets.txt" 2>/dev/null
     stop logger INT 0
 }
 
@@ -186,14 +176,14 @@ wait_status() {
     tail -n 1 "$OUT/waits.out"
 }
 
-# wait_logging [SECONDS]: the log file has data, i.e. lcm-logger is subscribed and writing
+# wait_logging [SECONDS]: the log file has data, i.e. the recorder is subscribed and writing
 wait_logging() {
     local secs end
     secs=$(scaled "${1:-5}")
     end=$(awk -v n="$(date +%s.%N)" -v s="$secs" 'BEGIN { printf "%.3f", n + s }')
     until [ -s "$LOG" ]; do
         if awk -v n="$(date +%s.%N)" -v e="$end" 'BEGIN { exit !(n > e) }'; then
-            fail "lcm-logger wrote nothing to $LOG within $secs s"
+            fail "ismpc-record wrote nothing to $LOG within $secs s"
             return 1
         fi
         sleep 0.05

@@ -1,6 +1,6 @@
 #!/bin/bash
 # walk_lockstep: ismpcd --lockstep and simd --lockstep (LIP plant) walk a scenario played by
-# ismpc-cmd, everything recorded by lcm-logger; check_walk.py checks the log (every state answered
+# ismpc-cmd, everything recorded by ismpc-record; check_walk.py checks the log (every state answered
 # by one plan in order, no decode errors, no faults, QPs solved, never fallen, the final CoM
 # against the scenario's template displacement).
 # Usage: test_walk.sh COMMON-OPTIONS --robot nao|hrp4 --scenario FILE --duration SEC

@@ -1,14 +1,14 @@
 #!/bin/bash
 # render_live: ismpc-render --live on a running simulation. ismpcd --lockstep (closed loop) and simd
 # --lockstep --plant ode walk HRP-4 forward for 3.5 s (ismpc-cmd playing hrp4_forward_backward),
-# recorded by lcm-logger, while two renderers listen:
+# recorded by ismpc-record, while two renderers listen:
 #   - snapshots at 1 s and 2.5 s and a composite up to 3 s (--at, --strobe, --to): it stops by
 #     itself once the robot time reaches 3 s;
 #   - a composite of the whole walk (--strobe without --to): it stops 1 s after the last state.
 # Checks: both exit 0 with their PNGs, none blank, the robot drawn (its pixels' colours); the
 # pictures of the running simulation match those drawn from its recorded log (at most
-# MAX_DIFFER_FRACTION of the pixels differ: a state lcm-logger lost moves a path segment; with
-# nothing lost they are identical); and with no simulation running, --live --wait 1 is a clear
+# MAX_DIFFER_FRACTION of the pixels differ: a state missing from the recording would move a
+# path segment; with nothing lost they are identical); and with no simulation running, --live --wait 1 is a clear
 # error naming the channel, exit 2, no file left.
 # Usage: test_render_live.sh COMMON-OPTIONS --render ISMPC_RENDER --png-check PNG_CHECK
 # (COMMON-OPTIONS: see tests/daemons/lib.sh). Run inside tools/netns-run.

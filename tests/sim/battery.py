@@ -105,7 +105,7 @@ def run_walk(args, index, out_root):
     cmd = ([] if in_private_netns() else [os.path.join(SRC, "tools", "netns-run")]) + [
         os.path.join(HERE, driver), "--out", os.path.join(out, "run"),
         "--ismpcd", f"{b}/ismpcd", "--simd", f"{b}/simd", "--cmd", f"{b}/ismpc-cmd",
-        "--replay", f"{b}/ismpc-replay", "--python", sys.executable, "--types", f"{b}/lcmgen/python",
+        "--replay", f"{b}/ismpc-replay", "--record", f"{b}/ismpc-record", "--python", sys.executable, "--types", f"{b}/lcmgen/python",
         "--src", SRC, "--robot", args.robot, "--scenario", scn, "--plant", args.plant]
     t0 = time.monotonic()
     p = subprocess.run(cmd, capture_output=True, text=True)

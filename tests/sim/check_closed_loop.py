@@ -51,12 +51,11 @@ ROBOTS = {r: {"sole": (ismpc_robot.figures(r)["sole_length"], ismpc_robot.figure
           for r in ismpc_robot.ROBOTS}
 
 # ---- bounds -------------------------------------------------------------------------------------
-# Fraction of the states / plans the recording may miss (lcm-logger 1.3.1 loses messages when it
-# is starved of CPU: a lockstep run publishes up to ~2000 messages per s of wall time, and a busy
-# machine starves it for tenths of a second). The protocol is checked from the daemons' own
-# counters (simd's ticks and lockstep timeouts, ismpcd's ticks, both daemons' faults and dropped
-# messages), never from the recording; the metrics below use what the log holds.
-RECORDER_LOSS = 0.25
+# Fraction of the states / plans the recording may miss: none. ismpc-record queues what it
+# cannot write yet (tests/daemons/test_record.sh), so a gap in the log is a message that was not
+# published; the recorder's stderr (logger.err) names any datagram the kernel dropped. Survival
+# and the protocol's counts come from the daemons' own counters as well.
+RECORDER_LOSS = 0.0
 # Real time: the fraction of simd's ticks that may start late or get no fresh plan because the
 # process was scheduled late (no real-time priorities inside the test's user namespace; one
 # such tick in 1600 was seen on an otherwise idle 2-core machine). ismpcd's own overruns stay 0.
@@ -423,9 +422,8 @@ def main():
     t_last = run.t[run.seqs[-1]]
 
     # protocol, health, fall
-    # the recording may miss a few messages (lcm-logger starved on a loaded machine): the
-    # protocol itself is simd's own fault counters (check_final_faults below: no lockstep
-    # timeout, nothing dropped) and its tick count
+    # the protocol from the log, and from simd's own fault counters (check_final_faults below:
+    # no lockstep timeout, nothing dropped) and its tick count
     if args.realtime:
         n = len(run.seqs)
     else:
@@ -439,9 +437,8 @@ def main():
     # DCM makes it infeasible, within pullback_max): hard-feasible plans, reported, not failed
     pulled_plans = [p for p in log.plans() if p.pullback_dcm > 0.0]
     pulled = [p.pullback_dcm for p in pulled_plans]
-    # survival from simd itself (its exit status, its own tick count, its fall fault), so that a
-    # message lcm-logger lost cannot turn a walk into a fall; the log's completeness is checked
-    # by check_lockstep above
+    # survival from simd itself (its exit status, its own tick count, its fall fault) as well as
+    # from the states' flags; the log's completeness is checked by check_lockstep above
     sim = log.last_status("simd")
     sim_ticks = sim.ticks if sim is not None else n
     sim_fell = sim is not None and sim.fault_count[ismpc.status_t.FAULT_FALL] > 0

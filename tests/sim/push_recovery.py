@@ -74,7 +74,7 @@ class Runner:
     def __init__(self, args):
         b = os.path.abspath(args.build)
         self.common = ["--ismpcd", f"{b}/ismpcd", "--simd", f"{b}/simd", "--cmd", f"{b}/ismpc-cmd",
-                       "--replay", f"{b}/ismpc-replay", "--python", sys.executable,
+                       "--replay", f"{b}/ismpc-replay", "--record", f"{b}/ismpc-record", "--python", sys.executable,
                        "--types", f"{b}/lcmgen/python", "--src", SRC]
         self.simd = f"{b}/simd"
         self.out = os.path.abspath(args.out)

@@ -1,7 +1,7 @@
 #!/bin/bash
 # run_closed_loop: one closed-loop scenario run. ismpcd --lockstep and simd --lockstep (plant
 # --plant: lip, or ode with a robot model) walk a scenario played by ismpc-cmd, with optional
-# pushes, everything recorded by lcm-logger; check_closed_loop.py checks the log (protocol, no
+# pushes, everything recorded by ismpc-record; check_closed_loop.py checks the log (protocol, no
 # fall, CoM tracking, ZMP in the support polygon, feet landing on the planned footsteps, where
 # the robot ends) and writes OUT/result.json.
 #

@@ -2,7 +2,7 @@
 # run_realtime: one real-time closed-loop run, as a user starts the daemons: ismpcd --robot R and
 # simd --robot R --plant P without --lockstep (ismpcd ticks on its own timer at 1/delta on the
 # latest state, simd paces its physics to the wall clock), ismpc-cmd playing the scenario's
-# commands in robot time, everything recorded by lcm-logger; check_closed_loop.py --realtime
+# commands in robot time, everything recorded by ismpc-record; check_closed_loop.py --realtime
 # checks the log (no fall, no soft fallback, no deadline miss in ismpcd, every simd tick given a
 # fresh plan, the CoM tracking, ZMP, landing and end checks of the lockstep runs) and writes
 # OUT/result.json. Both daemons load the robot's configuration (models/<robot>/*.conf) themselves.
