@@ -125,4 +125,11 @@ if(ISMPC_TESTS)
   add_test(NAME tools_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_tools.sh
            $<TARGET_FILE:ismpc-plan> $<TARGET_FILE:ismpc-qpsolve> ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(tools_cli PROPERTIES TIMEOUT 600)
+  # The offline plot script (tools/ismpc_plot_plan.py) on small synthetic runs.
+  add_test(NAME plot_plan COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_plot.sh
+           ${CMAKE_CURRENT_SOURCE_DIR}/.venv/bin/python ${CMAKE_CURRENT_SOURCE_DIR}/tools/ismpc_plot_plan.py)
+  set_tests_properties(plot_plan PROPERTIES TIMEOUT 300)
+  # make test's ctest wrapper: a skipped test fails the run unless allowed
+  add_test(NAME run_ctest_skips COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_run_ctest.sh
+           ${CMAKE_CURRENT_SOURCE_DIR}/tests/run_ctest.sh ${CMAKE_CURRENT_BINARY_DIR}/run-ctest-test)
 endif()

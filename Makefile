@@ -1,6 +1,7 @@
 # Thin user-facing wrapper around CMake. Every verb installs what is missing and builds first.
 #   make test    unit, scenario, daemon and simulation tests, release build and an ASan/UBSan
-#                build (tests labelled known_failing are left out; make report runs them)
+#                build (known failures run with WILL_FAIL; a skipped test fails the run unless
+#                ISMPC_ALLOW_SKIP names it, see tests/run_ctest.sh)
 #   make demo    the main job: the paper's Sims 2 and 4 and HRP-4's cusp walk on the LIP, then
 #                ismpcd + simd walking commands over LCM (LIP plant; then the simulated NAO and
 #                HRP-4 in ODE, closed loop on the shipped configuration), recorded, plotted and
@@ -39,13 +40,11 @@ asan: deps
 
 test: build asan
 	@echo "== tests (release build)"
-	@cd $(RELEASE) && ctest --output-on-failure -j $(JOBS) -LE 'bench|known_failing'; rc=$$?; \
+	@tests/run_ctest.sh $(RELEASE) --output-on-failure -j $(JOBS) -LE bench; rc=$$?; \
 	  cd $(CURDIR) && .venv/bin/python tools/ismpc_report.py --build $(RELEASE) >/dev/null; exit $$rc
 	@echo "   report of this run: $(RELEASE)/report/index.html"
 	@echo "== tests (AddressSanitizer + UBSan build; the ODE scenario runs only in the release build)"
-	@cd $(ASAN) && ISMPC_SANITIZED=1 ctest --output-on-failure -j $(JOBS) -LE 'bench|known_failing|sim_ode'
-	@echo "== plot tool"
-	@tests/test_plot.sh .venv/bin/python tools/ismpc_plot_plan.py
+	@ISMPC_SANITIZED=1 tests/run_ctest.sh $(ASAN) --output-on-failure -j $(JOBS) -LE 'bench|sim_ode'
 
 bench: build
 	@$(RELEASE)/ismpc-bench

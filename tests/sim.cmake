@@ -22,8 +22,8 @@
 #                            controller's gains),
 #                            and the push tests sim_ode_push_<robot>.
 # Known failures run with WILL_FAIL (a fix shows as a failure to remove from the list): the
-# open-loop ODE runs below; the closed-loop ones that do not pass yet (sim_ode_closed_failing)
-# keep the label `known_failing`.
+# open-loop ODE runs below and the closed-loop ones that do not pass yet
+# (sim_ode_closed_failing).
 
 if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay AND TARGET ismpc-record)
   set(sim_src ${CMAKE_CURRENT_SOURCE_DIR}/tests/sim)
@@ -79,13 +79,12 @@ if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay AN
       set_tests_properties(sim_ode_open_${scenario} PROPERTIES WILL_FAIL ON)
     endif()
     math(EXPR sim_port "${sim_port} + 1")
-    set(labels "sim;sim_ode")
-    if(scenario IN_LIST sim_ode_closed_failing)
-      set(labels "sim;sim_ode;known_failing")
-    endif()
-    ismpc_sim_test(sim_ode_${scenario} ${sim_port} ${timeout} "${labels}"
+    ismpc_sim_test(sim_ode_${scenario} ${sim_port} ${timeout} "sim;sim_ode"
                    ${sim_src}/run_closed_loop.sh --out ${sim_out}/sim_ode_${scenario} ${sim_common}
                    ${args} --plant ode)
+    if(scenario IN_LIST sim_ode_closed_failing)
+      set_tests_properties(sim_ode_${scenario} PROPERTIES WILL_FAIL ON)
+    endif()
     math(EXPR sim_port "${sim_port} + 1")
   endforeach()
 
