@@ -29,6 +29,9 @@
  * on by one tick (the MPC's own prediction, ismpc_mpc_set_deadline()), flagged QP_DEADLINE in the
  * plan and counted under FAULT_DEADLINE in the status. fault_count[FAULT_DEADLINE] counts these
  * and the overruns; deadline_misses counts the overruns alone.
+ * Scheduling (--rt-priority, default ISMPCD_DEFAULT_RT_PRIORITY in real time, off in lockstep):
+ * SCHED_FIFO for every thread, asked for before liblcm starts its receive thread; without the
+ * right to it, a warning and normal scheduling.
  *
  * Nothing is allocated and nothing is printed inside a tick: plans and statuses are encoded into
  * buffers allocated at start-up and handed to lcm_publish(); the generated *_publish() (which
@@ -49,7 +52,6 @@
 #include <getopt.h>
 #include <lcm/lcm.h>
 #include <math.h>
-#include <sched.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -69,12 +71,14 @@
 #include "ismpcd_input.h"
 #include "ismpcd_plan.h"
 #include "ismpc_qp_file.h"
+#include "ismpc_realtime.h"
 #include "ismpc_robot_conf.h"
 
 /** Most QPs --dump-qp writes. */
 #define ISMPCD_MAX_DUMPS 20
 /** The daemon's default time budget of a real-time tick's QP solves, a fraction of the period. */
 #define ISMPCD_DEFAULT_TICK_BUDGET 0.7
+#define ISMPCD_DEFAULT_RT_PRIORITY 40 /* below simd's 45: the robot's side comes first */
 
 #define EXIT_USAGE 1
 #define EXIT_INIT 2
@@ -667,7 +671,8 @@ static void usage(FILE *f)
             "      --duration SEC       exit after SEC / delta ticks (default: run until signalled)\n"
             "      --exit-on-fault      exit (code 3) when a QP cannot be solved\n"
             "      --mlock              lock memory (mlockall); a failure is a warning\n"
-            "      --rt-priority N      SCHED_FIFO priority N; a failure is a warning\n"
+            "      --rt-priority N      SCHED_FIFO priority N, 0: normal scheduling (default %d in\n"
+            "                           real time, 0 in lockstep); not permitted: a warning\n"
             "      --tick-budget F      the QP solves of a tick stop at F x the period after its\n"
             "                           release (0 < F <= 1; 0: never), and the tick answers with\n"
             "                           the last plan shifted on (plan QP_DEADLINE, FAULT_DEADLINE)\n"
@@ -680,7 +685,7 @@ static void usage(FILE *f)
             "  -q, --quiet              no start-up line\n"
             "  -h, --help               this text\n"
             "exit codes: 0 stopped, 1 usage, 2 initialisation failed, 3 fault\n",
-            ismpc_models_dir(), ISMPCD_DEFAULT_TICK_BUDGET, ISMPCD_MAX_DUMPS);
+            ismpc_models_dir(), ISMPCD_DEFAULT_RT_PRIORITY, ISMPCD_DEFAULT_TICK_BUDGET, ISMPCD_MAX_DUMPS);
 }
 
 static int parse_double(const char *opt, const char *s, double lo, double *out)
@@ -719,6 +724,7 @@ static int parse_options(ismpcd_t *d, int argc, char **argv)
     d->stats_interval = 1.0;
     d->duration = -1.0;
     d->tick_budget = -1.0;
+    d->rt_priority = -1;
     while ((c = getopt_long(argc, argv, "l:qh", opts, NULL)) != -1) {
         switch (c) {
         case 'l': d->lcm_url = optarg; break;
@@ -758,8 +764,8 @@ static int parse_options(ismpcd_t *d, int argc, char **argv)
             }
             break;
         case O_RTPRIO:
-            if (parse_double("rt-priority", optarg, 1.0, &v) || v > 99.0 || v != floor(v)) {
-                fprintf(stderr, "ismpcd: --rt-priority: '%s' is not an integer in 1..99\n", optarg);
+            if (parse_double("rt-priority", optarg, 0.0, &v) || v > 99.0 || v != floor(v)) {
+                fprintf(stderr, "ismpcd: --rt-priority: '%s' is not an integer in 0..99\n", optarg);
                 return -1;
             }
             d->rt_priority = (int)v;
@@ -775,6 +781,8 @@ static int parse_options(ismpcd_t *d, int argc, char **argv)
     }
     if (d->tick_budget < 0.0) /* lockstep runs stay reproducible unless a budget is asked for */
         d->tick_budget = d->lockstep ? 0.0 : ISMPCD_DEFAULT_TICK_BUDGET;
+    if (d->rt_priority < 0)
+        d->rt_priority = d->lockstep ? 0 : ISMPCD_DEFAULT_RT_PRIORITY;
     if (ismpcd_limits_for(d->robot, &d->lim) != 0) {
         fprintf(stderr, "ismpcd: --robot: '%s' is not a robot (nao | hrp4)\n", d->robot);
         return -1;
@@ -856,6 +864,19 @@ static int setup(ismpcd_t *d)
     snprintf(d->ch_state, sizeof d->ch_state, "%sSTATE", d->prefix);
     snprintf(d->ch_plan, sizeof d->ch_plan, "%sPLAN", d->prefix);
     snprintf(d->ch_status, sizeof d->ch_status, "%sSTATUS_ISMPCD", d->prefix);
+    if (d->mlock) {
+        if (mlockall(MCL_CURRENT | MCL_FUTURE) != 0)
+            fprintf(stderr, "ismpcd: warning: --mlock: mlockall failed: %s\n", strerror(errno));
+    }
+    { /* before lcm_create(): liblcm's receive thread inherits it */
+        char why[128];
+        if (ismpc_rt_enter(d->rt_priority, why, sizeof why) != 0) {
+            fprintf(stderr, "ismpcd: warning: SCHED_FIFO priority %d: %s; normal scheduling (a "
+                            "loaded machine can delay ticks past their deadline)\n",
+                    d->rt_priority, why);
+            d->rt_priority = 0;
+        }
+    }
     d->lcm = lcm_create(d->lcm_url);
     if (!d->lcm) {
         fprintf(stderr, "ismpcd: cannot create LCM on '%s' (udpm needs a multicast route: "
@@ -881,17 +902,6 @@ static int setup(ismpcd_t *d)
             }
             lcm_subscription_set_queue_capacity(sp, 8); /* a sample is enough to notice */
         }
-    }
-    if (d->mlock) {
-        if (mlockall(MCL_CURRENT | MCL_FUTURE) != 0)
-            fprintf(stderr, "ismpcd: warning: --mlock: mlockall failed: %s\n", strerror(errno));
-    }
-    if (d->rt_priority > 0) {
-        struct sched_param sp;
-        memset(&sp, 0, sizeof sp);
-        sp.sched_priority = d->rt_priority;
-        if (sched_setscheduler(0, SCHED_FIFO, &sp) != 0)
-            fprintf(stderr, "ismpcd: warning: --rt-priority %d: %s\n", d->rt_priority, strerror(errno));
     }
     return 0;
 }
@@ -1003,9 +1013,10 @@ int main(int argc, char **argv)
     d.cmd_seq = -1;
     d.plan.qp_status = ISMPC_PLAN_T_QP_NOT_RUN;
     if (!d.quiet)
-        fprintf(stderr, "ismpcd: %s, %s, %s, delta %g s (C = %d), channels %s*\n", d.robot,
-                d.lockstep ? "lockstep" : "real time", d.open_loop ? "open loop" : "closed loop",
-                d.p.delta, ismpc_params_control_ticks(&d.p), d.prefix);
+        fprintf(stderr, "ismpcd: %s, %s%s, %s, delta %g s (C = %d), channels %s*\n", d.robot,
+                d.lockstep ? "lockstep" : "real time", d.rt_priority > 0 ? " (SCHED_FIFO)" : "",
+                d.open_loop ? "open loop" : "closed loop", d.p.delta,
+                ismpc_params_control_ticks(&d.p), d.prefix);
     publish_status(&d);
     if (!d.lockstep && d.open_loop && start_gait(&d, NULL) != 0)
         return EXIT_INIT;

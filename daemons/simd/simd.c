@@ -35,6 +35,7 @@
 #include <lcm/lcm.h>
 
 #include "ismpc_plan_t.h"
+#include "ismpc_realtime.h"
 #include "ismpc_robot_state_t.h"
 #include "ismpc_sim_command_t.h"
 #include "ismpc_status_t.h"
@@ -942,7 +943,8 @@ static void print_summary(const simd_t *s)
                     "max %.0f us; %lld messages in, %lld dropped (%lld stray plans); %lld ticks "
                     "without a fresh plan (%lld bridged); %lld plans of before a reset dropped; "
                     "%lld deadline misses; %lld lockstep timeouts or bridged stalls\n",
-            1e-6 * (double)robot_us(s), (long long)s->ticks, s->opt.lockstep ? "lockstep" : "real time",
+            1e-6 * (double)robot_us(s), (long long)s->ticks,
+            s->opt.lockstep ? "lockstep" : s->opt.rt_priority > 0 ? "real time, SCHED_FIFO" : "real time",
             p50, p99, max, (long long)s->msgs_rx, (long long)s->msgs_dropped, (long long)s->strays,
             (long long)s->stale_ticks, (long long)s->bridged_ticks, (long long)s->old_epoch_plans,
             (long long)s->deadline_misses, (long long)s->fault_count[ISMPC_STATUS_T_FAULT_LOCKSTEP_TIMEOUT]);
@@ -1020,6 +1022,15 @@ int main(int argc, char **argv)
     snprintf(s.ch_cmd, sizeof s.ch_cmd, "%sSIM_CMD", s.opt.prefix);
     snprintf(s.ch_ctrl, sizeof s.ch_ctrl, "%sSTATUS_ISMPCD", s.opt.prefix);
 
+    { /* before lcm_create(): liblcm's receive thread inherits it */
+        char why[128];
+        if (ismpc_rt_enter(s.opt.rt_priority, why, sizeof why) != 0) {
+            fprintf(stderr, "simd: warning: SCHED_FIFO priority %d: %s; normal scheduling (a "
+                            "loaded machine can delay ticks past their period)\n",
+                    s.opt.rt_priority, why);
+            s.opt.rt_priority = 0;
+        }
+    }
     s.lcm = lcm_create(s.opt.lcm_url);
     if (!s.lcm) {
         const char *url = s.opt.lcm_url ? s.opt.lcm_url : getenv("LCM_DEFAULT_URL");

@@ -58,6 +58,9 @@ void simd_usage(FILE *out)
             "      --lockstep-timeout-ms N  lockstep: fault when no answer within N ms (default 10000)\n"
             "      --start-timeout-ms N   lockstep: wait N ms for ismpcd READY (default 30000)\n"
             "      --rt-factor F          real time: 1 = wall clock, 0 = as fast as possible (default 1)\n"
+            "      --rt-priority N        SCHED_FIFO priority N, 0: normal scheduling (default %d in\n"
+            "                             real time, 0 in lockstep or with --rt-factor 0); not\n"
+            "                             permitted: a warning\n"
             "      --stats-interval SEC   status period, robot time (default 1.0)\n"
             "      --exit-on-fault        exit 3 on a lockstep timeout instead of holding the state\n"
             "  -q, --quiet                no summary line at exit\n"
@@ -66,7 +69,8 @@ void simd_usage(FILE *out)
             "      --version              print the version\n"
             "\n"
             "Exit codes: 0 done (duration, CMD_SHUTDOWN, SIGINT/SIGTERM), 1 usage, 2 init failure,\n"
-            "3 fault (fall; lockstep timeout with --exit-on-fault).\n");
+            "3 fault (fall; lockstep timeout with --exit-on-fault).\n",
+            SIMD_DEFAULT_RT_PRIORITY);
 }
 
 static int parse_double(const char *opt, const char *text, double lo, int lo_open, double hi,
@@ -121,7 +125,7 @@ enum {
     OPT_ROBOT = 256, OPT_PLANT, OPT_SCENARIO, OPT_CONFIG, OPT_PREFIX, OPT_LOCKSTEP, OPT_PERIOD,
     OPT_DT, OPT_ZMP_LAG, OPT_DURATION, OPT_LOCKSTEP_TIMEOUT, OPT_START_TIMEOUT, OPT_RT_FACTOR,
     OPT_STATS_INTERVAL, OPT_EXIT_ON_FAULT, OPT_VERSION, OPT_MODEL, OPT_POSTURE, OPT_STEPPER,
-    OPT_QUICK_ITERATIONS, OPT_MODELS
+    OPT_QUICK_ITERATIONS, OPT_MODELS, OPT_RT_PRIORITY
 };
 
 int simd_parse_args(int argc, char **argv, simd_options_t *o)
@@ -146,6 +150,7 @@ int simd_parse_args(int argc, char **argv, simd_options_t *o)
         {"lockstep-timeout-ms", required_argument, NULL, OPT_LOCKSTEP_TIMEOUT},
         {"start-timeout-ms", required_argument, NULL, OPT_START_TIMEOUT},
         {"rt-factor", required_argument, NULL, OPT_RT_FACTOR},
+        {"rt-priority", required_argument, NULL, OPT_RT_PRIORITY},
         {"stats-interval", required_argument, NULL, OPT_STATS_INTERVAL},
         {"exit-on-fault", no_argument, NULL, OPT_EXIT_ON_FAULT},
         {"quiet", no_argument, NULL, 'q'},
@@ -170,6 +175,7 @@ int simd_parse_args(int argc, char **argv, simd_options_t *o)
     o->lockstep_timeout_ms = 10000;
     o->start_timeout_ms = 30000;
     o->rt_factor = 1.0;
+    o->rt_priority = -1;
     o->stats_interval = 1.0;
 
     while (!bad && (c = getopt_long(argc, argv, "l:qvh", longopts, NULL)) != -1) {
@@ -232,6 +238,7 @@ int simd_parse_args(int argc, char **argv, simd_options_t *o)
             bad = parse_int("start-timeout-ms", optarg, 1, 86400000L, &o->start_timeout_ms) != 0;
             break;
         case OPT_RT_FACTOR: bad = parse_double("rt-factor", optarg, 0.0, 0, 1e6, &o->rt_factor) != 0; break;
+        case OPT_RT_PRIORITY: bad = parse_int("rt-priority", optarg, 0, 99, &o->rt_priority) != 0; break;
         case OPT_STATS_INTERVAL:
             bad = parse_double("stats-interval", optarg, 0.0, 1, 3600.0, &o->stats_interval) != 0;
             break;
@@ -251,6 +258,8 @@ int simd_parse_args(int argc, char **argv, simd_options_t *o)
         fprintf(stderr, "run 'simd --help' for the options\n");
         return SIMD_EXIT_USAGE;
     }
+    if (o->rt_priority < 0)
+        o->rt_priority = (!o->lockstep && o->rt_factor > 0.0) ? SIMD_DEFAULT_RT_PRIORITY : 0;
     return SIMD_EXIT_OK;
 }
 

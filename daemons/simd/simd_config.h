@@ -42,6 +42,8 @@ typedef struct {
     int lockstep_timeout_ms;   /**< ms */
     int start_timeout_ms;      /**< ms */
     double rt_factor;          /**< 1 wall clock, 0 as fast as possible */
+    int rt_priority;           /**< SCHED_FIFO priority, 0 off; < 0 until resolved (real time:
+                                    SIMD_DEFAULT_RT_PRIORITY, else 0) */
     double stats_interval;     /**< s */
     int exit_on_fault;
     int quiet;
@@ -55,6 +57,10 @@ typedef struct {
     ismpc_push_t push[ISMPC_SCENARIO_MAX_PUSH];
     double duration;                    /**< s, < 0: run until told to stop */
 } simd_setup_t;
+
+/** SCHED_FIFO priority of a real-time run unless --rt-priority says otherwise: above ismpcd's
+ * (40), as a robot's own controller runs above the gait generator. */
+#define SIMD_DEFAULT_RT_PRIORITY 45
 
 /** Print the usage text to @p out. */
 void simd_usage(FILE *out);
