@@ -63,7 +63,8 @@ set_target_properties(ismpc PROPERTIES C_VISIBILITY_PRESET hidden POSITION_INDEP
 target_link_libraries(ismpc PUBLIC m)
 
 # Tools ---------------------------------------------------------------------------------------
-add_library(ismpc_toolsupport STATIC tools/ismpc_qp_file.c tools/ismpc_stats.c tools/ismpc_array.c)
+add_library(ismpc_toolsupport STATIC tools/ismpc_qp_file.c tools/ismpc_qp_check.c tools/ismpc_stats.c
+            tools/ismpc_array.c)
 target_include_directories(ismpc_toolsupport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools)
 target_compile_definitions(ismpc_toolsupport PUBLIC _POSIX_C_SOURCE=200809L)
 target_link_libraries(ismpc_toolsupport PUBLIC ismpc)
@@ -125,4 +126,8 @@ if(ISMPC_TESTS)
   add_test(NAME tools_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_tools.sh
            $<TARGET_FILE:ismpc-plan> $<TARGET_FILE:ismpc-qpsolve> ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(tools_cli PROPERTIES TIMEOUT 600)
+  # ismpc-qpsolve on the QP fixtures: answers, and one line naming the fault for each bad file.
+  add_test(NAME qpsolve_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_qpsolve.sh
+           $<TARGET_FILE:ismpc-qpsolve> ${CMAKE_CURRENT_SOURCE_DIR}/tests/data/qp)
+  set_tests_properties(qpsolve_cli PROPERTIES TIMEOUT 60)
 endif()

@@ -16,6 +16,7 @@
 
 #include "ismpc_qp.h"
 #include "ismpc_test_util.h"
+#include "ismpc_qp_check.h"
 #include "ismpc_qp_file.h"
 
 /* ---------------------------------------------------------------------------------------------
@@ -331,6 +332,12 @@ static void check_planted(const plant_spec_t *sp, uint64_t seed)
     yeq = alloc_d(sp->meq);
     yin = alloc_d(sp->min);
     info = solve_fresh(&q.prob, x, yeq, yin);
+    /* the QP-file check (tools/ismpc_qp_file.h) accepts whatever the solver solves */
+    {
+        char err[256] = "";
+        ck_assert_msg(ismpc_qp_check_problem(&q.prob, err, sizeof(err)) == ISMPC_OK,
+                      "seed %llu: %s", (unsigned long long)seed, err);
+    }
     ck_assert_msg(info.status == ISMPC_QP_SOLVED, "seed %llu n %d: status %s",
                   (unsigned long long)seed, sp->n, ismpc_qp_result_str(info.status));
     xs = max_abs(q.x_star, sp->n);
@@ -871,15 +878,19 @@ END_TEST
  * Bad input, dimensions, arguments
  * ------------------------------------------------------------------------------------------- */
 
-static void expect_bad_input(const ismpc_qp_problem_t *p)
+/* The solver rejects @p p, and ismpc_qp_check_problem() says why in words containing @p why. */
+static void expect_bad_input(const ismpc_qp_problem_t *p, const char *why)
 {
     solver_t s;
     double x[3];
     ismpc_qp_info_t info;
+    char err[256] = "";
     solver_open(&s, 3, 1, 3, NULL);
     ck_assert_int_eq(ismpc_qp_solve(s.qp, p, x, NULL, NULL, &info), ISMPC_ERR_NUMERIC);
     ck_assert_int_eq(info.status, ISMPC_QP_BAD_INPUT);
     solver_close(&s);
+    ck_assert_int_eq(ismpc_qp_check_problem(p, err, sizeof(err)), ISMPC_ERR_NUMERIC);
+    ck_assert_msg(strstr(err, why) != NULL, "expected '%s' in '%s'", why, err);
 }
 
 START_TEST(test_bad_input)
@@ -888,42 +899,61 @@ START_TEST(test_bad_input)
     double Aeq[] = {1, 1, 1}, beq[] = {1};
     double A[] = {1, 0, 0, 0, 1, 0, 0, 0, 1}, lb[] = {-1, -1, -1}, ub[] = {1, 1, 1};
     ismpc_qp_problem_t p = make_problem(3, 1, 3, H, f, Aeq, beq, A, lb, ub);
+    char err[256];
 
+    ck_assert_int_eq(ismpc_qp_check_problem(&p, err, sizeof(err)), ISMPC_OK);
     H[4] = NAN;
-    expect_bad_input(&p);
+    expect_bad_input(&p, "H row 2, column 2 is nan");
     H[4] = INFINITY;
-    expect_bad_input(&p);
+    expect_bad_input(&p, "H row 2, column 2 is inf");
     H[4] = 2;
     f[1] = NAN;
-    expect_bad_input(&p);
+    expect_bad_input(&p, "f entry 2 is nan");
     f[1] = 1;
     Aeq[2] = INFINITY;
-    expect_bad_input(&p);
+    expect_bad_input(&p, "Aeq row 1, column 3 is inf");
     Aeq[2] = 1;
     beq[0] = NAN;
-    expect_bad_input(&p);
+    expect_bad_input(&p, "beq entry 1 is nan");
     beq[0] = 1;
     A[8] = NAN;
-    expect_bad_input(&p);
+    expect_bad_input(&p, "A row 3, column 3 is nan");
     A[8] = 1;
     lb[1] = NAN;
-    expect_bad_input(&p);
+    expect_bad_input(&p, "lb entry 2 is nan");
     lb[1] = -1;
     ub[2] = NAN;
-    expect_bad_input(&p);
+    expect_bad_input(&p, "ub entry 3 is nan");
     ub[2] = -2; /* lb > ub */
-    expect_bad_input(&p);
+    expect_bad_input(&p, "row 3 of A (a bound on x3) has lb -1 > ub -2");
     ub[2] = 1;
     lb[0] = INFINITY; /* no x satisfies a x >= +inf */
-    expect_bad_input(&p);
+    expect_bad_input(&p, "lb entry 1 is inf");
     lb[0] = -1;
+    ub[0] = -INFINITY;
+    expect_bad_input(&p, "ub entry 1 is -inf");
+    ub[0] = 1;
     H[0] = -1; /* indefinite */
-    expect_bad_input(&p);
+    expect_bad_input(&p, "H is not positive definite: row 1, column 1 is -1");
     H[0] = 0; /* semidefinite */
-    expect_bad_input(&p);
+    expect_bad_input(&p, "H is not positive definite: row 1, column 1 is 0");
     H[0] = 2;
     H[1] = H[3] = 2; /* [2 2; 2 2] block: singular */
-    expect_bad_input(&p);
+    expect_bad_input(&p, "the leading 2 x 2 block of H is singular");
+    H[1] = H[3] = 3; /* [2 3; 3 2] block: indefinite */
+    expect_bad_input(&p, "fails at row 2, pivot -2.49999");
+    H[1] = H[3] = 0;
+
+    /* an asymmetric H: the solver reads the lower triangle and solves; the check refuses */
+    H[5] = 0.5;
+    ck_assert_int_eq(ismpc_qp_check_problem(&p, err, sizeof(err)), ISMPC_ERR_NUMERIC);
+    ck_assert_str_eq(err, "H is not symmetric: row 2, column 3 is 0.5 but row 3, column 2 is 0");
+    H[5] = ISMPC_QP_CHECK_SYM_TOL; /* within the tolerance (relative to sqrt(H22 H33) = 2) */
+    ck_assert_int_eq(ismpc_qp_check_problem(&p, err, sizeof(err)), ISMPC_OK);
+    H[5] = 0;
+    p.H = NULL;
+    ck_assert_int_eq(ismpc_qp_check_problem(&p, err, sizeof(err)), ISMPC_ERR_ARG);
+    ck_assert_int_eq(ismpc_qp_check_problem(NULL, NULL, 0), ISMPC_ERR_ARG);
 }
 END_TEST
 

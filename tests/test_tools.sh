@@ -1,6 +1,7 @@
 #!/bin/sh
-# Command-line tests of ismpc-plan (outputs, exit codes, error messages) and ismpc-qpsolve (via
-# test_qpsolve.sh), including a QP dumped by ismpc-plan and replayed by ismpc-qpsolve.
+# Command-line tests of ismpc-plan (outputs, exit codes, error messages), including a QP dumped by
+# ismpc-plan and replayed by ismpc-qpsolve (ismpc-qpsolve's own tests: test_qpsolve.sh, ctest
+# qpsolve_cli).
 # usage: tests/test_tools.sh ISMPC_PLAN ISMPC_QPSOLVE TESTS_DIR
 set -u
 [ $# -eq 3 ] || { echo "usage: $0 ISMPC_PLAN ISMPC_QPSOLVE TESTS_DIR" >&2; exit 2; }
@@ -69,8 +70,6 @@ n=$(ls "$TMP/qp" | wc -l)
 [ "$n" -eq 5 ] || fail "expected 5 dumped QPs, found $n"
 "$QPSOLVE" "$TMP/qp/qp_000004.qp" > "$TMP/out" || fail "qpsolve on a dump: $(cat "$TMP/out")"
 grep -qx "status solved" "$TMP/out" || fail "dumped QP not solved: $(head -2 "$TMP/out")"
-
-sh "$(dirname "$0")/test_qpsolve.sh" "$QPSOLVE" "$TESTS/data/qp" || fail "test_qpsolve.sh"
 
 if [ $failures -ne 0 ]; then
   echo "test_tools: $failures failure(s)" >&2

@@ -99,7 +99,32 @@ typedef struct {
     int tok_line;  /* line the current token starts on */
     char *err;
     size_t errlen;
+    long n, meq, min;     /* dims, once read */
+    const char *section;  /* last section whose numbers were read ("dims" after the dims line) */
+    long count;           /* how many numbers that section holds */
 } reader_t;
+
+/* How a section's count follows from dims, for the messages. */
+static const char *section_size(const char *name)
+{
+    static const char *const table[][2] = {{"dims", "n meq min"}, {"H", "n*n"}, {"f", "n"},
+                                           {"Aeq", "meq*n"},     {"beq", "meq"}, {"A", "min*n"},
+                                           {"lb", "min"},        {"ub", "min"}};
+    size_t i;
+    for (i = 0; i < sizeof(table) / sizeof(table[0]); ++i) {
+        if (strcmp(table[i][0], name) == 0) {
+            return table[i][1];
+        }
+    }
+    return NULL;
+}
+
+static int is_number(const char *t)
+{
+    char *end;
+    (void)strtod(t, &end);
+    return end != t && *end == '\0';
+}
 
 /* Advance to the next token; returns 0 at end of file. */
 static int next_token(reader_t *r)
@@ -164,15 +189,37 @@ static int parse_error(const reader_t *r, const char *section, const char *what)
     return ISMPC_ERR_PARSE;
 }
 
-/* Expect the keyword @p key as the next token. */
+/* The current token is a number beyond the last section's count; @p key should have followed. */
+static int too_many_numbers(const reader_t *r, const char *key)
+{
+    char msg[240], b[36], where[48] = "after the last section";
+    if (key != NULL) {
+        snprintf(where, sizeof(where), "where section '%s' should start", key);
+    }
+    if (strcmp(r->section, "dims") == 0) {
+        snprintf(msg, sizeof(msg), "three counts (n meq min) expected, found a fourth number '%s' "
+                 "%s", short_tok(r->tok, b, sizeof(b)), where);
+        return parse_error(r, "dims", msg);
+    }
+    snprintf(msg, sizeof(msg), "more numbers than the %ld that dims %ld %ld %ld gives it (%s): "
+             "found '%s' %s", r->count, r->n, r->meq, r->min, section_size(r->section),
+             short_tok(r->tok, b, sizeof(b)), where);
+    return parse_error(r, r->section, msg);
+}
+
+/* Expect the keyword @p key as the next token. A number in its place means the section before
+ * holds more numbers than dims gives it. */
 static int expect_keyword(reader_t *r, const char *key)
 {
-    char msg[160], b[36];
+    char msg[240], b[36];
     if (!next_token(r)) {
         snprintf(msg, sizeof(msg), "unexpected end of file, expected section '%s'", key);
         return parse_error(r, key, msg);
     }
     if (strcmp(r->tok, key) != 0) {
+        if (r->section != NULL && is_number(r->tok)) {
+            return too_many_numbers(r, key);
+        }
         snprintf(msg, sizeof(msg), "expected section '%s', found '%s'", key,
                  short_tok(r->tok, b, sizeof(b)));
         return parse_error(r, key, msg);
@@ -211,7 +258,7 @@ static int parse_count(reader_t *r, const char *what, long *out)
 /* Section keyword followed by exactly @p count numbers. */
 static int parse_section(reader_t *r, const char *name, double *dst, long count)
 {
-    char msg[200], b[36], *end;
+    char msg[240], b[36], *end;
     long i;
     int rc = expect_keyword(r, name);
     if (rc != ISMPC_OK) {
@@ -219,17 +266,26 @@ static int parse_section(reader_t *r, const char *name, double *dst, long count)
     }
     for (i = 0; i < count; ++i) {
         if (!next_token(r)) {
-            snprintf(msg, sizeof(msg), "missing numbers: expected %ld, found %ld before the end "
-                     "of the file", count, i);
+            snprintf(msg, sizeof(msg), "missing numbers: expected %ld (%s for dims %ld %ld %ld), "
+                     "found %ld before the end of the file", count, section_size(name), r->n,
+                     r->meq, r->min, i);
             return parse_error(r, name, msg);
         }
         dst[i] = strtod(r->tok, &end);
         if (end == r->tok || *end != '\0') {
-            snprintf(msg, sizeof(msg), "expected a number (%ld of %ld), found '%s'", i + 1,
-                     count, short_tok(r->tok, b, sizeof(b)));
+            if (section_size(r->tok) != NULL) {
+                snprintf(msg, sizeof(msg), "%ld numbers where dims %ld %ld %ld needs %ld (%s), "
+                         "then section '%s'", i, r->n, r->meq, r->min, count, section_size(name),
+                         r->tok);
+            } else {
+                snprintf(msg, sizeof(msg), "expected a number (%ld of %ld), found '%s'", i + 1,
+                         count, short_tok(r->tok, b, sizeof(b)));
+            }
             return parse_error(r, name, msg);
         }
     }
+    r->section = name;
+    r->count = count;
     return ISMPC_OK;
 }
 
@@ -335,6 +391,11 @@ int ismpc_qp_file_read(const char *path, ismpc_qp_file_t *out, char *err, size_t
         rc = parse_error(&r, "dims", "n must be at least 1");
         goto done;
     }
+    r.n = n;
+    r.meq = meq;
+    r.min = min;
+    r.section = "dims";
+    r.count = 3;
 
     total = (size_t)n * (size_t)n + (size_t)n + (size_t)meq * (size_t)n + (size_t)meq
             + (size_t)min * (size_t)n + 2u * (size_t)min;
@@ -369,6 +430,10 @@ int ismpc_qp_file_read(const char *path, ismpc_qp_file_t *out, char *err, size_t
         }
     }
     if (next_token(&r)) {
+        if (is_number(r.tok)) {
+            rc = too_many_numbers(&r, NULL);
+            goto done;
+        }
         snprintf(msg, sizeof(msg), "trailing garbage after the last section: '%s'",
                  short_tok(r.tok, b, sizeof(b)));
         rc = parse_error(&r, "ub", msg);

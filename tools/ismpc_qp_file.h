@@ -16,9 +16,9 @@
  *     lb   <min>
  *     ub   <min>
  *
- * Numbers are read with strtod, so `inf`, `-inf`, `+inf` (and `nan`, which the solver then
- * rejects as bad input) are accepted; they are written with %.17g, so a write-read round trip is
- * exact.
+ * Numbers are read with strtod, so `inf`, `-inf`, `+inf` and `nan` are read (ismpc_qp_check.h
+ * then says which of them the solver would reject); they are written with %.17g, so a write-read
+ * round trip is exact.
  */
 #ifndef ISMPC_QP_FILE_H
 #define ISMPC_QP_FILE_H

@@ -7,7 +7,10 @@
  *     objective <v>
  *     x <n numbers>
  *     time_us <t>          (ismpc_qp_solve() only, CLOCK_MONOTONIC)
- * Exit codes: 0 solved, 1 solver did not solve (the lines are still printed), 2 usage or file error.
+ * Exit codes: 0 solved, 1 solver did not solve (the lines are still printed), 2 usage error or a
+ * bad file: unreadable, malformed (FILE:LINE: section S: ...) or with data the solver would reject
+ * (FILE: the matrix or vector, row, column and values at fault; see ismpc_qp_check.h), one
+ * line on stderr and nothing on stdout.
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -15,9 +18,10 @@
 #include <time.h>
 
 #include "ismpc_qp.h"
+#include "ismpc_qp_check.h"
 #include "ismpc_qp_file.h"
 
-enum { EXIT_SOLVED = 0, EXIT_NOT_SOLVED = 1, EXIT_USAGE = 2 };
+enum { EXIT_SOLVED = 0, EXIT_NOT_SOLVED = 1, EXIT_USAGE = 2, EXIT_BAD_FILE = 2 };
 
 static void usage(FILE *out, const char *prog)
 {
@@ -26,8 +30,9 @@ static void usage(FILE *out, const char *prog)
             "Solve the QP in FILE (format 'ismpc-qp 1', see tools/ismpc_qp_file.h) from a cold\n"
             "start with the default settings and print status, iterations, objective, x and\n"
             "time_us, one per line.\n"
-            "Exit status: 0 solved, 1 not solved (infeasible, iteration limit, bad input),\n"
-            "2 usage or file error.\n",
+            "Exit status: 0 solved, 1 not solved (infeasible, iteration limit), 2 usage error\n"
+            "or a bad file (unreadable, malformed, or data the solver rejects: NaN/inf, lb > ub,\n"
+            "H not symmetric or not positive definite), named on stderr.\n",
             prog);
 }
 
@@ -75,7 +80,12 @@ int main(int argc, char **argv)
     }
     if (ismpc_qp_file_read(path, &file, err, sizeof(err)) != ISMPC_OK) {
         fprintf(stderr, "%s: %s\n", argv[0], err);
-        return EXIT_USAGE;
+        return EXIT_BAD_FILE;
+    }
+    if (ismpc_qp_check_problem(&file.prob, err, sizeof(err)) != ISMPC_OK) {
+        fprintf(stderr, "%s: %s: %s\n", argv[0], path, err);
+        ismpc_qp_file_free(&file);
+        return EXIT_BAD_FILE;
     }
 
     settings.warm_start = 0;
@@ -89,7 +99,7 @@ int main(int argc, char **argv)
         free(mem);
         free(x);
         ismpc_qp_file_free(&file);
-        return EXIT_USAGE;
+        return EXIT_BAD_FILE;
     }
 
     clock_gettime(CLOCK_MONOTONIC, &t0);
@@ -100,9 +110,15 @@ int main(int argc, char **argv)
         free(mem);
         free(x);
         ismpc_qp_file_free(&file);
-        return EXIT_USAGE;
+        return EXIT_BAD_FILE;
     }
 
+    if (info.status == ISMPC_QP_BAD_INPUT) {
+        /* the checks above mirror the solver's (same factorisation, rounding and threshold):
+         * only a solver changed without them leads here */
+        fprintf(stderr, "%s: %s: the solver rejects the data as bad_input although the checks "
+                "passed\n", argv[0], path);
+    }
     printf("status %s\n", ismpc_qp_result_str(info.status));
     printf("iterations %d\n", info.iterations);
     printf("objective %.17g\n", info.objective);
