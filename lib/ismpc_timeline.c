@@ -95,7 +95,7 @@ ismpc_status ismpc_footplan_build(ismpc_footplan_t *plan, const ismpc_footstep_i
  * initial region, Fig. 8). For staggered feet it reaches beyond the hull of the two d_z boxes; it
  * stays well inside the soles' support polygon for the staggers a stop leaves (a last step adapted
  * by a few cm). A rectangle inside the hull of the d_z boxes (a thin strip between staggered feet)
- * made closed-loop stops infeasible on the simulated robots (models/README.md, Notes).
+ * made closed-loop stops infeasible on the simulated robots (lib/README.md, Notes).
  */
 static void standing_region(const ismpc_footplan_t *plan, int a, int b, ismpc_region_t *r)
 {

@@ -113,7 +113,7 @@ if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay AN
   endif()
 
   # 5. real time, 20 s each, alone on the machine (RUN_SERIAL): NAO at 100 Hz, HRP-4 at 200 Hz
-  #    (its worst tick 2.3-3.4 ms of the 5 ms period on the idle machine, see the README).
+  #    (its worst tick within the 5 ms period on an idle machine: lib/README.md, Measured numbers).
   ismpc_daemon_test(daemon_timing_nao 7738 120 test_timing.sh --robot nao --seconds 20)
   ismpc_daemon_test(daemon_timing_hrp4 7739 120 test_timing.sh --robot hrp4 --seconds 20)
   #    The deadline guard: HRP-4 with a budget of 10 % of the period (0.5 ms), under its slow
@@ -122,8 +122,8 @@ if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay AN
   #    every tick, and the shifted plans run out (ISMPC_MPC_MAX_SHIFTED) into 60-220 ms solves.
   set_tests_properties(daemon_timing_nao daemon_timing_hrp4 PROPERTIES RUN_SERIAL ON)
   #    In make bench, not make test: with a 0.5 ms budget a single late release of the process on
-  #    a shared machine is a miss (3 in 1610 ticks seen in one of four fresh-clone runs); the guard's
-  #    behaviour is asserted deterministically by the unit tests (a clock that ticks per reading).
+  #    a shared machine is a miss; the guard's behaviour is asserted deterministically by the unit
+  #    tests (a clock that ticks per reading).
   if(NOT ISMPC_SANITIZE)
     ismpc_daemon_test(daemon_timing_guard 7740 120 test_timing.sh --robot hrp4 --seconds 8
                       --tick-budget 0.1)

@@ -92,11 +92,9 @@ if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay AN
   # push tests: tests/sim/push_recovery.py --test runs its short forward walk unpushed (for the
   # push time: mid single support, left foot swinging, after three steps), then pushed; the pushed
   # run is checked like the scenarios, plus "recovered". The forces: about half the largest the
-  # push search (push_recovery.py, `make bench`) found survived with footstep adaptation on,
-  # lateral (+y, toward the swing foot). LIP plant: NAO 2 N survived, 3 N fell; HRP-4 15-20 N
-  # survived, 20-25 N fell (the first gait command lands on state 0 or 1, a race between ismpc-cmd
-  # and ismpcd, which moves the limit by a search step). The same forces on the ODE robots in
-  # closed loop (passing since simd's foot force control: three runs out of three).
+  # push search (push_recovery.py, `make bench`; models/README.md) found survived on the LIP
+  # plant with footstep adaptation on, lateral (+y, toward the swing foot); the same forces on
+  # the ODE robots in closed loop.
   set(sim_push_direction y)
   set(sim_push_force_nao 1)
   set(sim_push_force_hrp4 10)
@@ -120,7 +118,7 @@ if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay AN
   set(sim_battery_known_failing_hrp4 7)
   set(sim_battery_timeout_nao 300)
   set(sim_battery_timeout_hrp4 600)
-  # The real-time closed-loop walks (tests/sim/run_realtime.sh): both daemons as the README
+  # The real-time closed-loop walks (tests/sim/run_realtime.sh): both daemons as the top README
   # starts them, without --lockstep. HRP-4 at 200 Hz needs a bounded worst-case tick first (its
   # soft-fallback and slow feasible ticks overrun the 5 ms period): WILL_FAIL until then.
   foreach(robot nao hrp4)

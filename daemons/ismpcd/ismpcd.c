@@ -10,14 +10,11 @@
  * after the last tick on the model's own state when none comes (run_realtime()).
  * Closed loop (default): each tick starts from the measured CoM position and velocity of the
  * state, the ZMP from the model's own prediction (Sec. VI-B). --open-loop: the model's own state.
- * --observer-gain L < 1: a state observer instead, x^ = x_pred + L (x_meas - x_pred) for the CoM
- * position and velocity (x_pred: the model's state at t_k predicted by the last tick). On the
- * simulated robot (ODE) the measured CoM velocity carries what the LIP does not model: touchdown
- * impacts (up to 0.1 m/s in one tick), the sole's rocking on its contacts and a bias of a few mm/s
- * per tick from the servos' intra-period motion; re-anchoring on all of it every tick makes the
- * footsteps drift to their bounds and the QP infeasible. L = 0.1 at delta = 5 ms is a 50 ms
- * time constant (10 ticks), well under the LIP's 1/omega = 0.28 s (HRP-4), so the measurement still
- * drives the MPC (a push is taken in within about 0.1 s) while one-tick disturbances are filtered.
+ * --observer-gain L < 1 (or observer_gain of models/<robot>/ismpcd.conf): a state observer,
+ * x^ = x_pred + L (x_meas - x_pred) for the CoM position and velocity (x_pred: the model's state
+ * at t_k predicted by the last tick), so that one-tick disturbances of the measurement (touchdown
+ * impacts, the soles' rocking) are filtered while a push is still taken in within a few ticks
+ * (daemons/README.md, Notes).
  * An infeasible hard QP: first the pullback (pullback = prediction, set here; ismpc_mpc_solve()):
  * the hard QP solved from the model's own prediction when the state's DCM is within pullback_max of
  * it, reported in the plan (pullback_dcm) and counted in the status (pullbacks); else the soft

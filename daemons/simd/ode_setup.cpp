@@ -11,10 +11,8 @@
  * ERP = 0.065 for both robots (it depends on h only), CFM = 3.5e-4 (HRP-4) and 2.5e-3 (NAO)
  * m/N/s. The sole's roll stiffness on its corners, about 4 kp (w / 2)^2, is then more than ten
  * times the gravity torque m g h_c that tips the robot over it, and the contact's own frequency
- * sqrt(4 kp / m) = 140 rad/s keeps h omega = 0.14. Stiffer is not better: at a 0.05 mm sink the
- * CoM follows a sideways acceleration more closely (0.03 mm lag instead of 0.4 mm), but the
- * light NAO's soles then carry their weight on fewer corners and slip in yaw at touchdown (0.18
- * to 0.24 rad landing yaw errors walking, against 0.016 rad at 0.5 mm). No surface layer (the
+ * sqrt(4 kp / m) = 140 rad/s keeps h omega = 0.14. Not stiffer: the light NAO's soles would
+ * then slip in yaw at touchdown (models/README.md, Notes). No surface layer (the
  * spring is the model), no bounce. The robot starts with its double-support static sink
  * (0.25 mm) already in, so that it is at rest at t = 0.
  */

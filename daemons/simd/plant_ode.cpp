@@ -16,7 +16,7 @@
  * ODE solves with the contacts), so a stiff servo costs no stability; Kp only sets how fast a
  * tracking error decays, by (1 - h Kp) per step: Kp = 200/s (servo_gain), a 5 ms time
  * constant, 0.2 of the deadbeat 1/h at h = 1 ms, well below the 2/h where the discrete loop
- * would go unstable (walking results did not change between 200/s and 1000/s). NAO's RHipYawPitch mimics
+ * would go unstable. NAO's RHipYawPitch mimics
  * LHipYawPitch (one motor on the real robot): kinctl outputs the same target for both hinges,
  * and each hinge servos to it.
  *

@@ -7,7 +7,8 @@ and the preset's parameters (lib/ismpc_params.c):
   - the robot's steps follow rule (1), T_s = Ts_bar (alpha + v_bar) / (alpha + |v|), and are capped
     by the kinematic region (7) at d_ax / 2, so it walks at v_eff = min(|v|, d_ax / 2 / T_s);
   - it stands still during the initial double support (T_init_ds = 1 s) and never catches that
-    second up (README, Findings), so expected x = the integral of v_eff over [T_init_ds, end).
+    second up (lib/README.md, "The gait generator"), so expected x = the integral of v_eff over
+    [T_init_ds, end).
 Bound |x_end - expected| < 0.1 m: the generator ends with a last step beside the support foot,
 so where the CoM comes to rest is quantised by the step (NAO 0.05 m, HRP-4 0.13 m at 0.2 m/s),
 and the first single support adds part of a step of lag; 0.1 m is two NAO steps and most of an

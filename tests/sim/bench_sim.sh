@@ -2,8 +2,7 @@
 # make bench, simulation part: the real-time factor of the simulated robots (simulated s per wall
 # s, lockstep, ismpcd in the loop) and the time of one physics step (dWorldStep), per robot, from
 # simd's summary lines. The walks are tests/sim/run_closed_loop.sh runs of a forward scenario on
-# the ODE plant with ismpcd --open-loop (in closed loop the ODE robots fall within seconds, see
-# the README), each in tools/netns-run.
+# the ODE plant with ismpcd --open-loop, each in tools/netns-run.
 #   tests/sim/bench_sim.sh BUILD_DIR
 set -u
 build=$(cd "${1:?usage: bench_sim.sh BUILD_DIR}" && pwd)

@@ -76,7 +76,7 @@ BOUNDS = {
     },
     # The ODE plant: a multibody robot tracking the plan with its own joint control and contacts.
     # HRP-4's walks (ismpcd open loop) measure up to 13 mm RMS / 29 mm max CoM tracking, 19 mm
-    # landing error, 18 mm final CoM error (README table): these bounds leave about 1.5-2 x; NAO's
+    # landing error, 18 mm final CoM error (tests/README.md): these bounds leave about 1.5-2 x; NAO's
     # are tighter below.
     "ode": {
         "com_xy_rms": 0.02, "com_xy_max": 0.05,
