@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!--
   HRP-4 (Kawada/AIST) for the IS-MPC gait stack: our own simplified model, written from the
-  figures collected in robots.md (sections 2 and 4.2: link masses, CoMs, inertias, joint
+  published figures (models/README.md, Sources: link masses, CoMs, inertias, joint
   origins, axes and limits of the public HRP-4 parameter set; mc_rtc half-sitting posture;
   sole size from the LIPM walking controller configuration). No third-party model file was
   copied; geometry is our own set of boxes, cylinders and spheres. See models/README.md.

@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!--
   NAO H25 (V4/V5 kinematics, V5 masses) for the IS-MPC gait stack: our own simplified model,
-  written from the figures collected in robots.md (sections 1 and 4.1; sources: Aldebaran's
+  written from published figures (models/README.md, Sources: Aldebaran's
   H25 link/joint/mass documentation, the V5 parameter set published by ros-naoqi, B-Human's
   robot dimensions). No third-party model file was copied; geometry is our own set of boxes,
   cylinders and spheres. See models/README.md.

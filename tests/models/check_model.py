@@ -5,10 +5,10 @@
 
 Reads the URDF with xml.etree (not urdfdom), runs its own forward kinematics with numpy and
 prints every measured value next to its bound (PASS/FAIL lines); exit status 0 when every check
-passes, 1 when one fails, 2 on a usage or input error. The figures come from robots.md (the
-project's collection of public NAO / HRP-4 parameters): total mass, straight-leg length, sole
+passes, 1 when one fails, 2 on a usage or input error. The figures are the published ones
+(models/README.md, Sources), held in FIGURES below: total mass, straight-leg length, sole
 size and placement, leg joint names/order/axes/origins/limits; the posture's CoM height is
-compared both with gait.conf's h_c and with the value robots.md gives for that posture.
+compared both with gait.conf's h_c and with the value computed from the published parameters.
 
 With --ismpc-plan, gait.conf is also fed to the project's own parameter parser: a short
 scenario (robot preset + gait.conf's lines + a forward walk) must be accepted and walked by
@@ -26,7 +26,7 @@ import xml.etree.ElementTree as ET
 import numpy as np
 
 # --------------------------------------------------------------------------------------------
-# Published figures (robots.md). Limits: lower, upper [rad], effort [N m], velocity [rad/s].
+# Published figures (models/README.md, Sources). Limits: lower, upper [rad], effort [N m], velocity [rad/s].
 # --------------------------------------------------------------------------------------------
 S2 = 0.7071
 FIGURES = {
@@ -55,7 +55,7 @@ FIGURES = {
             ("RAnkleRoll", "RAnklePitch", "r_ankle", (0, 0, 0), (1, 0, 0), -0.76899, 0.39776, 3.348, 4.1617),
         ],
         mimic=("RHipYawPitch", "LHipYawPitch", 1.0, 0.0),
-        # robots.md 1.6: CoM above the soles for the family hip -a, knee 2a, ankle -a (arms hanging)
+        # computed from [NAO-URDF]: CoM above the soles for the family hip -a, knee 2a, ankle -a (arms hanging)
         com_table=[(0, 0.2768), (10, 0.2744), (20, 0.2673), (25, 0.2622), (30, 0.2559), (40, 0.2404),
                    (45.5, 0.2303)],
         com_table_tol=0.003,
@@ -85,8 +85,8 @@ FIGURES = {
             ("R_ANKLE_R", "R_ANKLE_P_LINK", "R_ANKLE_R_LINK", (0, 0, 0), (1, 0, 0), -0.59341, 0.59341, 42.07, 5.0265),
         ],
         mimic=None,
-        # robots.md 2.6: half-sitting legs with +-1.9 deg hip/ankle roll -> 0.7805 m (chest 8 deg);
-        # the chest is upright here, which robots.md puts within ~1 mm of that
+        # computed from [HRP4-URDF]: half-sitting legs with +-1.9 deg hip/ankle roll -> 0.7805 m
+        # (chest 8 deg); the chest is upright here, which moves it by about 1 mm
         com_range=(0.7765, 0.7845),
         torso_frame="torso",
     ),
