@@ -87,7 +87,7 @@ ismpc_status ismpc_params_preset(ismpc_params_t *p, const char *name)
         p->Tc = 1.6;
         p->Tp = 3.2;
         p->h_c = 0.78;
-        p->mass = 38.055; /* sum of the model's link masses (robots.md) */
+        p->mass = 38.055; /* sum of the published link masses (models/README.md) */
         p->d_zx = p->d_zy = 0.04;
         p->d_ax = 0.3;
         p->d_ay = 0.07;
@@ -101,7 +101,7 @@ ismpc_status ismpc_params_preset(ismpc_params_t *p, const char *name)
         p->Tc = 1.0;
         p->Tp = 2.0;
         p->h_c = 0.23;
-        p->mass = 5.305; /* NAO H25 V5 (robots.md) */
+        p->mass = 5.305; /* NAO H25 V5, published (models/README.md) */
         p->d_zx = p->d_zy = 0.03;
         p->d_ax = 0.1;
         p->d_ay = 0.05;
