@@ -63,8 +63,9 @@ set_target_properties(ismpc PROPERTIES C_VISIBILITY_PRESET hidden POSITION_INDEP
 target_link_libraries(ismpc PUBLIC m)
 
 # Tools ---------------------------------------------------------------------------------------
-add_library(ismpc_toolsupport STATIC tools/ismpc_qp_file.c tools/ismpc_stats.c tools/ismpc_array.c)
-target_include_directories(ismpc_toolsupport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools)
+add_library(ismpc_toolsupport STATIC daemons/common/ismpc_qp_file.c tools/ismpc_stats.c tools/ismpc_array.c)
+target_include_directories(ismpc_toolsupport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools
+                           ${CMAKE_CURRENT_SOURCE_DIR}/daemons/common)
 target_compile_definitions(ismpc_toolsupport PUBLIC _POSIX_C_SOURCE=200809L)
 target_link_libraries(ismpc_toolsupport PUBLIC ismpc)
 
