@@ -62,12 +62,14 @@ target_compile_definitions(ismpc PRIVATE ISMPC_BUILDING_LIB)
 set_target_properties(ismpc PROPERTIES C_VISIBILITY_PRESET hidden POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(ismpc PUBLIC m)
 
+# The plumbing the daemons and the tools share (daemons/common/) ------------------------------
+include(daemons/common.cmake)
+
 # Tools ---------------------------------------------------------------------------------------
-add_library(ismpc_toolsupport STATIC daemons/common/ismpc_qp_file.c tools/ismpc_stats.c tools/ismpc_array.c)
-target_include_directories(ismpc_toolsupport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools
-                           ${CMAKE_CURRENT_SOURCE_DIR}/daemons/common)
+add_library(ismpc_toolsupport STATIC tools/ismpc_stats.c tools/ismpc_array.c)
+target_include_directories(ismpc_toolsupport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools)
 target_compile_definitions(ismpc_toolsupport PUBLIC _POSIX_C_SOURCE=200809L)
-target_link_libraries(ismpc_toolsupport PUBLIC ismpc)
+target_link_libraries(ismpc_toolsupport PUBLIC ismpc_common)
 
 add_executable(ismpc-qpsolve tools/ismpc_qpsolve.c)
 target_link_libraries(ismpc-qpsolve ismpc_toolsupport)
@@ -82,7 +84,7 @@ target_compile_definitions(ismpc-bench PRIVATE ISMPC_SOURCE_DIR="${CMAKE_CURRENT
 
 # LCM types, daemons and the LCM tools ---------------------------------------------------------
 include(lcmtypes/lcmtypes.cmake)
-foreach(part daemons/common.cmake daemons/ismpcd.cmake daemons/kinctl.cmake daemons/simd.cmake tools/lcmtools.cmake
+foreach(part daemons/ismpcd.cmake daemons/kinctl.cmake daemons/simd.cmake tools/lcmtools.cmake
              tools/render.cmake)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part})
     include(${part})

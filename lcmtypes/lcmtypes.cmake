@@ -72,8 +72,3 @@ set_property(TARGET ismpc_lcmtypes PROPERTY COMPILE_OPTIONS ${lcm_opts})
 set_property(TARGET ismpc_lcmtypes PROPERTY C_STANDARD 99)
 target_include_directories(ismpc_lcmtypes PUBLIC ${ISMPC_LCMGEN}/c)
 target_link_libraries(ismpc_lcmtypes PUBLIC PkgConfig::LCM)
-
-# Channel-name rules shared by the daemons and the tools (daemons/common/).
-add_library(ismpc_channels STATIC ${CMAKE_CURRENT_SOURCE_DIR}/daemons/common/ismpc_channels.c)
-target_include_directories(ismpc_channels PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/daemons/common)
-target_link_libraries(ismpc_lcmtypes PUBLIC ismpc_channels)

@@ -23,3 +23,18 @@ int ismpc_channel_prefix_check(const char *prefix, const char *longest_suffix, c
     }
     return 0;
 }
+
+static void join(char *out, const char *prefix, const char *suffix)
+{
+    snprintf(out, ISMPC_CHANNEL_MAX + 1, "%s%s", prefix, suffix);
+}
+
+void ismpc_channel_names(ismpc_channel_names_t *names, const char *prefix)
+{
+    join(names->gait_cmd, prefix, ISMPC_CHANNEL_GAIT_CMD);
+    join(names->state, prefix, ISMPC_CHANNEL_STATE);
+    join(names->plan, prefix, ISMPC_CHANNEL_PLAN);
+    join(names->status_ismpcd, prefix, ISMPC_CHANNEL_STATUS_ISMPCD);
+    join(names->status_simd, prefix, ISMPC_CHANNEL_STATUS_SIMD);
+    join(names->sim_cmd, prefix, ISMPC_CHANNEL_SIM_CMD);
+}
