@@ -1,8 +1,8 @@
-# ismpcd: the gait generator daemon (C99; links the library and liblcm only).
+# ismpcd: the gait generator daemon (C99; links the library, daemons/common and liblcm only).
 add_library(ismpcd_core STATIC daemons/ismpcd/ismpcd_input.c daemons/ismpcd/ismpcd_plan.c)
 target_include_directories(ismpcd_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/daemons/ismpcd)
 target_link_libraries(ismpcd_core PUBLIC ismpc ismpc_lcmtypes)
 
 add_executable(ismpcd daemons/ismpcd/ismpcd.c)
 target_compile_definitions(ismpcd PRIVATE _POSIX_C_SOURCE=200809L)
-target_link_libraries(ismpcd ismpcd_core ismpc_common ismpc_toolsupport)
+target_link_libraries(ismpcd ismpcd_core ismpc_common)

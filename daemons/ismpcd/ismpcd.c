@@ -50,7 +50,6 @@
 #include <lcm/lcm.h>
 #include <math.h>
 #include <sched.h>
-#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -62,14 +61,18 @@
 
 #include "ismpc.h"
 #include "ismpc_channels.h"
+#include "ismpc_clock.h"
 #include "ismpc_gait_command_t.h"
+#include "ismpc_lcm_open.h"
+#include "ismpc_number.h"
 #include "ismpc_plan_t.h"
+#include "ismpc_qp_file.h"
+#include "ismpc_robot_conf.h"
 #include "ismpc_robot_state_t.h"
+#include "ismpc_signals.h"
 #include "ismpc_status_t.h"
 #include "ismpcd_input.h"
 #include "ismpcd_plan.h"
-#include "ismpc_qp_file.h"
-#include "ismpc_robot_conf.h"
 
 /** Most QPs --dump-qp writes. */
 #define ISMPCD_MAX_DUMPS 20
@@ -85,14 +88,6 @@
 #define READY_PERIOD_US 100000
 #define OWN_RING 64 /* plans remembered to recognise our own on the bus */
 
-static volatile sig_atomic_t stop_requested;
-
-static void on_signal(int sig)
-{
-    (void)sig;
-    stop_requested = 1;
-}
-
 typedef struct {
     /* options */
     const char *lcm_url, *robot, *config, *prefix, *dump_dir, *models;
@@ -106,7 +101,7 @@ typedef struct {
 
     /* set-up */
     lcm_t *lcm;
-    char ch_cmd[64], ch_state[64], ch_plan[64], ch_status[64];
+    ismpc_channel_names_t ch;
     ismpc_params_t p;
     ismpcd_limits_t lim;
     int64_t period_us;
@@ -154,26 +149,6 @@ typedef struct {
     int failed;              /* the generator returned an error: exit with EXIT_FAULT */
 } ismpcd_t;
 
-static double mono_us(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec * 1e6 + (double)ts.tv_nsec * 1e-3;
-}
-
-static double clock_us(void *ctx)
-{
-    (void)ctx;
-    return mono_us();
-}
-
-static int64_t wall_utime(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_REALTIME, &ts);
-    return (int64_t)ts.tv_sec * 1000000 + ts.tv_nsec / 1000;
-}
-
 static void raise_fault(ismpcd_t *d, int code)
 {
     if (code <= 0)
@@ -210,7 +185,7 @@ static void publish_status(ismpcd_t *d)
     memset(&s, 0, sizeof s);
     s.utime = d->robot_utime;
     s.seq = d->status_seq++;
-    s.wall_utime = wall_utime();
+    s.wall_utime = ismpc_clock_wall_us();
     s.name = name;
     s.pid = (int32_t)getpid();
     s.state = (int8_t)d->daemon_state;
@@ -236,7 +211,7 @@ static void publish_status(ismpcd_t *d)
     s.last_cmd_age = d->have_cmd ? gait_clock(d) - d->cmd_rx_time : -1.0;
     len = ismpc_status_t_encode(d->status_buf, 0, d->status_cap, &s);
     if (len > 0)
-        lcm_publish(d->lcm, d->ch_status, d->status_buf, (unsigned int)len);
+        lcm_publish(d->lcm, d->ch.status_ismpcd, d->status_buf, (unsigned int)len);
 }
 
 static void set_state(ismpcd_t *d, int state)
@@ -316,7 +291,7 @@ static int start_gait(ismpcd_t *d, const ismpc_robot_state_t *st)
         fprintf(stderr, "ismpcd: cannot start the gait generator: %s\n", err);
         return -1;
     }
-    ismpc_gait_set_clock(d->gait, clock_us, NULL);
+    ismpc_gait_set_clock(d->gait, ismpc_clock_now_us, NULL);
     memset(&d->model, 0, sizeof d->model);
     d->model.x[0] = start.com[0];
     d->model.y[0] = start.com[1];
@@ -422,7 +397,7 @@ static void hold_last_good(ismpcd_t *d)
 /* One tick on the latest state (NULL: open loop). Publishes the plan. */
 static void run_tick(ismpcd_t *d, const ismpc_robot_state_t *st)
 {
-    const double t_start = mono_us();
+    const double t_start = ismpc_clock_mono_us();
     ismpc_gait_output_t out;
     ismpc_mpc_state_t s, next;
     double com_acc[2] = {0.0, 0.0};
@@ -510,14 +485,14 @@ static void run_tick(ismpcd_t *d, const ismpc_robot_state_t *st)
     d->plan.state_seq = st ? st->seq : -1;
     d->plan.state_utime = st ? st->utime : -1;
     d->plan.cmd_seq = d->have_cmd ? d->cmd_seq : -1;
-    d->plan.tick_us = mono_us() - t_start;
+    d->plan.tick_us = ismpc_clock_mono_us() - t_start;
     if (!ismpcd_plan_finite(&d->plan))
         hold_last_good(d);
     else if (d->plan.qp_status != ISMPC_PLAN_T_QP_NOT_RUN)
         d->last_good = d->plan;
     len = ismpc_plan_t_encode(d->plan_buf, 0, d->plan_cap, &d->plan);
     if (len > 0)
-        lcm_publish(d->lcm, d->ch_plan, d->plan_buf, (unsigned int)len);
+        lcm_publish(d->lcm, d->ch.plan, d->plan_buf, (unsigned int)len);
     d->own_seq[d->own_pos] = d->plan.seq; /* to tell our plans from another publisher's */
     d->own_tick_us[d->own_pos] = d->plan.tick_us;
     d->own_pos = (d->own_pos + 1) % OWN_RING;
@@ -591,7 +566,7 @@ static void on_plan_seen(const lcm_recv_buf_t *rbuf, const char *channel, void *
     raise_fault(d, ISMPC_STATUS_T_FAULT_SECOND_PUBLISHER);
     if (!d->other_seen)
         fprintf(stderr, "ismpcd: another publisher on %s (a plan that is not ours): is a second ismpcd "
-                        "running on this bus and prefix?\n", d->ch_plan);
+                        "running on this bus and prefix?\n", d->ch.plan);
     d->other_seen = 1;
 }
 
@@ -685,11 +660,8 @@ static void usage(FILE *f)
 
 static int parse_double(const char *opt, const char *s, double lo, double *out)
 {
-    char *end;
     double v;
-    errno = 0;
-    v = strtod(s, &end);
-    if (errno || end == s || *end || !isfinite(v) || v < lo) {
+    if (ismpc_number_double(s, &v) != 0 || v < lo) {
         fprintf(stderr, "ismpcd: --%s: '%s' is not a number >= %g\n", opt, s, lo);
         return -1;
     }
@@ -714,7 +686,7 @@ static int parse_options(ismpcd_t *d, int argc, char **argv)
     int c;
     double v;
     d->robot = "nao";
-    d->prefix = "ISMPC_";
+    d->prefix = ISMPC_CHANNEL_PREFIX_DEFAULT;
     d->cmd_timeout = 1.0;
     d->stats_interval = 1.0;
     d->duration = -1.0;
@@ -781,7 +753,7 @@ static int parse_options(ismpcd_t *d, int argc, char **argv)
     }
     {
         char why[128];
-        if (ismpc_channel_prefix_check(d->prefix, "STATUS_ISMPCD", why, sizeof why) != 0) {
+        if (ismpc_channel_prefix_check(d->prefix, ISMPC_CHANNEL_STATUS_ISMPCD, why, sizeof why) != 0) {
             fprintf(stderr, "ismpcd: --channel-prefix '%s': %s\n", d->prefix, why);
             return -1;
         }
@@ -852,31 +824,29 @@ static int setup(ismpcd_t *d)
         return -1;
     }
     memset(d->gait_mem, 0, d->gait_bytes); /* touch it before the loop */
-    snprintf(d->ch_cmd, sizeof d->ch_cmd, "%sGAIT_CMD", d->prefix);
-    snprintf(d->ch_state, sizeof d->ch_state, "%sSTATE", d->prefix);
-    snprintf(d->ch_plan, sizeof d->ch_plan, "%sPLAN", d->prefix);
-    snprintf(d->ch_status, sizeof d->ch_status, "%sSTATUS_ISMPCD", d->prefix);
-    d->lcm = lcm_create(d->lcm_url);
-    if (!d->lcm) {
-        fprintf(stderr, "ismpcd: cannot create LCM on '%s' (udpm needs a multicast route: "
-                        "ip route add 224.0.0.0/4 dev lo, or run inside tools/netns-run)\n",
-                d->lcm_url ? d->lcm_url : "the default URL");
-        return -1;
+    ismpc_channel_names(&d->ch, d->prefix);
+    {
+        char err[512];
+        d->lcm = ismpc_lcm_open(d->lcm_url, err, sizeof err);
+        if (!d->lcm) {
+            fprintf(stderr, "ismpcd: %s\n", err);
+            return -1;
+        }
     }
     {
-        lcm_subscription_t *sc = lcm_subscribe(d->lcm, d->ch_cmd, on_command, d);
-        lcm_subscription_t *ss = lcm_subscribe(d->lcm, d->ch_state, on_state, d);
+        lcm_subscription_t *sc = lcm_subscribe(d->lcm, d->ch.gait_cmd, on_command, d);
+        lcm_subscription_t *ss = lcm_subscribe(d->lcm, d->ch.state, on_state, d);
         if (!sc || !ss) {
-            fprintf(stderr, "ismpcd: cannot subscribe to %s / %s\n", d->ch_cmd, d->ch_state);
+            fprintf(stderr, "ismpcd: cannot subscribe to %s / %s\n", d->ch.gait_cmd, d->ch.state);
             return -1;
         }
         /* lockstep must answer every state; real time wants the latest */
         lcm_subscription_set_queue_capacity(ss, d->lockstep ? 1000 : 4);
         lcm_subscription_set_queue_capacity(sc, 100);
         {
-            lcm_subscription_t *sp = lcm_subscribe(d->lcm, d->ch_plan, on_plan_seen, d);
+            lcm_subscription_t *sp = lcm_subscribe(d->lcm, d->ch.plan, on_plan_seen, d);
             if (!sp) {
-                fprintf(stderr, "ismpcd: cannot subscribe to %s\n", d->ch_plan);
+                fprintf(stderr, "ismpcd: cannot subscribe to %s\n", d->ch.plan);
                 return -1;
             }
             lcm_subscription_set_queue_capacity(sp, 8); /* a sample is enough to notice */
@@ -907,9 +877,9 @@ static int duration_reached(const ismpcd_t *d)
 
 static void run_lockstep(ismpcd_t *d)
 {
-    double next_status = mono_us();
-    while (!stop_requested && !d->failed && !duration_reached(d)) {
-        const double now = mono_us();
+    double next_status = ismpc_clock_mono_us();
+    while (!ismpc_signals_stop_requested() && !d->failed && !duration_reached(d)) {
+        const double now = ismpc_clock_mono_us();
         const double status_period =
             d->daemon_state == ISMPC_STATUS_T_STATE_READY ? READY_PERIOD_US : d->stats_interval * 1e6;
         if (now >= next_status) {
@@ -925,8 +895,8 @@ static void run_lockstep(ismpcd_t *d)
 static void wait_for_state(ismpcd_t *d, double until_us)
 {
     const int fd = lcm_get_fileno(d->lcm);
-    while (!d->state_fresh && !stop_requested) {
-        const double left = until_us - mono_us();
+    while (!d->state_fresh && !ismpc_signals_stop_requested()) {
+        const double left = until_us - ismpc_clock_mono_us();
         struct timeval tv;
         fd_set fds;
         if (left <= 0.0)
@@ -952,11 +922,11 @@ static void wait_for_state(ismpcd_t *d, double until_us)
 static void run_realtime(ismpcd_t *d)
 {
     const double period = (double)d->period_us;
-    double next_status = mono_us(), release = mono_us() + period;
-    while (!stop_requested && !d->failed && !duration_reached(d)) {
+    double next_status = ismpc_clock_mono_us(), release = ismpc_clock_mono_us() + period;
+    while (!ismpc_signals_stop_requested() && !d->failed && !duration_reached(d)) {
         double start, done;
         wait_for_state(d, release);
-        start = mono_us();
+        start = ismpc_clock_mono_us();
         if (!d->gait && !d->open_loop && !d->have_state) {
             /* closed loop: the generator starts where the first state puts the robot */
             if (start >= next_status) {
@@ -971,7 +941,7 @@ static void run_realtime(ismpcd_t *d)
         d->release_us = start; /* the tick budget counts from what started the tick */
         run_tick(d, d->have_state && d->state_fresh && !d->open_loop ? &d->state : NULL);
         d->state_fresh = 0;
-        done = mono_us();
+        done = ismpc_clock_mono_us();
         /* the tick's deadline: one period after what started it (a state or the fallback) */
         if (done - start > period) {
             d->deadline_misses++;
@@ -988,17 +958,13 @@ static void run_realtime(ismpcd_t *d)
 int main(int argc, char **argv)
 {
     static ismpcd_t d; /* large (tick ring, plan): static storage, one instance */
-    struct sigaction sa;
     int rc;
     d.obs_gain = 1.0;
     if (parse_options(&d, argc, argv) != 0)
         return EXIT_USAGE;
     if (load_params(&d) != 0 || setup(&d) != 0)
         return EXIT_INIT;
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = on_signal;
-    sigaction(SIGINT, &sa, NULL);
-    sigaction(SIGTERM, &sa, NULL);
+    ismpc_signals_catch_stop();
     d.daemon_state = ISMPC_STATUS_T_STATE_READY;
     d.cmd_seq = -1;
     d.plan.qp_status = ISMPC_PLAN_T_QP_NOT_RUN;
