@@ -59,6 +59,7 @@
 
 #include <ode/ode.h>
 
+#include "ismpc_clock.h"
 #include "kin_model.h"
 #include "kinctl.h"
 #include "ode_plant.h"
@@ -81,13 +82,6 @@ void count_message(int, const char *, va_list)
 double now_s(const OdePlant *p)
 {
     return (double)p->tick * p->opt.period;
-}
-
-double monotonic_us()
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return 1e6 * (double)ts.tv_sec + 1e-3 * (double)ts.tv_nsec;
 }
 
 void timer_add(OdePlant *p, double us)
@@ -305,10 +299,10 @@ ismpc_status ode_step(void *self)
             }
         }
         ode_contacts_collide(&p->contacts, &p->robot, p->ground, &p->surface);
-        const double w0 = monotonic_us();
+        const double w0 = ismpc_clock_mono_us();
         const int ok = p->opt.stepper == SIMD_STEPPER_QUICK ? dWorldQuickStep(p->world, p->h)
                                                              : dWorldStep(p->world, p->h);
-        timer_add(p, monotonic_us() - w0);
+        timer_add(p, ismpc_clock_mono_us() - w0);
         ode_contacts_collect(&p->contacts);
         if (!ok) {
             mark_fallen(p, t0 + (k + 1) * p->h, "the ODE step failed (out of memory)");

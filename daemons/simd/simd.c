@@ -20,22 +20,24 @@
  * Messages are encoded into buffers sized at init and sent with lcm_publish().
  */
 #include <errno.h>
-#include <fcntl.h>
 #include <math.h>
-#include <signal.h>
 #include <stdarg.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
 
 #include <lcm/lcm.h>
 
+#include "ismpc_channels.h"
+#include "ismpc_clock.h"
+#include "ismpc_file.h"
+#include "ismpc_lcm_open.h"
 #include "ismpc_plan_t.h"
 #include "ismpc_robot_state_t.h"
+#include "ismpc_signals.h"
 #include "ismpc_sim_command_t.h"
 #include "ismpc_status_t.h"
 #include "simd_config.h"
@@ -70,7 +72,7 @@ typedef struct {
 
     lcm_t *lcm;
     lcm_subscription_t *sub_plan, *sub_cmd, *sub_ctrl;
-    char ch_state[64], ch_status[64], ch_plan[64], ch_cmd[64], ch_ctrl[64];
+    ismpc_channel_names_t ch;
 
     int64_t period_us;
     long total_ticks; /* -1: until told to stop */
@@ -121,14 +123,6 @@ typedef struct {
     double status_wall;
     double run_wall_start; /* s, monotonic: the loop started stepping (after the handshake) */
 } simd_t;
-
-static volatile sig_atomic_t stop_signal = 0;
-
-static void on_signal(int sig)
-{
-    (void)sig;
-    stop_signal = 1;
-}
 
 static const char *state_name(int8_t st)
 {
@@ -181,7 +175,7 @@ static void raise_fault(simd_t *s, int32_t code, const char *fmt, ...)
         return;
     }
     s->fault_count[code]++;
-    now = simd_monotonic_s();
+    now = ismpc_clock_mono_s();
     if (!is_condition(code)) {
         if (now - s->fault_print_wall[code] >= 1.0) {
             s->fault_print_wall[code] = now; /* a new one-second window */
@@ -214,8 +208,8 @@ static void publish_state(simd_t *s)
     s->state.seq = s->k;
     n = ismpc_robot_state_t_encode(s->state_buf, 0, s->state_buf_len, &s->state);
     if (n > 0)
-        lcm_publish(s->lcm, s->ch_state, s->state_buf, (unsigned int)n);
-    s->state_pub_time = simd_monotonic_s(); /* after the send: the latency is the answer's */
+        lcm_publish(s->lcm, s->ch.state, s->state_buf, (unsigned int)n);
+    s->state_pub_time = ismpc_clock_mono_s(); /* after the send: the latency is the answer's */
 }
 
 static void publish_status(simd_t *s)
@@ -224,7 +218,7 @@ static void publish_status(simd_t *s)
     int i, n;
     m->utime = robot_us(s);
     m->seq = s->status_seq++;
-    m->wall_utime = simd_wall_us();
+    m->wall_utime = ismpc_clock_wall_us();
     m->state = s->run_state;
     m->fault_code = s->fault_code;
     m->fault_utime = s->fault_utime;
@@ -241,7 +235,7 @@ static void publish_status(simd_t *s)
     m->last_cmd_age = -1.0;
     n = ismpc_status_t_encode(s->status_buf, 0, s->status_buf_len, m);
     if (n > 0)
-        lcm_publish(s->lcm, s->ch_status, s->status_buf, (unsigned int)n);
+        lcm_publish(s->lcm, s->ch.status_simd, s->status_buf, (unsigned int)n);
     if (s->opt.verbose)
         fprintf(stderr, "simd: t = %.3f s %s ticks %lld step p50/p99/max %.0f/%.0f/%.0f us rx %lld "
                         "dropped %lld stale %lld misses %lld fault %d\n",
@@ -256,7 +250,7 @@ static void publish_status(simd_t *s)
     }
     s->status_due = 0;
     s->status_robot_us = m->utime;
-    s->status_wall = simd_monotonic_s();
+    s->status_wall = ismpc_clock_mono_s();
 }
 
 /* Status every --stats-interval of robot time (or of wall time while robot time stands still),
@@ -265,7 +259,7 @@ static void maybe_status(simd_t *s)
 {
     const double interval = s->opt.stats_interval;
     if (s->status_due || (double)(robot_us(s) - s->status_robot_us) >= interval * 1e6 ||
-        simd_monotonic_s() - s->status_wall >= interval)
+        ismpc_clock_mono_s() - s->status_wall >= interval)
         publish_status(s);
 }
 
@@ -288,7 +282,7 @@ static void on_plan(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
     if (n < 0 || (uint32_t)n != rbuf->data_size) {
         s->msgs_dropped++;
         raise_fault(s, ISMPC_STATUS_T_FAULT_DECODE, "undecodable message on %s (%u bytes): dropped",
-                    s->ch_plan, (unsigned)rbuf->data_size);
+                    s->ch.plan, (unsigned)rbuf->data_size);
         return;
     }
     /* each ismpcd numbers its plans; plans whose seq goes back again and again come from two
@@ -297,7 +291,7 @@ static void on_plan(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
         ++s->seq_backs_in_window == SECOND_PUBLISHER_BACKS)
         raise_fault(s, ISMPC_STATUS_T_FAULT_SECOND_PUBLISHER,
                     "plans on %s from more than one publisher (their seq went back %d times within "
-                    "%d plans): is a second ismpcd running on this bus and prefix?", s->ch_plan,
+                    "%d plans): is a second ismpcd running on this bus and prefix?", s->ch.plan,
                     SECOND_PUBLISHER_BACKS, SECOND_PUBLISHER_WINDOW);
     s->last_plan_seq = s->plan_rx.seq;
     if (++s->plans_in_window >= SECOND_PUBLISHER_WINDOW)
@@ -309,7 +303,7 @@ static void on_plan(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
             return;
         }
         s->awaiting = -1;
-        simd_timing_add(&s->answer_latency, 1e6 * (simd_monotonic_s() - s->state_pub_time));
+        simd_timing_add(&s->answer_latency, 1e6 * (ismpc_clock_mono_s() - s->state_pub_time));
     } else if (s->plan_rx.state_utime > robot_us(s)) {
         /* it answers a state this run has not published: one of before a reset */
         s->old_epoch_plans++;
@@ -372,14 +366,14 @@ static void on_sim_cmd(const lcm_recv_buf_t *rbuf, const char *channel, void *us
         ismpc_sim_command_t_decode_cleanup(&msg); /* frees what a failed decode took; NULLs are fine */
         s->msgs_dropped++;
         raise_fault(s, ISMPC_STATUS_T_FAULT_DECODE, "undecodable message on %s (%u bytes): dropped",
-                    s->ch_cmd, (unsigned)rbuf->data_size);
+                    s->ch.sim_cmd, (unsigned)rbuf->data_size);
         return;
     }
     if (s->cmd_count == CMD_QUEUE) {
         ismpc_sim_command_t_decode_cleanup(&msg);
         s->msgs_dropped++;
         raise_fault(s, ISMPC_STATUS_T_FAULT_CMD_BAD_MODE,
-                    "more than %d commands on %s within one tick: dropped", CMD_QUEUE, s->ch_cmd);
+                    "more than %d commands on %s within one tick: dropped", CMD_QUEUE, s->ch.sim_cmd);
         return;
     }
     q = &s->cmd[(s->cmd_head + s->cmd_count) % CMD_QUEUE];
@@ -394,7 +388,7 @@ static void on_sim_cmd(const lcm_recv_buf_t *rbuf, const char *channel, void *us
         s->msgs_dropped++;
         raise_fault(s, ISMPC_STATUS_T_FAULT_CMD_BAD_MODE,
                     "command on %s: body or path too long (%d, %d characters at most): dropped",
-                    s->ch_cmd, BODY_LEN - 1, PATH_LEN - 1);
+                    s->ch.sim_cmd, BODY_LEN - 1, PATH_LEN - 1);
         return;
     }
     s->cmd_count++;
@@ -414,7 +408,7 @@ static void on_ctrl_status(const lcm_recv_buf_t *rbuf, const char *channel, void
         ismpc_status_t_decode_cleanup(&msg);
         s->msgs_dropped++;
         raise_fault(s, ISMPC_STATUS_T_FAULT_DECODE, "undecodable message on %s (%u bytes): dropped",
-                    s->ch_ctrl, (unsigned)rbuf->data_size);
+                    s->ch.status_ismpcd, (unsigned)rbuf->data_size);
         return;
     }
     if (msg.state == ISMPC_STATUS_T_STATE_READY || msg.state == ISMPC_STATUS_T_STATE_RUNNING)
@@ -486,25 +480,11 @@ static long ticks_of(double duration, double period)
  * never end). @return 0 if @p path may be read, else -1 with the reason in @p err. */
 static int scenario_path_ok(const char *path, char *err, size_t errlen)
 {
-    struct stat st;
-    const int fd = open(path, O_RDONLY | O_NONBLOCK | O_NOCTTY);
-    int ok;
-    if (fd < 0) {
-        snprintf(err, errlen, "scenario %s: %s", path, strerror(errno));
-        return -1;
-    }
-    ok = fstat(fd, &st) == 0;
-    close(fd);
-    if (!ok || !S_ISREG(st.st_mode)) {
-        snprintf(err, errlen, "scenario %s: not a regular file", path);
-        return -1;
-    }
-    if (st.st_size > SCENARIO_MAX_BYTES) {
-        snprintf(err, errlen, "scenario %s: %lld bytes, more than the %ld a scenario may have", path,
-                 (long long)st.st_size, SCENARIO_MAX_BYTES);
-        return -1;
-    }
-    return 0;
+    char why[640];
+    if (ismpc_file_check_regular(path, SCENARIO_MAX_BYTES, why, sizeof why) == 0)
+        return 0;
+    snprintf(err, errlen, "scenario %s", why);
+    return -1;
 }
 
 /* Back to the start (of a new scenario if @p path is not empty): a new epoch, state seq 0 at
@@ -590,7 +570,7 @@ static int process_commands(simd_t *s)
         default:
             s->msgs_dropped++;
             raise_fault(s, ISMPC_STATUS_T_FAULT_CMD_BAD_MODE, "unknown command %d on %s: dropped",
-                        (int)c->command, s->ch_cmd);
+                        (int)c->command, s->ch.sim_cmd);
             break;
         }
         s->cmd_head = (s->cmd_head + 1) % CMD_QUEUE;
@@ -601,7 +581,7 @@ static int process_commands(simd_t *s)
 
 static int stopping(const simd_t *s)
 {
-    return stop_signal || s->shutdown;
+    return ismpc_signals_stop_requested() || s->shutdown;
 }
 
 /* Real time, the controller silent for BRIDGE_AFTER ticks or more (a stalled or restarting
@@ -665,7 +645,7 @@ static int step_plant(simd_t *s)
         if (s->no_plan_ticks == BRIDGE_AFTER)
             raise_fault(s, ISMPC_STATUS_T_FAULT_LOCKSTEP_TIMEOUT,
                         "no plan on %s for %d ticks: bridging (feet held, ZMP at the DCM within "
-                        "the support) until the controller answers again", s->ch_plan, BRIDGE_AFTER);
+                        "the support) until the controller answers again", s->ch.plan, BRIDGE_AFTER);
         bridge_plan(s, &s->plan);
         s->plan_fresh = 1;
         s->bridged_ticks++;
@@ -685,9 +665,9 @@ static int step_plant(simd_t *s)
     } else {
         s->stale_ticks++;
     }
-    t0 = simd_monotonic_s();
+    t0 = ismpc_clock_mono_s();
     st = s->ops->step(s->plant);
-    simd_timing_add(&s->timing, 1e6 * (simd_monotonic_s() - t0));
+    simd_timing_add(&s->timing, 1e6 * (ismpc_clock_mono_s() - t0));
     if (st != ISMPC_OK) {
         raise_fault(s, ISMPC_STATUS_T_FAULT_FALL, "the plant's physics failed: %s", ismpc_status_str(st));
         s->run_state = ISMPC_STATUS_T_STATE_FAULT;
@@ -715,17 +695,17 @@ static int check_fall(simd_t *s)
 /* Lockstep start handshake. @return SIMD_EXIT_OK to run (or to stop if a signal came). */
 static int wait_for_controller(simd_t *s)
 {
-    const double t_end = simd_monotonic_s() + 1e-3 * s->opt.start_timeout_ms;
+    const double t_end = ismpc_clock_mono_s() + 1e-3 * s->opt.start_timeout_ms;
     double next_ready = 0.0;
     while (!s->controller_ready) {
-        double now = simd_monotonic_s(), until;
+        double now = ismpc_clock_mono_s(), until;
         process_commands(s);
         if (stopping(s))
             return SIMD_EXIT_OK;
         if (now >= t_end) {
             fprintf(stderr, "simd: no controller: no status READY or RUNNING on %s within %d ms "
                             "(--start-timeout-ms); is ismpcd running, on the same LCM URL and "
-                            "channel prefix?\n", s->ch_ctrl, s->opt.start_timeout_ms);
+                            "channel prefix?\n", s->ch.status_ismpcd, s->opt.start_timeout_ms);
             return SIMD_EXIT_INIT;
         }
         if (now >= next_ready) {
@@ -750,7 +730,7 @@ static int run_lockstep(simd_t *s)
     lcm_unsubscribe(s->lcm, s->sub_ctrl);
     s->sub_ctrl = NULL;
     set_run_state(s, ISMPC_STATUS_T_STATE_RUNNING);
-    s->run_wall_start = simd_monotonic_s();
+    s->run_wall_start = ismpc_clock_mono_s();
 
     for (;;) {
         double deadline;
@@ -771,10 +751,10 @@ static int run_lockstep(simd_t *s)
         s->plan_fresh = 0;
         s->awaiting = s->k;
         publish_state(s);
-        s->timeout_since = simd_monotonic_s();
+        s->timeout_since = ismpc_clock_mono_s();
         deadline = s->timeout_since + timeout;
         while (!s->plan_fresh) {
-            double now = simd_monotonic_s();
+            double now = ismpc_clock_mono_s();
             int slice = (int)ceil(1e3 * (deadline - now));
             if (slice > WAIT_SLICE_MS)
                 slice = WAIT_SLICE_MS;
@@ -788,12 +768,12 @@ static int run_lockstep(simd_t *s)
                 publish_status(s);
             if (s->plan_fresh)
                 break;
-            now = simd_monotonic_s();
+            now = ismpc_clock_mono_s();
             if (now >= deadline) {
                 if (!s->in_timeout)
                     s->fault_printed[ISMPC_STATUS_T_FAULT_LOCKSTEP_TIMEOUT] = 0;
                 raise_fault(s, ISMPC_STATUS_T_FAULT_LOCKSTEP_TIMEOUT,
-                            "no plan answering state %ld on %s within %d ms%s", s->k, s->ch_plan,
+                            "no plan answering state %ld on %s within %d ms%s", s->k, s->ch.plan,
                             s->opt.lockstep_timeout_ms,
                             s->opt.exit_on_fault ? ": exiting (--exit-on-fault)"
                                                  : "; holding, publishing the same state again");
@@ -811,7 +791,7 @@ static int run_lockstep(simd_t *s)
             continue;
         if (s->in_timeout) {
             fprintf(stderr, "simd: t = %.3f s: plan for state %ld arrived after %.1f s; running again\n",
-                    1e-6 * (double)robot_us(s), s->k, simd_monotonic_s() - s->timeout_since);
+                    1e-6 * (double)robot_us(s), s->k, ismpc_clock_mono_s() - s->timeout_since);
             s->in_timeout = 0;
             fault_clear(s, ISMPC_STATUS_T_FAULT_LOCKSTEP_TIMEOUT);
             set_run_state(s, ISMPC_STATUS_T_STATE_RUNNING);
@@ -822,22 +802,6 @@ static int run_lockstep(simd_t *s)
     }
 }
 
-static void timespec_add_ns(struct timespec *t, long long ns)
-{
-    long long sum = (long long)t->tv_nsec + ns % 1000000000LL;
-    t->tv_sec += (time_t)(ns / 1000000000LL);
-    if (sum >= 1000000000LL) {
-        sum -= 1000000000LL;
-        t->tv_sec++;
-    }
-    t->tv_nsec = (long)sum;
-}
-
-static int timespec_after(const struct timespec *a, const struct timespec *b)
-{
-    return a->tv_sec > b->tv_sec || (a->tv_sec == b->tv_sec && a->tv_nsec > b->tv_nsec);
-}
-
 static int run_realtime(simd_t *s)
 {
     const long long tick_ns = s->opt.rt_factor > 0.0
@@ -846,7 +810,7 @@ static int run_realtime(simd_t *s)
     int late = 0;
     clock_gettime(CLOCK_MONOTONIC, &next);
     set_run_state(s, ISMPC_STATUS_T_STATE_RUNNING);
-    s->run_wall_start = simd_monotonic_s();
+    s->run_wall_start = ismpc_clock_mono_s();
     publish_state(s);
     for (;;) {
         int i, reset;
@@ -876,9 +840,9 @@ static int run_realtime(simd_t *s)
 
         if (tick_ns > 0 || s->paused) {
             struct timespec now;
-            timespec_add_ns(&next, tick_ns > 0 ? tick_ns : 1000000LL * WAIT_SLICE_MS / 10);
+            ismpc_clock_timespec_add_ns(&next, tick_ns > 0 ? tick_ns : 1000000LL * WAIT_SLICE_MS / 10);
             clock_gettime(CLOCK_MONOTONIC, &now);
-            if (timespec_after(&now, &next)) {
+            if (ismpc_clock_timespec_after(&now, &next)) {
                 if (!s->paused) {
                     s->deadline_misses++;
                     raise_fault(s, ISMPC_STATUS_T_FAULT_DEADLINE,
@@ -892,7 +856,7 @@ static int run_realtime(simd_t *s)
             } else {
                 late = 0;
                 while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, NULL) == EINTR &&
-                       !stop_signal) {
+                       !ismpc_signals_stop_requested()) {
                 }
             }
         }
@@ -903,12 +867,13 @@ static int run_realtime(simd_t *s)
 
 static int subscribe(simd_t *s)
 {
-    s->sub_plan = lcm_subscribe(s->lcm, s->ch_plan, on_plan, s);
-    s->sub_cmd = lcm_subscribe(s->lcm, s->ch_cmd, on_sim_cmd, s);
+    s->sub_plan = lcm_subscribe(s->lcm, s->ch.plan, on_plan, s);
+    s->sub_cmd = lcm_subscribe(s->lcm, s->ch.sim_cmd, on_sim_cmd, s);
     if (s->opt.lockstep)
-        s->sub_ctrl = lcm_subscribe(s->lcm, s->ch_ctrl, on_ctrl_status, s);
+        s->sub_ctrl = lcm_subscribe(s->lcm, s->ch.status_ismpcd, on_ctrl_status, s);
     if (!s->sub_plan || !s->sub_cmd || (s->opt.lockstep && !s->sub_ctrl)) {
-        fprintf(stderr, "simd: cannot subscribe to %s, %s, %s\n", s->ch_plan, s->ch_cmd, s->ch_ctrl);
+        fprintf(stderr, "simd: cannot subscribe to %s, %s, %s\n", s->ch.plan, s->ch.sim_cmd,
+                s->ch.status_ismpcd);
         return -1;
     }
     return 0;
@@ -959,7 +924,7 @@ static void print_summary(const simd_t *s)
     if (s->run_wall_start > 0.0) {
         /* simulated time of every tick stepped (resets included) over the wall time of the loop */
         const double sim_s = (double)s->ticks * s->setup.plant.period;
-        const double wall_s = simd_monotonic_s() - s->run_wall_start;
+        const double wall_s = ismpc_clock_mono_s() - s->run_wall_start;
         fprintf(stderr, "simd: real-time factor %.2f (%.3f s simulated in %.3f s wall%s)\n",
                 wall_s > 0.0 ? sim_s / wall_s : 0.0, sim_s, wall_s,
                 s->opt.lockstep ? ", the controller in the loop" : "");
@@ -992,7 +957,6 @@ static void cleanup(simd_t *s)
 int main(int argc, char **argv)
 {
     static simd_t s; /* large (command queue, timing ring): not on the stack */
-    struct sigaction sa;
     char err[768];
     int rc;
 
@@ -1014,19 +978,11 @@ int main(int argc, char **argv)
     s.awaiting = -1;
     s.last_plan_seq = -1;
     s.run_state = ISMPC_STATUS_T_STATE_STARTING;
-    snprintf(s.ch_state, sizeof s.ch_state, "%sSTATE", s.opt.prefix);
-    snprintf(s.ch_status, sizeof s.ch_status, "%sSTATUS_SIMD", s.opt.prefix);
-    snprintf(s.ch_plan, sizeof s.ch_plan, "%sPLAN", s.opt.prefix);
-    snprintf(s.ch_cmd, sizeof s.ch_cmd, "%sSIM_CMD", s.opt.prefix);
-    snprintf(s.ch_ctrl, sizeof s.ch_ctrl, "%sSTATUS_ISMPCD", s.opt.prefix);
+    ismpc_channel_names(&s.ch, s.opt.prefix);
 
-    s.lcm = lcm_create(s.opt.lcm_url);
+    s.lcm = ismpc_lcm_open(s.opt.lcm_url, err, sizeof err);
     if (!s.lcm) {
-        const char *url = s.opt.lcm_url ? s.opt.lcm_url : getenv("LCM_DEFAULT_URL");
-        fprintf(stderr, "simd: cannot create LCM on %s. LCM udpm needs a multicast route: on "
-                        "loopback `ip link set lo multicast on; ip route add 224.0.0.0/4 dev lo` "
-                        "(tests: inside a private network namespace, never on the host)\n",
-                url ? url : "LCM's default URL");
+        fprintf(stderr, "simd: %s\n", err);
         cleanup(&s);
         return SIMD_EXIT_INIT;
     }
@@ -1036,11 +992,7 @@ int main(int argc, char **argv)
     }
     add_scenario_pushes(&s);
 
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = on_signal;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, NULL);
-    sigaction(SIGTERM, &sa, NULL);
+    ismpc_signals_catch_stop();
 
     publish_status(&s); /* STARTING */
     rc = s.opt.lockstep ? run_lockstep(&s) : run_realtime(&s);

@@ -1,6 +1,5 @@
 #include "simd_config.h"
 
-#include <errno.h>
 #include <getopt.h>
 #include <limits.h>
 #include <math.h>
@@ -8,6 +7,8 @@
 #include <string.h>
 
 #include "ismpc_channels.h"
+#include "ismpc_file.h"
+#include "ismpc_number.h"
 #include "ismpc_robot_conf.h"
 
 #ifndef SIMD_VERSION
@@ -72,11 +73,8 @@ void simd_usage(FILE *out)
 static int parse_double(const char *opt, const char *text, double lo, int lo_open, double hi,
                         double *out)
 {
-    char *end;
     double v;
-    errno = 0;
-    v = strtod(text, &end);
-    if (end == text || *end != '\0' || errno == ERANGE || !isfinite(v)) {
+    if (ismpc_number_double(text, &v) != 0) {
         fprintf(stderr, "simd: --%s '%s': not a number\n", opt, text);
         return -1;
     }
@@ -91,11 +89,8 @@ static int parse_double(const char *opt, const char *text, double lo, int lo_ope
 
 static int parse_int(const char *opt, const char *text, long lo, long hi, int *out)
 {
-    char *end;
     long v;
-    errno = 0;
-    v = strtol(text, &end, 10);
-    if (end == text || *end != '\0' || errno == ERANGE) {
+    if (ismpc_number_long(text, &v) != 0) {
         fprintf(stderr, "simd: --%s '%s': not an integer\n", opt, text);
         return -1;
     }
@@ -110,7 +105,7 @@ static int parse_int(const char *opt, const char *text, long lo, long hi, int *o
 static int check_prefix(const char *prefix)
 {
     char why[128];
-    if (ismpc_channel_prefix_check(prefix, "STATUS_ISMPCD", why, sizeof why) != 0) {
+    if (ismpc_channel_prefix_check(prefix, ISMPC_CHANNEL_STATUS_ISMPCD, why, sizeof why) != 0) {
         fprintf(stderr, "simd: --channel-prefix '%s': %s\n", prefix, why);
         return -1;
     }
@@ -160,7 +155,7 @@ int simd_parse_args(int argc, char **argv, simd_options_t *o)
     o->lcm_url = NULL;
     o->robot = "nao";
     o->plant = "lip";
-    o->prefix = "ISMPC_";
+    o->prefix = ISMPC_CHANNEL_PREFIX_DEFAULT;
     o->period = 0.0;
     o->dt = 0.001;
     o->zmp_lag = 0.0;
@@ -254,44 +249,6 @@ int simd_parse_args(int argc, char **argv, simd_options_t *o)
     return SIMD_EXIT_OK;
 }
 
-/* The whole file, NUL-terminated (free() it), or NULL with a message naming the file. */
-static char *read_text_file(const char *what, const char *path, char *err, size_t errlen)
-{
-    FILE *f = fopen(path, "rb");
-    char *buf;
-    size_t n;
-    if (!f) {
-        snprintf(err, errlen, "%s %s: cannot open: %s", what, path, strerror(errno));
-        return NULL;
-    }
-    buf = (char *)malloc(MAX_FILE_BYTES + 1);
-    if (!buf) {
-        fclose(f);
-        snprintf(err, errlen, "%s %s: out of memory", what, path);
-        return NULL;
-    }
-    n = fread(buf, 1, MAX_FILE_BYTES + 1, f);
-    if (ferror(f)) {
-        snprintf(err, errlen, "%s %s: read error: %s", what, path, strerror(errno));
-        fclose(f);
-        free(buf);
-        return NULL;
-    }
-    fclose(f);
-    if (n > MAX_FILE_BYTES) {
-        snprintf(err, errlen, "%s %s: larger than %d bytes", what, path, MAX_FILE_BYTES);
-        free(buf);
-        return NULL;
-    }
-    if (memchr(buf, '\0', n)) {
-        snprintf(err, errlen, "%s %s: not a text file (NUL byte)", what, path);
-        free(buf);
-        return NULL;
-    }
-    buf[n] = '\0';
-    return buf;
-}
-
 /* Start pose of a scenario with explicit footsteps: its first two footsteps, sides as the
  * timeline assigns them (ismpc_footplan_build()). */
 static int start_from_footsteps(const ismpc_scenario_t *sc, const char *path, ismpc_gait_start_t *st,
@@ -379,8 +336,9 @@ int simd_load_setup(const simd_options_t *o, const char *scenario_path, simd_set
             snprintf(err, errlen, "scenario %s: out of memory", scenario_path);
             return SIMD_EXIT_INIT;
         }
-        text = read_text_file("scenario", scenario_path, err, errlen);
+        text = ismpc_file_read_text(scenario_path, MAX_FILE_BYTES, why, sizeof why);
         if (!text) {
+            snprintf(err, errlen, "scenario %s", why);
             free(sc);
             return SIMD_EXIT_INIT;
         }

@@ -1,7 +1,6 @@
 #include "simd_timing.h"
 
 #include <string.h>
-#include <time.h>
 
 void simd_timing_clear(simd_timing_t *t)
 {
@@ -72,18 +71,4 @@ void simd_timing_summary(simd_timing_t *t, double *p50, double *p99, double *max
     *p50 = rank(t->scratch, n, 0.50);
     *p99 = rank(t->scratch, n, 0.99);
     *max = t->scratch[n - 1];
-}
-
-double simd_monotonic_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-long long simd_wall_us(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_REALTIME, &ts);
-    return (long long)ts.tv_sec * 1000000LL + ts.tv_nsec / 1000;
 }

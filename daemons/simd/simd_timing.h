@@ -26,10 +26,4 @@ void simd_timing_add(simd_timing_t *t, double us);
 /** p50, p99 and max (us) of the samples held; all 0 without samples. Sorts a copy (heapsort). */
 void simd_timing_summary(simd_timing_t *t, double *p50, double *p99, double *max);
 
-/** @return CLOCK_MONOTONIC in seconds. */
-double simd_monotonic_s(void);
-
-/** @return CLOCK_REALTIME in microseconds. */
-long long simd_wall_us(void);
-
 #endif
