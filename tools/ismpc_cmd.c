@@ -25,24 +25,25 @@
 #include <getopt.h>
 #include <math.h>
 #include <poll.h>
-#include <signal.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 #include <unistd.h>
 
 #include <lcm/lcm.h>
 
 #include "ismpc.h"
 #include "ismpc_channels.h"
+#include "ismpc_clock.h"
+#include "ismpc_file.h"
 #include "ismpc_gait_command_t.h"
+#include "ismpc_lcm_open.h"
+#include "ismpc_number.h"
 #include "ismpc_robot_state_t.h"
-#include "ismpc_stats.h"
+#include "ismpc_signals.h"
 
 #define PROG "ismpc-cmd"
-#define CHANNEL_LEN 64        /* LCM_MAX_CHANNEL_NAME_LENGTH 63 + NUL */
 #define PREVIEW_MAX 8         /* gait_command_t.seg_* */
 #define STDIN_LINE_MAX 1024
 #define ENCODE_BUF 1024       /* gait_command_t encodes to ~310 bytes; checked at start */
@@ -66,7 +67,7 @@ typedef struct {
 
 typedef struct {
     lcm_t *lcm;
-    char channel[CHANNEL_LEN];
+    char channel[ISMPC_CHANNEL_MAX + 1];
     uint8_t buf[ENCODE_BUF];
     int64_t seq;
     int quiet;
@@ -75,7 +76,7 @@ typedef struct {
 typedef struct {
     publisher_t *pub;
     const ismpc_scenario_t *sc;
-    char channel[CHANNEL_LEN];
+    char channel[ISMPC_CHANNEL_MAX + 1];
     double heartbeat;
     long states;          /* states received */
     double prev_t;        /* s robot time of the previous state */
@@ -85,14 +86,6 @@ typedef struct {
     double last_pub_t;    /* s robot time of the last publication */
     long decode_errors;
 } scenario_player_t;
-
-static volatile sig_atomic_t g_stop = 0;
-
-static void on_signal(int sig)
-{
-    (void)sig;
-    g_stop = 1;
-}
 
 static void usage(FILE *out)
 {
@@ -117,20 +110,6 @@ static void usage(FILE *out)
             "  -q, --quiet             no line per published change\n"
             "  -h, --help              this text\n"
             "Exit: 0 done, 1 usage, 2 input or init error.\n");
-}
-
-static double mono_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-static int64_t wall_us(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_REALTIME, &ts);
-    return (int64_t)ts.tv_sec * 1000000 + ts.tv_nsec / 1000;
 }
 
 /* Milliseconds to wait for @p seconds (rounded up, capped), for poll(). */
@@ -168,23 +147,10 @@ static int mode_from_name(const char *name)
     return -1;
 }
 
-/* Parse a finite double from the whole of @p text. @return 0 on success. */
-static int parse_finite(const char *text, double *out)
-{
-    char *end;
-    double v;
-    errno = 0;
-    v = strtod(text, &end);
-    if (end == text || *end != '\0' || errno == ERANGE || !isfinite(v))
-        return -1;
-    *out = v;
-    return 0;
-}
-
-/* Same for an option value; a bad one is a usage error naming the option. */
+/* A finite number for an option; a bad one is a usage error naming the option. */
 static int option_double(const char *opt, const char *text, double *out)
 {
-    if (parse_finite(text, out) != 0) {
+    if (ismpc_number_double(text, out) != 0) {
         fprintf(stderr, PROG ": --%s '%s': not a finite number\n", opt, text);
         return -1;
     }
@@ -206,22 +172,21 @@ static int option_positive(const char *opt, const char *text, double *out)
 
 static int publisher_init(publisher_t *p, const options_t *o)
 {
+    ismpc_channel_names_t names;
+    char err[512];
     ismpc_gait_command_t probe;
     memset(&probe, 0, sizeof probe);
     if (ismpc_gait_command_t_encoded_size(&probe) > (int)sizeof p->buf) {
         fprintf(stderr, PROG ": internal: encode buffer too small for ismpc_gait_command_t\n");
         return -1;
     }
-    snprintf(p->channel, sizeof p->channel, "%sGAIT_CMD", o->prefix);
+    ismpc_channel_names(&names, o->prefix);
+    snprintf(p->channel, sizeof p->channel, "%s", names.gait_cmd);
     p->seq = 0;
     p->quiet = o->quiet;
-    p->lcm = lcm_create(o->lcm_url);
+    p->lcm = ismpc_lcm_open(o->lcm_url, err, sizeof err);
     if (!p->lcm) {
-        const char *url = o->lcm_url ? o->lcm_url : getenv("LCM_DEFAULT_URL");
-        fprintf(stderr,
-                PROG ": cannot create LCM for URL '%s': for udpm a multicast route is needed "
-                "(run inside tools/netns-run, or see LCM's multicast-setup notes)\n",
-                url ? url : "(LCM's default)");
+        fprintf(stderr, PROG ": %s\n", err);
         return -1;
     }
     return 0;
@@ -231,7 +196,7 @@ static int publisher_init(publisher_t *p, const options_t *o)
 static int publish(publisher_t *p, ismpc_gait_command_t *cmd, int announce, double robot_t)
 {
     int n;
-    cmd->utime = wall_us();
+    cmd->utime = ismpc_clock_wall_us();
     cmd->seq = p->seq;
     n = ismpc_gait_command_t_encode(p->buf, 0, (int)sizeof p->buf, cmd);
     if (n < 0) {
@@ -276,8 +241,8 @@ static int repeat_until(publisher_t *p, ismpc_gait_command_t *cmd, double rate_h
                         double *next)
 {
     const double period = 1.0 / rate_hz;
-    while (!g_stop) {
-        const double now = mono_s();
+    while (!ismpc_signals_stop_requested()) {
+        const double now = ismpc_clock_mono_s();
         double until;
         if (t_end > 0.0 && now >= t_end)
             break;
@@ -303,7 +268,7 @@ static int repeat_until(publisher_t *p, ismpc_gait_command_t *cmd, double rate_h
 static int run_one_command(publisher_t *p, const options_t *o)
 {
     ismpc_gait_command_t cmd;
-    const double t0 = mono_s();
+    const double t0 = ismpc_clock_mono_s();
     double next = t0 + 1.0 / o->rate_hz;
     make_command(&cmd, o->mode, o->vx, o->vy, o->omega);
     if (publish(p, &cmd, 1, -1.0) != 0)
@@ -338,7 +303,7 @@ static int parse_stdin_line(char *line, ismpc_gait_command_t *cmd, char *err, si
         return -1;
     }
     for (i = 0; i < 3; i++) {
-        if (parse_finite(tok[i], &v[i]) != 0) {
+        if (ismpc_number_double(tok[i], &v[i]) != 0) {
             snprintf(err, errlen, "%s '%s' is not a finite number", names[i], tok[i]);
             return -1;
         }
@@ -389,7 +354,7 @@ static int stdin_line(stdin_reader_t *r, publisher_t *p, double *next, double pe
         return 0;
     r->cmd = cmd;
     r->have_cmd = 1;
-    *next = mono_s() + period;
+    *next = ismpc_clock_mono_s() + period;
     return publish(p, &r->cmd, 1, -1.0);
 }
 
@@ -397,13 +362,13 @@ static int run_stdin(publisher_t *p, const options_t *o)
 {
     static stdin_reader_t r;
     const double period = 1.0 / o->rate_hz;
-    const double t_end = o->duration > 0.0 ? mono_s() + o->duration : 0.0;
+    const double t_end = o->duration > 0.0 ? ismpc_clock_mono_s() + o->duration : 0.0;
     double next = 0.0;
     int eof = 0;
     memset(&r, 0, sizeof r);
-    while (!g_stop && !eof) {
+    while (!ismpc_signals_stop_requested() && !eof) {
         struct pollfd pfd;
-        const double now = mono_s();
+        const double now = ismpc_clock_mono_s();
         double until = 1e300;
         char chunk[4096];
         ssize_t got, i;
@@ -548,7 +513,7 @@ static void on_state(const lcm_recv_buf_t *rbuf, const char *channel, void *user
         return;
     scenario_command(pl->sc, t, seg, pause, &cmd);
     if (publish(pl->pub, &cmd, changed, t) != 0) {
-        g_stop = 1;
+        ismpc_signals_request_stop(); /* ends the loop as a signal would */
         return;
     }
     pl->published = 1;
@@ -561,7 +526,7 @@ static void on_state(const lcm_recv_buf_t *rbuf, const char *channel, void *user
 static int load_scenario(ismpc_scenario_t *sc, const char *path)
 {
     char err[512];
-    char *text = ismpc_read_text_file(path, err, sizeof err);
+    char *text = ismpc_file_read_text(path, 0, err, sizeof err);
     if (!text) {
         fprintf(stderr, PROG ": --scenario %s\n", err);
         return -1;
@@ -583,6 +548,7 @@ static int load_scenario(ismpc_scenario_t *sc, const char *path)
 static int run_scenario(publisher_t *p, const options_t *o, const ismpc_scenario_t *sc)
 {
     scenario_player_t pl;
+    ismpc_channel_names_t names;
     lcm_subscription_t *sub;
     double last_rx;
     int fd;
@@ -590,17 +556,18 @@ static int run_scenario(publisher_t *p, const options_t *o, const ismpc_scenario
     pl.pub = p;
     pl.sc = sc;
     pl.heartbeat = o->heartbeat;
-    snprintf(pl.channel, sizeof pl.channel, "%sSTATE", o->prefix);
+    ismpc_channel_names(&names, o->prefix);
+    snprintf(pl.channel, sizeof pl.channel, "%s", names.state);
     sub = lcm_subscribe(p->lcm, pl.channel, on_state, &pl);
     if (!sub) {
         fprintf(stderr, PROG ": cannot subscribe to %s\n", pl.channel);
         return 2;
     }
     fd = lcm_get_fileno(p->lcm);
-    last_rx = mono_s();
-    while (!g_stop && !pl.done) {
+    last_rx = ismpc_clock_mono_s();
+    while (!ismpc_signals_stop_requested() && !pl.done) {
         struct pollfd pfd;
-        const double now = mono_s();
+        const double now = ismpc_clock_mono_s();
         int r;
         if (now - last_rx >= o->wait_timeout) {
             fprintf(stderr, PROG ": no robot state on %s for %g s (--wait-timeout)%s\n", pl.channel,
@@ -622,7 +589,7 @@ static int run_scenario(publisher_t *p, const options_t *o, const ismpc_scenario
                 return 2;
             }
             if (pl.states != before)
-                last_rx = mono_s();
+                last_rx = ismpc_clock_mono_s();
         }
     }
     if (pl.decode_errors > 1)
@@ -672,7 +639,7 @@ static int parse_args(int argc, char **argv, options_t *o)
     int c, m, i;
     memset(o, 0, sizeof *o);
     o->run = RUN_ONE_COMMAND;
-    o->prefix = "ISMPC_";
+    o->prefix = ISMPC_CHANNEL_PREFIX_DEFAULT;
     o->mode = ISMPC_GAIT_COMMAND_T_MODE_WALK;
     o->rate_hz = 5.0;
     o->heartbeat = 0.2;
@@ -709,7 +676,7 @@ static int parse_args(int argc, char **argv, options_t *o)
             break;
         case OPT_STDIN: break;
         case OPT_PREFIX:
-            if (ismpc_channel_prefix_check(optarg, "GAIT_CMD", why, sizeof why) != 0) {
+            if (ismpc_channel_prefix_check(optarg, ISMPC_CHANNEL_GAIT_CMD, why, sizeof why) != 0) {
                 fprintf(stderr, PROG ": --channel-prefix '%s': %s\n", optarg, why);
                 return -1;
             }
@@ -752,16 +719,10 @@ int main(int argc, char **argv)
     static publisher_t pub;
     static ismpc_scenario_t sc;
     options_t opt;
-    struct sigaction sa;
     int rc;
     if (parse_args(argc, argv, &opt) != 0)
         return 1;
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = on_signal;
-    sigemptyset(&sa.sa_mask);
-    sa.sa_flags = 0; /* no SA_RESTART: poll() returns EINTR and the loops see g_stop */
-    sigaction(SIGINT, &sa, NULL);
-    sigaction(SIGTERM, &sa, NULL);
+    ismpc_signals_catch_stop(); /* poll() returns EINTR and the loops see the flag */
     if (opt.run == RUN_SCENARIO && load_scenario(&sc, opt.scenario_path) != 0)
         return 2;
     if (publisher_init(&pub, &opt) != 0)

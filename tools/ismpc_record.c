@@ -17,17 +17,20 @@
  */
 #include <errno.h>
 #include <getopt.h>
-#include <signal.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <dirent.h>
 #include <sys/stat.h>
-#include <time.h>
 #include <unistd.h>
 
 #include <lcm/lcm.h>
+
+#include "ismpc_clock.h"
+#include "ismpc_lcm_open.h"
+#include "ismpc_number.h"
+#include "ismpc_signals.h"
 
 #define PROG "ismpc-record"
 #define URL_MAX 1024
@@ -53,21 +56,6 @@ typedef struct {
     int n_channels;
     int64_t other_count;       /* messages on channels past the first CHANNELS_MAX */
 } recorder_t;
-
-static volatile sig_atomic_t g_stop = 0;
-
-static void on_signal(int sig)
-{
-    (void)sig;
-    g_stop = 1;
-}
-
-static double mono_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 static void usage(FILE *out)
 {
@@ -230,20 +218,18 @@ int main(int argc, char **argv)
         {"recv-buf", required_argument, 0, 'r'}, {"duration", required_argument, 0, 'd'},
         {"force", no_argument, 0, 'f'},          {"quiet", no_argument, 0, 'q'},
         {"help", no_argument, 0, 'h'},           {0, 0, 0, 0}};
-    const char *url = getenv("LCM_DEFAULT_URL");
+    const char *url = NULL;
     const char *channels = ".*";
     long recv_buf = RECV_BUF_DEFAULT;
     double duration = 0.0;
     int force = 0, quiet = 0, opt;
-    char full_url[URL_MAX];
+    char full_url[URL_MAX], err[URL_MAX + 200];
     struct stat st;
-    struct sigaction sa;
     recorder_t rec;
     lcm_t *lcm;
     lcm_subscription_t *sub;
     double t0, last_flush;
     long drops;
-    char *end;
 
     memset(&rec, 0, sizeof rec);
     while ((opt = getopt_long(argc, argv, "l:c:fqh", long_opts, NULL)) != -1) {
@@ -251,17 +237,13 @@ int main(int argc, char **argv)
         case 'l': url = optarg; break;
         case 'c': channels = optarg; break;
         case 'r':
-            errno = 0;
-            recv_buf = strtol(optarg, &end, 10);
-            if (end == optarg || *end || errno || recv_buf < 0) {
+            if (ismpc_number_long(optarg, &recv_buf) != 0 || recv_buf < 0) {
                 fprintf(stderr, PROG ": --recv-buf '%s': not a byte count >= 0\n", optarg);
                 return 1;
             }
             break;
         case 'd':
-            errno = 0;
-            duration = strtod(optarg, &end);
-            if (end == optarg || *end || errno || !(duration > 0.0)) {
+            if (ismpc_number_double(optarg, &duration) != 0 || !(duration > 0.0)) {
                 fprintf(stderr, PROG ": --duration '%s': not a number of seconds > 0\n", optarg);
                 return 1;
             }
@@ -282,14 +264,15 @@ int main(int argc, char **argv)
         fprintf(stderr, PROG ": %s exists (use --force to overwrite)\n", rec.path);
         return 2;
     }
+    url = ismpc_lcm_url(url);
     if (url_with_recv_buf(url, recv_buf, full_url, sizeof full_url) != 0) {
         fprintf(stderr, PROG ": LCM URL longer than %d characters\n", URL_MAX - 1);
         return 1;
     }
 
-    lcm = lcm_create(full_url[0] ? full_url : NULL);
+    lcm = ismpc_lcm_open(full_url[0] ? full_url : NULL, err, sizeof err);
     if (!lcm) {
-        fprintf(stderr, PROG ": cannot create LCM on '%s'\n", full_url[0] ? full_url : "(default)");
+        fprintf(stderr, PROG ": %s\n", err);
         return 2;
     }
     rec.log = lcm_eventlog_create(rec.path, "w");
@@ -306,18 +289,14 @@ int main(int argc, char **argv)
         return 2;
     }
 
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = on_signal;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, NULL);
-    sigaction(SIGTERM, &sa, NULL);
+    ismpc_signals_catch_stop();
 
-    t0 = last_flush = mono_s();
-    while (!g_stop && !rec.write_failed) {
+    t0 = last_flush = ismpc_clock_mono_s();
+    while (!ismpc_signals_stop_requested() && !rec.write_failed) {
         int rc = lcm_handle_timeout(lcm, 50);
-        double now = mono_s();
+        double now = ismpc_clock_mono_s();
         if (rc < 0) {
-            if (!g_stop) /* a signal interrupts the wait: not an error */
+            if (!ismpc_signals_stop_requested()) /* a signal interrupts the wait: not an error */
                 fprintf(stderr, PROG ": LCM receive error\n");
             break;
         }
@@ -331,8 +310,8 @@ int main(int argc, char **argv)
     /* what liblcm and the kernel hold is written too: until nothing arrived for
      * DRAIN_QUIET_MS, at most DRAIN_MAX_S when publishers keep going */
     if (!rec.write_failed) {
-        double drain_end = mono_s() + DRAIN_MAX_S;
-        while (!rec.write_failed && mono_s() < drain_end) {
+        double drain_end = ismpc_clock_mono_s() + DRAIN_MAX_S;
+        while (!rec.write_failed && ismpc_clock_mono_s() < drain_end) {
             int rc = lcm_handle_timeout(lcm, DRAIN_QUIET_MS);
             if (rc <= 0)
                 break;
@@ -344,6 +323,6 @@ int main(int argc, char **argv)
     lcm_eventlog_destroy(rec.log);
     lcm_destroy(lcm);
     if (!quiet)
-        summary(&rec, mono_s() - t0, drops);
+        summary(&rec, ismpc_clock_mono_s() - t0, drops);
     return rec.write_failed ? 3 : 0;
 }

@@ -28,14 +28,15 @@
  */
 #include <errno.h>
 #include <math.h>
-#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
-#include <time.h>
 #include <unistd.h>
 
+#include "ismpc_channels.h"
+#include "ismpc_clock.h"
+#include "ismpc_signals.h"
 #include "kin_model.h"
 #include "render/png_write.h"
 #include "render/recording.h"
@@ -61,22 +62,7 @@ typedef struct {
     char staged[RENDER_PNG_PATH_MAX];
 } picture_t;
 
-static double mono_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 /* ---- the walk ------------------------------------------------------------------------------- */
-
-static volatile sig_atomic_t stop_listening;
-
-static void on_signal(int sig)
-{
-    (void)sig;
-    stop_listening = 1;
-}
 
 /* The latest robot time a picture needs (--at, --to); NAN: a composite to the walk's end. */
 static double last_time_asked(const render_options_t *o)
@@ -100,26 +86,21 @@ static int listen_live(const render_options_t *o, const recording_channels_t *ch
                        char *err, size_t errlen)
 {
     recording_listen_t how;
-    struct sigaction sa;
     int rc;
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = on_signal;  /* no SA_RESTART: the wait for a message returns */
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, NULL);
-    sigaction(SIGTERM, &sa, NULL);
+    ismpc_signals_catch_stop(); /* the wait for a message returns at a signal */
     how.lcm_url = o->lcm_url;
     how.until = last_time_asked(o);
     how.idle = o->idle;
     how.wait = o->wait;
-    how.stop = &stop_listening;
+    how.stop = ismpc_signals_stop_flag();
     how.subscribed = o->verbose ? say_listening : NULL;
     how.user = (void *)o->source;
     rc = recording_listen(r, ch, &how, err, errlen);
-    signal(SIGINT, SIG_DFL);
-    signal(SIGTERM, SIG_DFL);
+    ismpc_signals_default();
     if (o->verbose)
         fprintf(stderr, PROG ": %s: %zu states, %zu plans (%ld messages)%s\n", o->source,
-                r->n_states, r->n_plans, r->events, stop_listening ? ", stopped by a signal" : "");
+                r->n_states, r->n_plans, r->events,
+                ismpc_signals_stop_requested() ? ", stopped by a signal" : "");
     return rc;
 }
 
@@ -135,8 +116,9 @@ static int read_walk(const render_options_t *o, recording_t *r)
     else
         rc = listen_live(o, &ch, r, err, sizeof err);
     if (rc == 0 && r->undecodable > 0)
-        fprintf(stderr, PROG ": %s: %ld messages on %sSTATE/%sPLAN could not be decoded, "
-                        "skipped\n", o->source, r->undecodable, o->prefix, o->prefix);
+        fprintf(stderr, PROG ": %s: %ld messages on %s" ISMPC_CHANNEL_STATE "/%s" ISMPC_CHANNEL_PLAN
+                        " could not be decoded, skipped\n", o->source, r->undecodable, o->prefix,
+                o->prefix);
     if (rc == 0)
         rc = recording_finish(r, &ch, o->source, err, sizeof err);
     if (rc != 0) {
@@ -541,7 +523,7 @@ int main(int argc, char **argv)
         scene_t scene;
         scene_camera_t cam;
         int gw, gh;
-        const double start = mono_s();
+        const double start = ismpc_clock_mono_s();
         double drawn;
         if (build_scene(&o, &rec, &d, &pics[i], &scene, &cam) != 0)
             goto done;
@@ -551,7 +533,7 @@ int main(int argc, char **argv)
             fprintf(stderr, PROG ": %s: %s\n", pics[i].path, err);
             goto done;
         }
-        drawn = mono_s();
+        drawn = ismpc_clock_mono_s();
         if (render_png_stage(pics[i].path, o.width, o.height, rgba, pics[i].staged, err,
                              sizeof err) != 0) {
             fprintf(stderr, PROG ": %s\n", err);
@@ -561,8 +543,8 @@ int main(int argc, char **argv)
             fprintf(stderr, PROG ": %s: %d pose%s, %d footsteps, %.1f ms (drawing %.1f, PNG "
                             "%.1f)\n", pics[i].path, scene.n_robots + scene.n_markers,
                     scene.n_robots + scene.n_markers == 1 ? "" : "s",
-                    scene.n_steps, 1e3 * (mono_s() - start), 1e3 * (drawn - start),
-                    1e3 * (mono_s() - drawn));
+                    scene.n_steps, 1e3 * (ismpc_clock_mono_s() - start), 1e3 * (drawn - start),
+                    1e3 * (ismpc_clock_mono_s() - drawn));
     }
     /* every picture is drawn: only now do they take their names */
     for (i = 0; i < n_pics; i++) {

@@ -28,21 +28,23 @@
 #include <string.h>
 #include <sys/types.h>
 #include <sys/wait.h>
-#include <time.h>
 #include <unistd.h>
 
 #include <lcm/eventlog.h>
 #include <lcm/lcm.h>
 
-#include "ismpc_gait_command_t.h"
+#include "ismpc_array.h"
 #include "ismpc_channels.h"
+#include "ismpc_clock.h"
+#include "ismpc_gait_command_t.h"
+#include "ismpc_lcm_open.h"
+#include "ismpc_number.h"
 #include "ismpc_plan_t.h"
 #include "ismpc_robot_state_t.h"
+#include "ismpc_signals.h"
 #include "ismpc_status_t.h"
-#include "ismpc_array.h"
 
 #define PROG "replay"
-#define CHANNEL_LEN 64           /* LCM_MAX_CHANNEL_NAME_LENGTH 63 + NUL */
 #define READY_TIMEOUT_MS 10000   /* ismpcd start-up, at least */
 #define STOP_TIMEOUT_MS 5000     /* SIGTERM, then SIGKILL */
 #define MAX_SKIP_REPORTS 10
@@ -148,14 +150,6 @@ static const field_t plan_fields[] = {
 };
 #define N_PLAN_FIELDS (sizeof plan_fields / sizeof plan_fields[0])
 
-static volatile sig_atomic_t g_stop = 0;
-
-static void on_signal(int sig)
-{
-    (void)sig;
-    g_stop = 1;
-}
-
 static void usage(FILE *out)
 {
     fprintf(out,
@@ -174,13 +168,6 @@ static void usage(FILE *out)
             "  -h, --help          this text\n"
             "Run it inside tools/netns-run. Exit: 0 all identical, 3 some plans differ, 1 usage,\n"
             "2 error (log unreadable or without states/plans, ismpcd not starting or answering).\n");
-}
-
-static double mono_ms(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return 1e3 * (double)ts.tv_sec + 1e-6 * (double)ts.tv_nsec;
 }
 
 /* ---- the field table ------------------------------------------------------------------------ */
@@ -299,13 +286,11 @@ static void report_undecodable(const char *path, const lcm_eventlog_event_t *ev,
 
 static int read_log(const options_t *o, recording_t *r)
 {
-    char ch_state[CHANNEL_LEN], ch_cmd[CHANNEL_LEN], ch_plan[CHANNEL_LEN];
+    ismpc_channel_names_t ch;
     lcm_eventlog_t *log;
     lcm_eventlog_event_t *ev;
     size_t i;
-    snprintf(ch_state, sizeof ch_state, "%sSTATE", o->prefix);
-    snprintf(ch_cmd, sizeof ch_cmd, "%sGAIT_CMD", o->prefix);
-    snprintf(ch_plan, sizeof ch_plan, "%sPLAN", o->prefix);
+    ismpc_channel_names(&ch, o->prefix);
     memset(r, 0, sizeof *r);
     errno = 0;
     log = lcm_eventlog_create(o->log_path, "r");
@@ -317,7 +302,7 @@ static int read_log(const options_t *o, recording_t *r)
     while ((ev = lcm_eventlog_read_next_event(log)) != NULL) {
         const int len = (int)ev->datalen;
         int bad = 0, oom = 0;
-        if (!strcmp(ev->channel, ch_state)) {
+        if (!strcmp(ev->channel, ch.state)) {
             ismpc_robot_state_t s;
             if (ismpc_robot_state_t_decode(ev->data, 0, len, &s) != len) {
                 report_undecodable(o->log_path, ev, "ismpc_robot_state_t");
@@ -325,7 +310,7 @@ static int read_log(const options_t *o, recording_t *r)
             } else {
                 oom = keep_raw(&r->states, &r->n_states, &r->cap_states, ev, s.seq, s.utime);
             }
-        } else if (!strcmp(ev->channel, ch_cmd)) {
+        } else if (!strcmp(ev->channel, ch.gait_cmd)) {
             ismpc_gait_command_t c;
             if (ismpc_gait_command_t_decode(ev->data, 0, len, &c) != len) {
                 report_undecodable(o->log_path, ev, "ismpc_gait_command_t");
@@ -333,7 +318,7 @@ static int read_log(const options_t *o, recording_t *r)
             } else {
                 oom = keep_raw(&r->cmds, &r->n_cmds, &r->cap_cmds, ev, c.seq, c.utime);
             }
-        } else if (!strcmp(ev->channel, ch_plan)) {
+        } else if (!strcmp(ev->channel, ch.plan)) {
             if (ismpc_array_grow((void **)&r->plans, &r->cap_plans, r->n_plans, sizeof *r->plans) != 0) {
                 oom = 1;
             } else if (ismpc_plan_t_decode(ev->data, 0, len, &r->plans[r->n_plans]) != len) {
@@ -354,8 +339,8 @@ static int read_log(const options_t *o, recording_t *r)
     lcm_eventlog_destroy(log);
     if (r->n_states == 0 || r->n_plans == 0) {
         fprintf(stderr, PROG ": %s: no %s in the log (%zu states on %s, %zu plans on %s)\n",
-                o->log_path, r->n_states == 0 ? "robot states" : "plans", r->n_states, ch_state,
-                r->n_plans, ch_plan);
+                o->log_path, r->n_states == 0 ? "robot states" : "plans", r->n_states, ch.state,
+                r->n_plans, ch.plan);
         return -1;
     }
     r->by_state_seq = malloc(r->n_plans * sizeof *r->by_state_seq);
@@ -519,9 +504,9 @@ static void stop_ismpcd(live_t *lv)
     if (lv->child <= 0)
         return;
     kill(lv->child, SIGTERM);
-    t0 = mono_ms();
+    t0 = 1e-3 * ismpc_clock_mono_us();
     while (!child_exited(lv, how, sizeof how)) {
-        if (mono_ms() - t0 > STOP_TIMEOUT_MS) {
+        if (1e-3 * ismpc_clock_mono_us() - t0 > STOP_TIMEOUT_MS) {
             fprintf(stderr, PROG ": ismpcd (pid %ld) ignored SIGTERM for %d ms: killed\n",
                     (long)lv->child, STOP_TIMEOUT_MS);
             kill(lv->child, SIGKILL);
@@ -537,14 +522,14 @@ static void stop_ismpcd(live_t *lv)
  * @return 0 flag set, 1 timeout, -1 error (message printed), -2 interrupted. */
 static int wait_for(lcm_t *lcm, live_t *lv, const int *flag, double timeout_ms, const char *what)
 {
-    const double t0 = mono_ms();
+    const double t0 = 1e-3 * ismpc_clock_mono_us();
     const int fd = lcm_get_fileno(lcm);
     char how[64];
     while (!*flag) {
         struct pollfd pfd;
-        const double left = timeout_ms - (mono_ms() - t0);
+        const double left = timeout_ms - (1e-3 * ismpc_clock_mono_us() - t0);
         int r, ms;
-        if (g_stop)
+        if (ismpc_signals_stop_requested())
             return -2;
         if (left <= 0.0)
             return 1;
@@ -602,12 +587,11 @@ static int publish_raw(lcm_t *lcm, const char *channel, const raw_msg_t *m, cons
 
 static int replay(const options_t *o, recording_t *rec, lcm_t *lcm, live_t *lv, tally_t *tally)
 {
-    char ch_state[CHANNEL_LEN], ch_cmd[CHANNEL_LEN];
+    ismpc_channel_names_t ch;
     unsigned char *sent;
     size_t i, j, first_unsent = 0;
     int rc = 0;
-    snprintf(ch_state, sizeof ch_state, "%sSTATE", o->prefix);
-    snprintf(ch_cmd, sizeof ch_cmd, "%sGAIT_CMD", o->prefix);
+    ismpc_channel_names(&ch, o->prefix);
     sent = calloc(rec->n_cmds ? rec->n_cmds : 1, 1);
     if (!sent) {
         fprintf(stderr, PROG ": out of memory\n");
@@ -630,7 +614,7 @@ static int replay(const options_t *o, recording_t *rec, lcm_t *lcm, live_t *lv, 
         for (j = first_unsent; j < rec->n_cmds && rc == 0; j++) {
             if (sent[j] || rec->cmds[j].seq > want->cmd_seq)
                 continue;
-            if (publish_raw(lcm, ch_cmd, &rec->cmds[j], "command") != 0)
+            if (publish_raw(lcm, ch.gait_cmd, &rec->cmds[j], "command") != 0)
                 rc = 2;
             sent[j] = 1;
         }
@@ -640,7 +624,7 @@ static int replay(const options_t *o, recording_t *rec, lcm_t *lcm, live_t *lv, 
             break;
         lv->waiting_seq = s->seq;
         lv->have_plan = 0;
-        if (publish_raw(lcm, ch_state, s, "state") != 0) {
+        if (publish_raw(lcm, ch.state, s, "state") != 0) {
             rc = 2;
             break;
         }
@@ -695,7 +679,7 @@ static int parse_args(int argc, char **argv, options_t *o)
     int c, i, own_argc = argc;
     memset(o, 0, sizeof *o);
     o->robot = "nao";
-    o->prefix = "ISMPC_";
+    o->prefix = ISMPC_CHANNEL_PREFIX_DEFAULT;
     o->timeout_ms = 2000;
     /* everything after `--` belongs to ismpcd: keep it away from getopt */
     for (i = 1; i < argc; i++) {
@@ -718,18 +702,15 @@ static int parse_args(int argc, char **argv, options_t *o)
             break;
         case OPT_CONFIG: o->config = optarg; break;
         case OPT_PREFIX:
-            if (ismpc_channel_prefix_check(optarg, "STATUS_ISMPCD", why, sizeof why) != 0) {
+            if (ismpc_channel_prefix_check(optarg, ISMPC_CHANNEL_STATUS_ISMPCD, why, sizeof why) != 0) {
                 fprintf(stderr, PROG ": --channel-prefix '%s': %s\n", optarg, why);
                 return -1;
             }
             o->prefix = optarg;
             break;
         case OPT_TIMEOUT: {
-            char *end;
             long v;
-            errno = 0;
-            v = strtol(optarg, &end, 10);
-            if (end == optarg || *end != '\0' || errno == ERANGE || v < 1 || v > 3600000) {
+            if (ismpc_number_long(optarg, &v) != 0 || v < 1 || v > 3600000) {
                 fprintf(stderr, PROG ": --timeout-ms '%s': not an integer in 1..3600000\n", optarg);
                 return -1;
             }
@@ -772,10 +753,9 @@ int main(int argc, char **argv)
     static live_t lv;
     options_t opt;
     tally_t tally;
-    struct sigaction sa;
-    char ismpcd[PATH_MAX + 16], url[1024];
-    char ch_plan[CHANNEL_LEN], ch_status[CHANNEL_LEN];
-    const char *env_url;
+    char ismpcd[PATH_MAX + 16], url[1024], err[1200];
+    ismpc_channel_names_t ch;
+    const char *given_url;
     lcm_t *lcm;
     int rc, w;
 
@@ -798,10 +778,8 @@ int main(int argc, char **argv)
         fprintf(stderr, PROG ": --config %s: cannot read: %s\n", opt.config, strerror(errno));
         return 2;
     }
-    env_url = getenv("LCM_DEFAULT_URL");
-    snprintf(url, sizeof url, "%s",
-             opt.lcm_url ? opt.lcm_url
-                         : (env_url && *env_url ? env_url : "udpm://239.255.76.67:7667?ttl=0"));
+    given_url = ismpc_lcm_url(opt.lcm_url);
+    snprintf(url, sizeof url, "%s", given_url ? given_url : "udpm://239.255.76.67:7667?ttl=0");
 
     if (read_log(&opt, &rec) != 0) {
         free_recording(&rec);
@@ -810,26 +788,21 @@ int main(int argc, char **argv)
     printf(PROG ": %s: %zu states, %zu commands, %zu plans%s\n", opt.log_path, rec.n_states,
            rec.n_cmds, rec.n_plans, rec.undecodable ? " (undecodable events skipped)" : "");
 
-    memset(&sa, 0, sizeof sa);
-    sa.sa_handler = on_signal;
-    sigemptyset(&sa.sa_mask);
-    sigaction(SIGINT, &sa, NULL);
-    sigaction(SIGTERM, &sa, NULL);
+    ismpc_signals_catch_stop();
 
-    lcm = lcm_create(url);
+    lcm = ismpc_lcm_open(url, err, sizeof err);
     if (!lcm) {
-        fprintf(stderr, PROG ": cannot create LCM for URL '%s': for udpm a multicast route is "
-                        "needed (run inside tools/netns-run)\n", url);
+        fprintf(stderr, PROG ": %s\n", err);
         free_recording(&rec);
         return 2;
     }
-    snprintf(ch_plan, sizeof ch_plan, "%sPLAN", opt.prefix);
-    snprintf(ch_status, sizeof ch_status, "%sSTATUS_ISMPCD", opt.prefix);
+    ismpc_channel_names(&ch, opt.prefix);
     memset(&lv, 0, sizeof lv);
     lv.waiting_seq = INT64_MIN;
     /* subscribed before the daemon starts: no answer can be missed */
-    if (!lcm_subscribe(lcm, ch_plan, on_plan, &lv) || !lcm_subscribe(lcm, ch_status, on_status, &lv)) {
-        fprintf(stderr, PROG ": cannot subscribe to %s and %s\n", ch_plan, ch_status);
+    if (!lcm_subscribe(lcm, ch.plan, on_plan, &lv) ||
+        !lcm_subscribe(lcm, ch.status_ismpcd, on_status, &lv)) {
+        fprintf(stderr, PROG ": cannot subscribe to %s and %s\n", ch.plan, ch.status_ismpcd);
         lcm_destroy(lcm);
         free_recording(&rec);
         return 2;
@@ -846,7 +819,7 @@ int main(int argc, char **argv)
                  "READY");
     if (w == 1)
         fprintf(stderr, PROG ": %s (pid %ld) did not report READY on %s within %d ms\n", ismpcd,
-                (long)lv.child, ch_status,
+                (long)lv.child, ch.status_ismpcd,
                 opt.timeout_ms > READY_TIMEOUT_MS ? opt.timeout_ms : READY_TIMEOUT_MS);
     if (w == -2)
         fprintf(stderr, PROG ": interrupted while waiting for READY\n");
@@ -859,8 +832,8 @@ int main(int argc, char **argv)
         printf(PROG ": %ld plans from ismpcd did not answer the state in flight (ignored)\n",
                lv.unexpected_plans);
     if (lv.undecodable > 0)
-        printf(PROG ": %ld undecodable messages on %s or %s ignored\n", lv.undecodable, ch_plan,
-               ch_status);
+        printf(PROG ": %ld undecodable messages on %s or %s ignored\n", lv.undecodable, ch.plan,
+               ch.status_ismpcd);
     if (rc == 0 && tally.compared == 0) {
         fprintf(stderr, PROG ": %s: no recorded plan answers any recorded state: nothing compared\n",
                 opt.log_path);

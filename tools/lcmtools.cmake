@@ -6,11 +6,11 @@
 # tools/netns-run (a script, nothing to build) runs any of them in a private network namespace.
 
 add_executable(ismpc-cmd tools/ismpc_cmd.c)
-target_link_libraries(ismpc-cmd ismpc_toolsupport ismpc_lcmtypes)
+target_link_libraries(ismpc-cmd ismpc_common ismpc_lcmtypes)
 
 add_executable(ismpc-record tools/ismpc_record.c)
 target_compile_definitions(ismpc-record PRIVATE _POSIX_C_SOURCE=200809L)
-target_link_libraries(ismpc-record ismpc_lcmtypes)
+target_link_libraries(ismpc-record ismpc_common ismpc_lcmtypes)
 
 add_executable(ismpc-replay tools/ismpc_replay.c)
 target_compile_definitions(ismpc-replay PRIVATE _POSIX_C_SOURCE=200809L)

@@ -19,6 +19,7 @@
 
 #include <lcm/eventlog.h>
 
+#include "ismpc_channels.h"
 #include "ismpc_plan_t.h"
 #include "ismpc_robot_state_t.h"
 #include "kin_model.h"
@@ -85,9 +86,11 @@ static int still_pose(const kin_model_t *m, const char *posture, double *q, doub
 
 int main(int argc, char **argv)
 {
-    const char *out = NULL, *urdf = NULL, *without = "", *prefix = "ISMPC_", *posture = NULL;
+    const char *out = NULL, *urdf = NULL, *without = "", *prefix = ISMPC_CHANNEL_PREFIX_DEFAULT;
+    const char *posture = NULL;
     double q0[KIN_MAX_JOINTS] = {0}, torso_height = 0, torso_quat0[4] = {1, 0, 0, 0};
-    char ch_state[64], ch_plan[64], err[512];
+    ismpc_channel_names_t ch;
+    char err[512];
     double duration = 3.0;
     int joints = -1, lip = 0, i, k, n_ticks;
     kin_model_t *m = NULL;
@@ -126,8 +129,7 @@ int main(int argc, char **argv)
     }
     if (posture && (still_pose(m, posture, q0, &torso_height, torso_quat0) != 0))
         return 2;
-    snprintf(ch_state, sizeof ch_state, "%sSTATE", prefix);
-    snprintf(ch_plan, sizeof ch_plan, "%sPLAN", prefix);
+    ismpc_channel_names(&ch, prefix);
     log = lcm_eventlog_create(out, "w");
     if (!log) {
         fprintf(stderr, "make_log: %s: cannot create\n", out);
@@ -177,7 +179,7 @@ int main(int argc, char **argv)
         s.support = ISMPC_ROBOT_STATE_T_SUPPORT_DOUBLE;
         if (strcmp(without, "state")) {
             len = ismpc_robot_state_t_encode(buf, 0, (int)sizeof buf, &s);
-            if (len < 0 || write_event(log, ch_state, utime, buf, len) != 0)
+            if (len < 0 || write_event(log, ch.state, utime, buf, len) != 0)
                 goto fail;
         }
         memset(&p, 0, sizeof p);
@@ -200,7 +202,7 @@ int main(int argc, char **argv)
         p.feasibility_margin = NAN;
         if (strcmp(without, "plan")) {
             len = ismpc_plan_t_encode(buf, 0, (int)sizeof buf, &p);
-            if (len < 0 || write_event(log, ch_plan, utime, buf, len) != 0)
+            if (len < 0 || write_event(log, ch.plan, utime, buf, len) != 0)
                 goto fail;
         }
     }

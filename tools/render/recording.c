@@ -15,6 +15,7 @@
 #include <lcm/eventlog.h>
 
 #include "ismpc_array.h"
+#include "ismpc_channels.h"
 
 void recording_say(char *err, size_t errlen, const char *fmt, ...)
 {
@@ -82,7 +83,7 @@ int recording_add_message(recording_t *r, const recording_channels_t *ch, const 
 {
     r->events++;
     note_channel(r, channel);
-    if (is_channel(channel, ch->prefix, "STATE")) {
+    if (is_channel(channel, ch->prefix, ISMPC_CHANNEL_STATE)) {
         ismpc_robot_state_t s;
         if (ismpc_robot_state_t_decode(data, 0, len, &s) != len || s.num_joints < 0 ||
             s.num_joints > KIN_MAX_JOINTS) {
@@ -91,7 +92,7 @@ int recording_add_message(recording_t *r, const recording_channels_t *ch, const 
         }
         return recording_add_state(r, &s);
     }
-    if (is_channel(channel, ch->prefix, "PLAN")) {
+    if (is_channel(channel, ch->prefix, ISMPC_CHANNEL_PLAN)) {
         ismpc_plan_t p;
         if (ismpc_plan_t_decode(data, 0, len, &p) != len || p.num_steps < 0 ||
             p.num_steps > RECORDING_MAX_STEPS) {
@@ -165,12 +166,13 @@ int recording_finish(recording_t *r, const recording_channels_t *ch, const char 
                      char *err, size_t errlen)
 {
     if (r->n_states == 0) {
-        missing(r, ch, source, "robot states (ismpc_robot_state_t)", "STATE", err, errlen);
+        missing(r, ch, source, "robot states (ismpc_robot_state_t)", ISMPC_CHANNEL_STATE, err,
+                errlen);
         return -1;
     }
     if (r->n_plans == 0 && ch->need_plan) {
-        missing(r, ch, source, "plans (ismpc_plan_t; --no-plan draws without footsteps)", "PLAN",
-                err, errlen);
+        missing(r, ch, source, "plans (ismpc_plan_t; --no-plan draws without footsteps)",
+                ISMPC_CHANNEL_PLAN, err, errlen);
         return -1;
     }
     /* one run is in time order; sort anyway, so that a lookup by time is a search */

@@ -14,6 +14,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ismpc_number.h"
+
 #define MAX_COLUMNS 128  /* cells of a line read; the columns after them are ignored */
 
 typedef struct {
@@ -102,15 +104,12 @@ static int csv_columns(const csv_t *c, const char *const *names, int *cols, int 
 static int csv_number(const csv_t *c, int col, const char *name, double *out, char *err,
                       size_t errlen)
 {
-    char *end;
     if (col >= c->n_cells) {
         recording_say(err, errlen, "%s:%ld: %d cells, no '%s' (column %d)", c->path, c->lineno,
                       c->n_cells, name, col + 1);
         return -1;
     }
-    errno = 0;
-    *out = strtod(c->cell[col], &end);
-    if (end == c->cell[col] || *end || errno || !isfinite(*out)) {
+    if (ismpc_number_double(c->cell[col], out) != 0) {
         recording_say(err, errlen, "%s:%ld: %s '%s' is not a finite number", c->path, c->lineno,
                       name, c->cell[col]);
         return -1;

@@ -13,9 +13,12 @@
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
-#include <time.h>
 
 #include <lcm/lcm.h>
+
+#include "ismpc_channels.h"
+#include "ismpc_clock.h"
+#include "ismpc_lcm_open.h"
 
 #define QUEUE_CAPACITY 100000  /* messages held for the handler */
 #define POLL_MS 50             /* the stop flag and the clocks are looked at this often */
@@ -26,13 +29,6 @@ typedef struct {
     const recording_channels_t *ch;
     int oom;
 } listener_t;
-
-static double wall_s(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 static void on_message(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
 {
@@ -65,12 +61,9 @@ int recording_listen(recording_t *r, const recording_channels_t *ch,
     double start, last_state;
     size_t n_before;
     int rc = -1;
-    lcm = lcm_create(how->lcm_url);
-    if (!lcm) {
-        recording_say(err, errlen, "%s: cannot create LCM (udpm needs a multicast route: "
-                                   "ip route add 224.0.0.0/4 dev lo, or tools/netns-run)", url);
+    lcm = ismpc_lcm_open(how->lcm_url, err, errlen);
+    if (!lcm)
         return -1;
-    }
     sub = lcm_subscribe(lcm, ".*", on_message, &l);
     if (!sub || lcm_subscription_set_queue_capacity(sub, QUEUE_CAPACITY) != 0) {
         recording_say(err, errlen, "%s: cannot subscribe", url);
@@ -78,11 +71,11 @@ int recording_listen(recording_t *r, const recording_channels_t *ch,
     }
     if (how->subscribed)
         how->subscribed(how->user);
-    start = last_state = wall_s();
+    start = last_state = ismpc_clock_mono_s();
     n_before = r->n_states;
     while (!(how->stop && *how->stop) && !reached(r, how->until)) {
         const int h = lcm_handle_timeout(lcm, POLL_MS);
-        const double now = wall_s();
+        const double now = ismpc_clock_mono_s();
         if (h < 0 && !(how->stop && *how->stop)) {  /* a signal interrupts the wait */
             recording_say(err, errlen, "%s: receiving failed", url);
             goto done;
@@ -96,8 +89,9 @@ int recording_listen(recording_t *r, const recording_channels_t *ch,
             last_state = now;
         }
         if (r->n_states == 0 && now - start > how->wait) {
-            recording_say(err, errlen, "%s: no state on %sSTATE within %g s (%ld messages on other "
-                                       "channels%s%s)", url, ch->prefix, how->wait, r->events,
+            recording_say(err, errlen,
+                          "%s: no state on %s" ISMPC_CHANNEL_STATE " within %g s (%ld messages on "
+                          "other channels%s%s)", url, ch->prefix, how->wait, r->events,
                           r->n_seen ? ", first: " : "", r->n_seen ? r->seen[0] : "");
             goto done;
         }
@@ -105,8 +99,8 @@ int recording_listen(recording_t *r, const recording_channels_t *ch,
             break;  /* the simulation ended or paused */
     }
     /* the plan for the last state, so that its picture has the footsteps a log would give */
-    for (start = wall_s(); ch->need_plan && r->n_states > 0 && !answered(r) && !l.oom &&
-                           !(how->stop && *how->stop) && wall_s() - start < PLAN_GRACE;)
+    for (start = ismpc_clock_mono_s(); ch->need_plan && r->n_states > 0 && !answered(r) && !l.oom &&
+                           !(how->stop && *how->stop) && ismpc_clock_mono_s() - start < PLAN_GRACE;)
         if (lcm_handle_timeout(lcm, POLL_MS) < 0)
             break;
     if (l.oom) {

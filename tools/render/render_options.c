@@ -4,7 +4,6 @@
  */
 #include "render/render_options.h"
 
-#include <errno.h>
 #include <getopt.h>
 #include <math.h>
 #include <stdio.h>
@@ -12,6 +11,7 @@
 #include <string.h>
 
 #include "ismpc_channels.h"
+#include "ismpc_number.h"
 #include "kin_model.h"
 #include "render/png_write.h"
 #include "render/render.h"
@@ -70,14 +70,6 @@ static void usage(FILE *out)
 }
 /* ---- options -------------------------------------------------------------------------------- */
 
-static int parse_double(const char *s, double *out)
-{
-    char *end;
-    errno = 0;
-    *out = strtod(s, &end);
-    return (end == s || *end || errno || !isfinite(*out)) ? -1 : 0;
-}
-
 static int parse_times(const char *arg, render_options_t *o)
 {
     char buf[4096], *tok, *save = NULL;
@@ -85,7 +77,7 @@ static int parse_times(const char *arg, render_options_t *o)
         return -1;
     strcpy(buf, arg);
     for (tok = strtok_r(buf, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
-        if (o->n_at >= MAX_TIMES || parse_double(tok, &o->at[o->n_at]) != 0)
+        if (o->n_at >= MAX_TIMES || ismpc_number_double(tok, &o->at[o->n_at]) != 0)
             return -1;
         o->n_at++;
     }
@@ -156,7 +148,7 @@ int render_options_parse(int argc, char **argv, render_options_t *o, char *urdf_
     o->wait = LIVE_WAIT;
     o->idle = LIVE_IDLE;
     o->robot = "nao";
-    o->prefix = "ISMPC_";
+    o->prefix = ISMPC_CHANNEL_PREFIX_DEFAULT;
     o->torso_frame = "torso";
     o->lsole_frame = "l_sole";
     o->rsole_frame = "r_sole";
@@ -175,7 +167,7 @@ int render_options_parse(int argc, char **argv, render_options_t *o, char *urdf_
         case O_FOOTSTEPS: o->steps_path = optarg; break;
         case O_WAIT:
         case O_IDLE:
-            if (parse_double(optarg, &v) != 0 || v <= 0 || v > 3600) {
+            if (ismpc_number_double(optarg, &v) != 0 || v <= 0 || v > 3600) {
                 fprintf(stderr, PROG ": --%s '%s': seconds, 0 < S <= 3600\n",
                         c == O_WAIT ? "wait" : "idle", optarg);
                 return 1;
@@ -183,7 +175,7 @@ int render_options_parse(int argc, char **argv, render_options_t *o, char *urdf_
             *(c == O_WAIT ? &o->wait : &o->idle) = v;
             break;
         case O_COM_HEIGHT:
-            if (parse_double(optarg, &v) != 0 || v <= 0 || v > 10) {
+            if (ismpc_number_double(optarg, &v) != 0 || v <= 0 || v > 10) {
                 fprintf(stderr, PROG ": --com-height '%s': metres, 0 < H <= 10\n", optarg);
                 return 1;
             }
@@ -210,7 +202,7 @@ int render_options_parse(int argc, char **argv, render_options_t *o, char *urdf_
             }
             break;
         case O_STROBE:
-            if (parse_double(optarg, &v) != 0 || v != floor(v) || v < 1 || v > MAX_STROBE) {
+            if (ismpc_number_double(optarg, &v) != 0 || v != floor(v) || v < 1 || v > MAX_STROBE) {
                 fprintf(stderr, PROG ": --strobe '%s': a number of poses, 1..%d\n", optarg,
                         MAX_STROBE);
                 return 1;
@@ -218,7 +210,7 @@ int render_options_parse(int argc, char **argv, render_options_t *o, char *urdf_
             o->strobe_count = (int)v;
             break;
         case O_STROBE_INTERVAL:
-            if (parse_double(optarg, &v) != 0 || v <= 0) {
+            if (ismpc_number_double(optarg, &v) != 0 || v <= 0) {
                 fprintf(stderr, PROG ": --strobe-interval '%s': seconds, > 0\n", optarg);
                 return 1;
             }
@@ -226,7 +218,7 @@ int render_options_parse(int argc, char **argv, render_options_t *o, char *urdf_
             break;
         case O_FROM:
         case O_TO:
-            if (parse_double(optarg, &v) != 0) {
+            if (ismpc_number_double(optarg, &v) != 0) {
                 fprintf(stderr, PROG ": --%s '%s': a time in seconds\n",
                         c == O_FROM ? "from" : "to", optarg);
                 return 1;
@@ -247,7 +239,7 @@ int render_options_parse(int argc, char **argv, render_options_t *o, char *urdf_
             }
             break;
         case O_SUPERSAMPLE:
-            if (parse_double(optarg, &v) != 0 || v != floor(v) || v < 1 ||
+            if (ismpc_number_double(optarg, &v) != 0 || v != floor(v) || v < 1 ||
                 v > RENDER_MAX_SUPERSAMPLE) {
                 fprintf(stderr, PROG ": --supersample '%s': 1..%d\n", optarg,
                         RENDER_MAX_SUPERSAMPLE);
@@ -324,7 +316,7 @@ int render_options_parse(int argc, char **argv, render_options_t *o, char *urdf_
         fprintf(stderr, PROG ": --strobe and --strobe-interval: one or the other\n");
         return 1;
     }
-    if (ismpc_channel_prefix_check(o->prefix, "STATE", why, sizeof why) != 0) {
+    if (ismpc_channel_prefix_check(o->prefix, ISMPC_CHANNEL_STATE, why, sizeof why) != 0) {
         fprintf(stderr, PROG ": --channel-prefix '%s': %s\n", o->prefix, why);
         return 1;
     }
