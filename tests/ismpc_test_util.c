@@ -6,7 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "ismpc_stats.h"
+#include "ismpc_file.h"
 
 #ifndef ISMPC_TEST_DATA
 #define ISMPC_TEST_DATA "tests"
@@ -17,7 +17,7 @@ void tu_load_scenario(ismpc_scenario_t *sc, const char *relpath)
     char path[1024], err[512];
     char *text;
     snprintf(path, sizeof path, "%s/%s", ISMPC_TEST_DATA, relpath);
-    text = ismpc_read_text_file(path, err, sizeof err);
+    text = ismpc_file_read_text(path, 0, err, sizeof err);
     ck_assert_msg(text != NULL, "%s", err);
     if (ismpc_scenario_parse(sc, text, path, err, sizeof err) != ISMPC_OK) {
         free(text);

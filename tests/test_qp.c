@@ -4,7 +4,7 @@
  * Hand-checked small cases, random QPs whose solution is planted by construction (choose x*, the
  * active set and the multipliers, derive f and the bounds), failure paths, warm start, and the
  * KKT-residual function. Every solution is also checked with ismpc_qp_kkt_residual().
- * One test also round-trips a QP through the text format of tools/ismpc_qp_file.h (needs
+ * One test also round-trips a QP through the text format of daemons/common/ismpc_qp_file.h (needs
  * _POSIX_C_SOURCE for mkstemp, which the build defines for the tool-support library).
  */
 #include <check.h>
@@ -1326,7 +1326,7 @@ END_TEST
 
 
 /* ---------------------------------------------------------------------------------------------
- * QP files (tools/ismpc_qp_file.h): dump and replay
+ * QP files (daemons/common/ismpc_qp_file.h): dump and replay
  * ------------------------------------------------------------------------------------------- */
 
 static int same_doubles(const double *a, const double *b, int count)

@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "ismpc.h"
+#include "ismpc_file.h"
 #include "ismpc_robot_conf.h"
 #include "ismpc_test_util.h"
 
@@ -102,12 +103,13 @@ START_TEST(only_regular_files_are_read)
     snprintf(path, sizeof path, "/tmp/ismpc_test_robot_conf_%d.fifo", (int)getpid());
     ck_assert_int_eq(mkfifo(path, 0600), 0);
     /* a FIFO without a writer: refused at once, not waited on */
-    ck_assert_ptr_null(ismpc_conf_read_file(path, err, sizeof err));
+    ck_assert_ptr_null(ismpc_file_read_regular(path, ISMPC_CONF_MAX_BYTES, err, sizeof err));
     ck_assert_ptr_nonnull(strstr(err, "not a regular file"));
     unlink(path);
-    ck_assert_ptr_null(ismpc_conf_read_file("/nonexistent/robot.conf", err, sizeof err));
+    ck_assert_ptr_null(
+        ismpc_file_read_regular("/nonexistent/robot.conf", ISMPC_CONF_MAX_BYTES, err, sizeof err));
     ck_assert_ptr_nonnull(strstr(err, "/nonexistent/robot.conf"));
-    ck_assert_ptr_null(ismpc_conf_read_file("/tmp", err, sizeof err));
+    ck_assert_ptr_null(ismpc_file_read_regular("/tmp", ISMPC_CONF_MAX_BYTES, err, sizeof err));
 }
 END_TEST
 

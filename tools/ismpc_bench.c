@@ -33,6 +33,8 @@
 #include <string.h>
 
 #include "ismpc.h"
+#include "ismpc_clock.h"
+#include "ismpc_file.h"
 #include "ismpc_qp_file.h"
 #include "ismpc_stats.h"
 
@@ -128,7 +130,7 @@ static int run(const ismpc_scenario_t *sc_in, ismpc_qp_solver_t solver, int chec
     sc.params.qp_solver = solver;
     need = ismpc_runner_work_size(&sc);
     mem = malloc(need);
-    rs.clock = ismpc_tool_now_us;
+    rs.clock = ismpc_clock_now_us;
     rs.clock_ctx = NULL;
     rs.analyse_feasibility = 0;
     if (!mem || ismpc_runner_init(&r, mem, need, &sc, &rs, err, sizeof err) != ISMPC_OK) {
@@ -217,7 +219,7 @@ static int run_kinds(const char *name, const ismpc_scenario_t *sc_in, ismpc_qp_s
     need = ismpc_runner_work_size(&sc);
     mem = malloc(need);
     memset(&rs, 0, sizeof rs);
-    rs.clock = ismpc_tool_now_us;
+    rs.clock = ismpc_clock_now_us;
     rs.clock_ctx = NULL;
     rs.analyse_feasibility = 0;
     if (!mem || ismpc_runner_init(&r, mem, need, &sc, &rs, err, sizeof err) != ISMPC_OK) {
@@ -231,7 +233,7 @@ static int run_kinds(const char *name, const ismpc_scenario_t *sc_in, ismpc_qp_s
         /* the runner owns the MPC; the deadline is the caller's to set, as ismpcd does */
         if (budget > 0.0)
             ismpc_mpc_set_deadline((ismpc_mpc_t *)ismpc_runner_mpc(r),
-                                   ismpc_tool_now_us(NULL) + budget * sc.params.delta * 1e6);
+                                   ismpc_clock_now_us(NULL) + budget * sc.params.delta * 1e6);
         ismpc_runner_step(r, &rec);
         out->ticks++;
         out->t_end = rec.t;
@@ -357,7 +359,7 @@ static int load(ismpc_scenario_t *sc, const char *file)
     char path[4096], err[512];
     char *text;
     snprintf(path, sizeof path, "%s/tests/scenarios/%s", ISMPC_SOURCE_DIR, file);
-    text = ismpc_read_text_file(path, err, sizeof err);
+    text = ismpc_file_read_text(path, 0, err, sizeof err);
     if (!text || ismpc_scenario_parse(sc, text, path, err, sizeof err) != ISMPC_OK) {
         fprintf(stderr, "ismpc-bench: %s\n", err);
         free(text);

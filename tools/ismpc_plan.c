@@ -18,6 +18,8 @@
 #include <unistd.h>
 
 #include "ismpc.h"
+#include "ismpc_clock.h"
+#include "ismpc_file.h"
 #include "ismpc_qp_file.h"
 #include "ismpc_stats.h"
 
@@ -243,7 +245,7 @@ int main(int argc, char **argv)
 
     if (parse_args(argc, argv, &opt) != 0)
         return 2;
-    text = ismpc_read_text_file(opt.scenario_path, err, sizeof err);
+    text = ismpc_file_read_text(opt.scenario_path, 0, err, sizeof err);
     if (!text) {
         fprintf(stderr, "ismpc-plan: %s\n", err);
         return 2;
@@ -265,7 +267,7 @@ int main(int argc, char **argv)
         fprintf(stderr, "ismpc-plan: out of memory (%zu bytes)\n", need);
         return 1;
     }
-    rs.clock = ismpc_tool_now_us;
+    rs.clock = ismpc_clock_now_us;
     rs.clock_ctx = NULL;
     rs.analyse_feasibility = 1;
     if (ismpc_runner_init(&runner, mem, need, &sc, &rs, err, sizeof err) != ISMPC_OK) {

@@ -1,5 +1,6 @@
 /*
- * ismpc-qpsolve: solve one QP file (tools/ismpc_qp_file.h format) cold, with default settings.
+ * ismpc-qpsolve: solve one QP file (daemons/common/ismpc_qp_file.h format) cold, with default
+ * settings.
  *
  * stdout, one item per line:
  *     status <solved|infeasible|iteration_limit|bad_input>
@@ -12,8 +13,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
+#include "ismpc_clock.h"
 #include "ismpc_qp.h"
 #include "ismpc_qp_file.h"
 
@@ -23,17 +24,12 @@ static void usage(FILE *out, const char *prog)
 {
     fprintf(out,
             "usage: %s [--help] FILE\n"
-            "Solve the QP in FILE (format 'ismpc-qp 1', see tools/ismpc_qp_file.h) from a cold\n"
-            "start with the default settings and print status, iterations, objective, x and\n"
-            "time_us, one per line.\n"
+            "Solve the QP in FILE (format 'ismpc-qp 1', see daemons/common/ismpc_qp_file.h) from\n"
+            "a cold start with the default settings and print status, iterations, objective, x\n"
+            "and time_us, one per line.\n"
             "Exit status: 0 solved, 1 not solved (infeasible, iteration limit, bad input),\n"
             "2 usage or file error.\n",
             prog);
-}
-
-static double elapsed_us(const struct timespec *a, const struct timespec *b)
-{
-    return (double)(b->tv_sec - a->tv_sec) * 1e6 + (double)(b->tv_nsec - a->tv_nsec) * 1e-3;
 }
 
 int main(int argc, char **argv)
@@ -44,7 +40,7 @@ int main(int argc, char **argv)
     ismpc_qp_settings_t settings = ismpc_qp_settings_default();
     ismpc_qp_info_t info;
     ismpc_qp_t *qp = NULL;
-    struct timespec t0, t1;
+    double t0, t1;
     size_t size;
     void *mem;
     double *x;
@@ -92,9 +88,9 @@ int main(int argc, char **argv)
         return EXIT_USAGE;
     }
 
-    clock_gettime(CLOCK_MONOTONIC, &t0);
+    t0 = ismpc_clock_mono_us();
     rc = ismpc_qp_solve(qp, &file.prob, x, NULL, NULL, &info);
-    clock_gettime(CLOCK_MONOTONIC, &t1);
+    t1 = ismpc_clock_mono_us();
     if (rc != ISMPC_OK && rc != ISMPC_ERR_NUMERIC) {
         fprintf(stderr, "%s: %s: solver call failed: %s\n", argv[0], path, ismpc_status_str(rc));
         free(mem);
@@ -111,7 +107,7 @@ int main(int argc, char **argv)
         printf(" %.17g", x[i]);
     }
     printf("\n");
-    printf("time_us %.0f\n", elapsed_us(&t0, &t1));
+    printf("time_us %.0f\n", t1 - t0);
 
     free(mem);
     free(x);

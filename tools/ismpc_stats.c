@@ -1,18 +1,7 @@
 #include "ismpc_stats.h"
 
-#include <errno.h>
-#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
-
-double ismpc_tool_now_us(void *ctx)
-{
-    struct timespec ts;
-    (void)ctx;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec * 1e6 + (double)ts.tv_nsec * 1e-3;
-}
 
 int ismpc_samples_push(ismpc_samples_t *s, double x)
 {
@@ -69,47 +58,4 @@ void ismpc_samples_free(ismpc_samples_t *s)
     free(s->v);
     s->v = NULL;
     s->n = s->cap = 0;
-}
-
-char *ismpc_read_text_file(const char *path, char *err, size_t errlen)
-{
-    FILE *f = fopen(path, "rb");
-    char *buf = NULL;
-    size_t n = 0, cap = 0;
-    if (!f) {
-        snprintf(err, errlen, "%s: cannot open: %s", path, strerror(errno));
-        return NULL;
-    }
-    for (;;) {
-        size_t got;
-        if (cap - n < 4096) {
-            char *nb = realloc(buf, cap + 65536);
-            if (!nb) {
-                snprintf(err, errlen, "%s: out of memory", path);
-                free(buf);
-                fclose(f);
-                return NULL;
-            }
-            buf = nb;
-            cap += 65536;
-        }
-        got = fread(buf + n, 1, cap - n - 1, f);
-        n += got;
-        if (got == 0)
-            break;
-    }
-    if (ferror(f)) {
-        snprintf(err, errlen, "%s: read error: %s", path, strerror(errno));
-        free(buf);
-        fclose(f);
-        return NULL;
-    }
-    fclose(f);
-    if (memchr(buf, '\0', n)) {
-        snprintf(err, errlen, "%s: not a text file (contains NUL bytes)", path);
-        free(buf);
-        return NULL;
-    }
-    buf[n] = '\0';
-    return buf;
 }

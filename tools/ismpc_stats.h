@@ -1,14 +1,11 @@
 /**
  * @file ismpc_stats.h
- * @brief Tool-side helpers: monotonic clock, percentiles of recorded samples, reading a text file.
+ * @brief Percentiles of recorded samples (tool side: allocates).
  */
 #ifndef ISMPC_STATS_H
 #define ISMPC_STATS_H
 
 #include <stddef.h>
-
-/** Monotonic time in microseconds (CLOCK_MONOTONIC); @p ctx is unused. */
-double ismpc_tool_now_us(void *ctx);
 
 /** Growable sample buffer (tool side: allocates). */
 typedef struct {
@@ -27,11 +24,5 @@ double ismpc_samples_max(const ismpc_samples_t *s);
 
 /** Release the buffer. */
 void ismpc_samples_free(ismpc_samples_t *s);
-
-/**
- * Read a whole text file into a NUL-terminated buffer (free() it).
- * @return NULL with a message in @p err naming the path and the reason.
- */
-char *ismpc_read_text_file(const char *path, char *err, size_t errlen);
 
 #endif

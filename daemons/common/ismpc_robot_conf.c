@@ -1,14 +1,13 @@
 #include "ismpc_robot_conf.h"
 
-#include <errno.h>
-#include <fcntl.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <unistd.h>
+
+#include "ismpc_file.h"
+#include "ismpc_number.h"
 
 #ifndef ISMPC_MODELS_DIR
 #define ISMPC_MODELS_DIR "models"
@@ -68,57 +67,6 @@ const char *ismpc_robot_file(const char *models_dir, const char *robot, const ch
     return n >= 0 && (size_t)n < len ? buf : NULL;
 }
 
-char *ismpc_conf_read_file(const char *path, char *err, size_t errlen)
-{
-    struct stat st;
-    char *text;
-    size_t got = 0;
-    /* O_NONBLOCK: opening a FIFO must not wait for a writer; it is refused below */
-    const int fd = open(path, O_RDONLY | O_NONBLOCK);
-    if (fd < 0) {
-        say(err, errlen, "%s: %s", path, strerror(errno));
-        return NULL;
-    }
-    if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
-        say(err, errlen, "%s: not a regular file", path);
-        close(fd);
-        return NULL;
-    }
-    if (st.st_size > ISMPC_CONF_MAX_BYTES) {
-        say(err, errlen, "%s: %lld bytes, more than the %d a configuration file may have", path,
-            (long long)st.st_size, ISMPC_CONF_MAX_BYTES);
-        close(fd);
-        return NULL;
-    }
-    text = malloc((size_t)st.st_size + 1);
-    if (!text) {
-        say(err, errlen, "%s: out of memory", path);
-        close(fd);
-        return NULL;
-    }
-    while (got < (size_t)st.st_size) {
-        const ssize_t r = read(fd, text + got, (size_t)st.st_size - got);
-        if (r < 0 && errno == EINTR)
-            continue;
-        if (r <= 0)
-            break;
-        got += (size_t)r;
-    }
-    close(fd);
-    if (got != (size_t)st.st_size) {
-        say(err, errlen, "%s: cannot read the file", path);
-        free(text);
-        return NULL;
-    }
-    text[got] = '\0';
-    if (memchr(text, '\0', got)) {
-        say(err, errlen, "%s: a NUL byte: not a text file", path);
-        free(text);
-        return NULL;
-    }
-    return text;
-}
-
 static const ismpc_conf_key_t *find_key(const ismpc_conf_subject_t *subjects, int n_subjects,
                                         const char *key, size_t key_len, void **base)
 {
@@ -170,7 +118,7 @@ int ismpc_conf_route(const char *text, const char *source, const ismpc_conf_subj
         }
         key = eq ? find_key(subjects, n_subjects, k, key_len, &base) : NULL;
         if (key) {
-            char value[128], *vend;
+            char value[128];
             const char *ve = hash ? hash : end;
             double x;
             v = eq + 1;
@@ -184,9 +132,7 @@ int ismpc_conf_route(const char *text, const char *source, const ismpc_conf_subj
             }
             memcpy(value, v, (size_t)(ve - v));
             value[ve - v] = '\0';
-            errno = 0;
-            x = strtod(value, &vend);
-            if (vend == value || *vend || errno == ERANGE || !isfinite(x)) {
+            if (ismpc_number_double(value, &x) != 0) {
                 say(err, errlen, "%s:%d: key '%s': '%s' is not a number", source, line_no, key->key,
                     value);
                 return -1;
@@ -236,7 +182,7 @@ int ismpc_conf_check_set(const ismpc_conf_key_t *keys, int n_keys, const void *b
 int ismpc_conf_apply_file(const char *path, ismpc_params_t *p, const ismpc_conf_subject_t *subjects,
                           int n_subjects, char *err, size_t errlen)
 {
-    char *text = ismpc_conf_read_file(path, err, errlen);
+    char *text = ismpc_file_read_regular(path, ISMPC_CONF_MAX_BYTES, err, errlen);
     char *rest;
     int rc = -1;
     if (!text)

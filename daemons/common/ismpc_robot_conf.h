@@ -16,7 +16,8 @@
  * library's parameter parser, which names any key it does not know. Errors name the file, line,
  * key and the valid range.
  *
- * Nothing here allocates but ismpc_conf_read_file().
+ * The files are read with ismpc_file_read_regular() (a FIFO or a device is refused without
+ * blocking); nothing else here allocates but ismpc_conf_apply_file().
  */
 #ifndef ISMPC_ROBOT_CONF_H
 #define ISMPC_ROBOT_CONF_H
@@ -93,14 +94,6 @@ const char *ismpc_models_dir(void);
  */
 const char *ismpc_robot_file(const char *models_dir, const char *robot, const char *file,
                              char *buf, size_t len);
-
-/**
- * Read a whole configuration file: a regular file of at most ISMPC_CONF_MAX_BYTES (a FIFO or a
- * device is refused without blocking). The caller frees the text.
- * @param[out] err  "<path>: <why>"
- * @return the NUL-terminated text, NULL on error.
- */
-char *ismpc_conf_read_file(const char *path, char *err, size_t errlen);
 
 /**
  * Route the lines of @p text: keys of @p subjects are parsed (a number in the key's range) into
