@@ -1,5 +1,6 @@
 /*
- * ismpc-qpsolve: solve one QP file (tools/ismpc_qp_file.h format) cold, with default settings.
+ * ismpc-qpsolve: solve one QP file (daemons/common/ismpc_qp_file.h format) cold, with default
+ * settings.
  *
  * stdout, one item per line:
  *     status <solved|infeasible|iteration_limit|bad_input>
@@ -15,8 +16,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
+#include "ismpc_clock.h"
 #include "ismpc_qp.h"
 #include "ismpc_qp_check.h"
 #include "ismpc_qp_file.h"
@@ -27,18 +28,13 @@ static void usage(FILE *out, const char *prog)
 {
     fprintf(out,
             "usage: %s [--help] FILE\n"
-            "Solve the QP in FILE (format 'ismpc-qp 1', see tools/ismpc_qp_file.h) from a cold\n"
-            "start with the default settings and print status, iterations, objective, x and\n"
-            "time_us, one per line.\n"
+            "Solve the QP in FILE (format 'ismpc-qp 1', see daemons/common/ismpc_qp_file.h)\n"
+            "from a cold start with the default settings and print status, iterations,\n"
+            "objective, x and time_us, one per line.\n"
             "Exit status: 0 solved, 1 not solved (infeasible, iteration limit), 2 usage error\n"
             "or a bad file (unreadable, malformed, or data the solver rejects: NaN/inf, lb > ub,\n"
             "H not symmetric or not positive definite), named on stderr.\n",
             prog);
-}
-
-static double elapsed_us(const struct timespec *a, const struct timespec *b)
-{
-    return (double)(b->tv_sec - a->tv_sec) * 1e6 + (double)(b->tv_nsec - a->tv_nsec) * 1e-3;
 }
 
 int main(int argc, char **argv)
@@ -49,7 +45,7 @@ int main(int argc, char **argv)
     ismpc_qp_settings_t settings = ismpc_qp_settings_default();
     ismpc_qp_info_t info;
     ismpc_qp_t *qp = NULL;
-    struct timespec t0, t1;
+    double t0, t1;
     size_t size;
     void *mem;
     double *x;
@@ -102,9 +98,9 @@ int main(int argc, char **argv)
         return EXIT_BAD_FILE;
     }
 
-    clock_gettime(CLOCK_MONOTONIC, &t0);
+    t0 = ismpc_clock_mono_us();
     rc = ismpc_qp_solve(qp, &file.prob, x, NULL, NULL, &info);
-    clock_gettime(CLOCK_MONOTONIC, &t1);
+    t1 = ismpc_clock_mono_us();
     if (rc != ISMPC_OK && rc != ISMPC_ERR_NUMERIC) {
         fprintf(stderr, "%s: %s: solver call failed: %s\n", argv[0], path, ismpc_status_str(rc));
         free(mem);
@@ -127,7 +123,7 @@ int main(int argc, char **argv)
         printf(" %.17g", x[i]);
     }
     printf("\n");
-    printf("time_us %.0f\n", elapsed_us(&t0, &t1));
+    printf("time_us %.0f\n", t1 - t0);
 
     free(mem);
     free(x);
