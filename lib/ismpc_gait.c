@@ -138,18 +138,49 @@ ismpc_status ismpc_gait_set_velocity(ismpc_gait_t *g, const ismpc_velocity_segme
     return ISMPC_OK;
 }
 
-ismpc_status ismpc_gait_update_velocity(ismpc_gait_t *g, const ismpc_velocity_segment_t *seg, int count)
+/* The lift-off that ends the double support in progress (s), or -inf outside one. The duration of
+ * the step that starts there is rule (1) at that time (ismpc_footsteps.c, timestamps()). */
+static double pending_liftoff(const ismpc_gait_t *g, double t)
 {
-    ismpc_velocity_segment_t merged[ISMPC_SCENARIO_MAX_VEL];
-    int i, first, kept = 0;
-    if (!g || count < 1 || count > ISMPC_SCENARIO_MAX_VEL || !seg)
+    double t_ss = -INFINITY;
+    if (g->mode == ISMPC_GAIT_WALKING && g->plan.count > 1)
+        t_ss = (double)g->plan.step[1].ss_tick * g->p.delta;
+    else if (g->mode == ISMPC_GAIT_STARTING)
+        t_ss = (double)g->hist[1].ss_tick * g->p.delta;
+    return t_ss >= t ? t_ss : -INFINITY;
+}
+
+ismpc_status ismpc_gait_update_velocity(ismpc_gait_t *g, const ismpc_velocity_segment_t *seg_in, int count)
+{
+    ismpc_velocity_segment_t merged[ISMPC_SCENARIO_MAX_VEL], seg[ISMPC_SCENARIO_MAX_VEL];
+    int i, first, kept = 0, skip = 0;
+    double t_eff;
+    if (!g || count < 1 || count > ISMPC_SCENARIO_MAX_VEL || !seg_in)
         return ISMPC_ERR_ARG;
     for (i = 0; i < count; i++)
-        if (!isfinite(seg[i].t) || !isfinite(seg[i].vx) || !isfinite(seg[i].vy) || !isfinite(seg[i].omega))
+        if (!isfinite(seg_in[i].t) || !isfinite(seg_in[i].vx) || !isfinite(seg_in[i].vy) ||
+            !isfinite(seg_in[i].omega))
             return ISMPC_ERR_NUMERIC;
     for (i = 1; i < count; i++)
-        if (!(seg[i].t > seg[i - 1].t))
+        if (!(seg_in[i].t > seg_in[i - 1].t))
             return ISMPC_ERR_ARG;
+    /* A command that arrives in a double support takes effect just after its lift-off: the step
+     * starting there was timed at its touchdown by the command then in force, and re-timing it
+     * now (rule (1) for the new speed) moves the coming single support's end by up to a step's
+     * length from one tick to the next, which the stability constraint cannot follow (the QP
+     * turns infeasible on an exact LIP; e.g. NAO from -0.2 to 0.05 m/s in the double support). */
+    t_eff = pending_liftoff(g, seg_in[0].t) + 0.5 * g->p.delta;
+    for (i = 0; i < count; i++)
+        seg[i] = seg_in[i];
+    if (t_eff > seg[0].t) {
+        /* the segments that would start before t_eff: the last of them starts at t_eff */
+        while (skip + 1 < count && seg[skip + 1].t <= t_eff)
+            skip++;
+        for (i = 0; i + skip < count; i++)
+            seg[i] = seg[i + skip];
+        count -= skip;
+        seg[0].t = t_eff;
+    }
     /* the history: the segments that start before the update, as many as fit */
     for (first = g->n_vel; first > 0 && g->vel[first - 1].t >= seg[0].t; first--) {
     }

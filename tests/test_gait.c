@@ -321,6 +321,57 @@ START_TEST(nao_commands_while_walking)
 }
 END_TEST
 
+/* A velocity command that changes abruptly, at any phase of the gait (no preview, as a command
+ * reaches ismpcd): NAO walking backward at 0.2 m/s is sent forward 0.05 m/s at each tick over more
+ * than a step. Every QP solves with the hard stability constraint. A change that arrives in a
+ * double support leaves the timing of the step lifting at its end as it was (the footsteps'
+ * touchdown ticks of the plan before the change); once single support has begun, the next
+ * steps are re-timed at once. */
+START_TEST(nao_command_change_at_any_phase)
+{
+    ismpc_params_t p;
+    ismpc_gait_start_t start;
+    ismpc_gait_output_t out;
+    ismpc_mpc_state_t s, next;
+    void *mem;
+    ismpc_gait_t *g;
+    long k, k0;
+    int in_ds = 0;
+    mem = nao_standing(&p, &start);
+    for (k0 = 600; k0 < 600 + lround(1.2 * p.Ts_bar / p.delta); k0++) {
+        ismpc_velocity_segment_t back = {0.0, -0.2, 0.0, 0.0}, fwd = {0.0, 0.05, 0.0, 0.0};
+        long land_before = -1;
+        ck_assert_int_eq(ismpc_gait_init(&g, mem, ismpc_gait_work_size(&p), &p, &start, NULL, 0), ISMPC_OK);
+        ck_assert_int_eq(ismpc_gait_update_velocity(g, &back, 1), ISMPC_OK);
+        memset(&s, 0, sizeof s);
+        for (k = 0; k < k0 + 300; k++) {
+            if (k == k0) {
+                const ismpc_footplan_t *fp = ismpc_gait_plan(g);
+                ck_assert_int_eq(fp->count > 2, 1);
+                if (fp->step[1].ss_tick >= k) { /* in a double support: the next landing stays */
+                    land_before = fp->step[2].land_tick;
+                    in_ds++;
+                }
+                fwd.t = k * p.delta;
+                ck_assert_int_eq(ismpc_gait_update_velocity(g, &fwd, 1), ISMPC_OK);
+            }
+            ck_assert_int_eq(ismpc_gait_tick(g, k, &s, NULL, &next, NULL, &out), ISMPC_OK);
+            ck_assert_msg(out.mpc.hard_status == ISMPC_QP_SOLVED,
+                          "command changed at tick %ld: hard QP %s at tick %ld", k0,
+                          ismpc_qp_result_str(out.mpc.hard_status), k);
+            if (k == k0 && land_before >= 0)
+                ck_assert_msg(ismpc_gait_plan(g)->step[2].land_tick == land_before,
+                              "command changed in a double support at tick %ld: the next touchdown "
+                              "moved from tick %ld to %ld", k0, land_before,
+                              ismpc_gait_plan(g)->step[2].land_tick);
+            s = next;
+        }
+    }
+    ck_assert_msg(in_ds > 0, "the scan met no double support");
+    free(mem);
+}
+END_TEST
+
 /* A stop at any phase of the gait: NAO walking at 0.1 m/s is paused at each tick over more than
  * a step (lift-offs included), with and without the stop announced ahead in the profile; the step
  * in progress lands, one last step follows, every QP is solved with the hard stability
@@ -556,6 +607,7 @@ int main(void)
     tcase_add_test(tc, nao_pause_stops_and_resumes);
     tcase_add_test(tc, nao_steps_in_place_on_request);
     tcase_add_test(tc, nao_commands_while_walking);
+    tcase_add_test(tc, nao_command_change_at_any_phase);
     tcase_add_test(tc, nao_pause_at_any_phase);
     tcase_add_test(tc, nao_resume_at_any_phase);
     tcase_add_loop_test(tc, nao_walks, 0, (int)(sizeof NAO_CASES / sizeof NAO_CASES[0]));
