@@ -36,6 +36,7 @@ pkg_check_modules(LCM REQUIRED IMPORTED_TARGET lcm)
 set(ISMPC_LIB_SOURCES
   lib/ismpc_status.c
   lib/ismpc_internal.c
+  lib/ismpc_arena.c
   lib/ismpc_params.c
   lib/ismpc_lip.c
   lib/ismpc_qp.c

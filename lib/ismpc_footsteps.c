@@ -5,9 +5,9 @@
 #include "ismpc_footsteps.h"
 
 #include <math.h>
-#include <stdint.h>
 #include <string.h>
 
+#include "ismpc_arena.h"
 #include "ismpc_internal.h"
 
 struct ismpc_footsteps {
@@ -26,20 +26,6 @@ struct ismpc_footsteps {
 
 /* ---- memory ------------------------------------------------------------------------------- */
 
-typedef struct {
-    char *base; /* NULL while measuring */
-    size_t used, cap;
-} arena_t;
-
-static void *arena_take(arena_t *a, size_t bytes)
-{
-    const size_t off = (a->used + 15u) & ~(size_t)15u;
-    if (off + bytes > a->cap || off + bytes < off)
-        return NULL;
-    a->used = off + bytes;
-    return a->base ? (void *)(a->base + off) : (void *)(uintptr_t)1; /* non-NULL while measuring */
-}
-
 static int max_count_of(const ismpc_params_t *p)
 {
     const double t_min = ismpc_footsteps_step_duration(p, ISMPC_FOOTSTEPS_SIZING_SPEED);
@@ -49,49 +35,38 @@ static int max_count_of(const ismpc_params_t *p)
     return (int)n + 2;
 }
 
-/* Lay out (base NULL: measure) the workspace; returns the bytes used, 0 on failure. */
-static size_t layout(const ismpc_params_t *p, void *mem, size_t cap, ismpc_footsteps_t **out)
+/* Lay out (mem NULL: measure) the workspace; returns the bytes it needs, 0 on failure. */
+static size_t layout(const ismpc_params_t *p, void *mem, size_t mem_size, ismpc_footsteps_t **out)
 {
     const int F = max_count_of(p);
     const size_t n = 2u * (size_t)F, m1 = (size_t)F + 1u;
-    char *base = (char *)mem;
-    const size_t pad = base ? (size_t)((16u - ((uintptr_t)base & 15u)) & 15u) : 15u;
     ismpc_qp_dims_t dt, dp;
-    size_t bt, bp;
+    size_t bt, bp, need;
     void *mt, *mp;
-    ismpc_footsteps_t *w;
-    arena_t a;
+    ismpc_footsteps_t dummy, *w;
+    ismpc_arena_t a;
 
     if (F <= 0)
         return 0;
-    a.base = base ? base + pad : NULL;
-    a.used = 0;
-    a.cap = base ? (cap > pad ? cap - pad : 0) : (size_t)-1 / 2;
-    w = (ismpc_footsteps_t *)arena_take(&a, sizeof *w);
-    if (!w)
+    ismpc_arena_init(&a, mem, mem_size);
+    w = ismpc_arena_take(&a, sizeof *w);
+    if (!mem)
+        w = &dummy;
+    else if (!w)
         return 0;
-#define TAKE(field, type, count)                                                                  \
-    do {                                                                                          \
-        void *t_ = arena_take(&a, (count) * sizeof(type));                                        \
-        if (!t_)                                                                                  \
-            return 0;                                                                             \
-        if (base)                                                                                 \
-            w->field = (type *)t_;                                                                \
-    } while (0)
-    TAKE(t_s, double, m1);
-    TAKE(T_s, double, m1);
-    TAKE(path, double, 3u * m1);
-    TAKE(theta, double, m1);
-    TAKE(side, int, m1);
-    TAKE(H, double, n * n);
-    TAKE(f, double, n);
-    TAKE(A, double, n * n);
-    TAKE(lb, double, n);
-    TAKE(ub, double, n);
-    TAKE(x, double, n);
-    TAKE(y_in, double, n);
-    TAKE(target, double, n);
-#undef TAKE
+    w->t_s = ismpc_arena_take(&a, m1 * sizeof(double));
+    w->T_s = ismpc_arena_take(&a, m1 * sizeof(double));
+    w->path = ismpc_arena_take(&a, 3u * m1 * sizeof(double));
+    w->theta = ismpc_arena_take(&a, m1 * sizeof(double));
+    w->side = ismpc_arena_take(&a, m1 * sizeof(int));
+    w->H = ismpc_arena_take(&a, n * n * sizeof(double));
+    w->f = ismpc_arena_take(&a, n * sizeof(double));
+    w->A = ismpc_arena_take(&a, n * n * sizeof(double));
+    w->lb = ismpc_arena_take(&a, n * sizeof(double));
+    w->ub = ismpc_arena_take(&a, n * sizeof(double));
+    w->x = ismpc_arena_take(&a, n * sizeof(double));
+    w->y_in = ismpc_arena_take(&a, n * sizeof(double));
+    w->target = ismpc_arena_take(&a, n * sizeof(double));
     dt.n = F;
     dt.meq = 0;
     dt.min = F;
@@ -102,11 +77,12 @@ static size_t layout(const ismpc_params_t *p, void *mem, size_t cap, ismpc_foots
     bp = ismpc_qp_work_size(&dp);
     if (bt == 0 || bp == 0)
         return 0;
-    mt = arena_take(&a, bt);
-    mp = arena_take(&a, bp);
-    if (!mt || !mp)
+    mt = ismpc_arena_take(&a, bt);
+    mp = ismpc_arena_take(&a, bp);
+    need = ismpc_arena_need(&a);
+    if (need == 0)
         return 0;
-    if (base) {
+    if (mem) {
         ismpc_qp_settings_t qs = ismpc_qp_settings_default();
         qs.max_iterations = p->qp_max_iterations;
         qs.feas_tol = 1e-12; /* data are O(1): (7) must hold far tighter than callers check it */
@@ -118,7 +94,7 @@ static size_t layout(const ismpc_params_t *p, void *mem, size_t cap, ismpc_foots
         w->max_count = F;
         *out = w;
     }
-    return a.used + pad;
+    return need;
 }
 
 int ismpc_footsteps_max_count(const ismpc_params_t *p)

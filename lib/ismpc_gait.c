@@ -1,9 +1,9 @@
 #include "ismpc_gait.h"
 
 #include <math.h>
-#include <stdint.h>
 #include <string.h>
 
+#include "ismpc_arena.h"
 #include "ismpc_internal.h"
 
 struct ismpc_gait {
@@ -30,26 +30,36 @@ struct ismpc_gait {
     int n_log;
 };
 
-static size_t align16(size_t v)
-{
-    return (v + 15u) & ~(size_t)15u;
-}
+/* The workspace, in one order for measuring (mem NULL) and for carving: the struct, the
+ * candidates, the footstep generator's and the MPC's workspaces. */
+typedef struct {
+    ismpc_gait_t *g;
+    ismpc_footsteps_candidate_t *cand;
+    void *fs_mem, *mpc_mem;
+    size_t fs_bytes, mpc_bytes;
+} gait_layout_t;
 
-static size_t cand_bytes(const ismpc_params_t *p)
+static size_t layout(const ismpc_params_t *p, void *mem, size_t mem_size, gait_layout_t *l)
 {
-    return align16((size_t)ismpc_footsteps_max_count(p) * sizeof(ismpc_footsteps_candidate_t));
+    ismpc_arena_t a;
+    l->fs_bytes = ismpc_footsteps_work_size(p);
+    l->mpc_bytes = ismpc_mpc_work_size(p);
+    if (!l->fs_bytes || !l->mpc_bytes)
+        return 0;
+    ismpc_arena_init(&a, mem, mem_size);
+    l->g = ismpc_arena_take(&a, sizeof(struct ismpc_gait));
+    l->cand = ismpc_arena_take(&a, (size_t)ismpc_footsteps_max_count(p) * sizeof *l->cand);
+    l->fs_mem = ismpc_arena_take(&a, l->fs_bytes);
+    l->mpc_mem = ismpc_arena_take(&a, l->mpc_bytes);
+    return ismpc_arena_need(&a);
 }
 
 size_t ismpc_gait_work_size(const ismpc_params_t *p)
 {
-    size_t f, m;
+    gait_layout_t l;
     if (!p || ismpc_params_validate(p, NULL, 0) != ISMPC_OK)
         return 0;
-    f = ismpc_footsteps_work_size(p);
-    m = ismpc_mpc_work_size(p);
-    if (!f || !m)
-        return 0;
-    return 16u + align16(sizeof(struct ismpc_gait)) + cand_bytes(p) + align16(f) + align16(m);
+    return layout(p, NULL, 0, &l);
 }
 
 static void set_foot(ismpc_footstep_t *f, const double pose[3], int side)
@@ -72,8 +82,8 @@ ismpc_status ismpc_gait_init(ismpc_gait_t **out, void *mem, size_t mem_size, con
                              const ismpc_gait_start_t *start, char *err, size_t errlen)
 {
     ismpc_gait_t *g;
-    char *base;
-    size_t need, off, fbytes, mbytes;
+    gait_layout_t l;
+    size_t need;
     ismpc_status st;
     int i;
     if (!out || !mem || !p || !start)
@@ -92,21 +102,19 @@ ismpc_status ismpc_gait_init(ismpc_gait_t **out, void *mem, size_t mem_size, con
         ismpc_internal_msg(err, errlen, "gait workspace needs %zu bytes, got %zu", need, mem_size);
         return ISMPC_ERR_MEMORY;
     }
-    base = (char *)mem + ((16u - ((uintptr_t)mem & 15u)) & 15u);
-    g = (ismpc_gait_t *)(void *)base;
+    if (layout(p, mem, mem_size, &l) == 0) {
+        ismpc_internal_msg(err, errlen, "gait workspace layout failed");
+        return ISMPC_ERR_MEMORY;
+    }
+    g = l.g;
     memset(g, 0, sizeof *g);
     g->p = *p;
-    off = align16(sizeof *g);
-    g->cand = (ismpc_footsteps_candidate_t *)(void *)(base + off);
+    g->cand = l.cand;
     g->cand_cap = ismpc_footsteps_max_count(p);
-    off += cand_bytes(p);
-    fbytes = ismpc_footsteps_work_size(p);
-    st = ismpc_footsteps_init(&g->fs, base + off, fbytes, p, err, errlen);
+    st = ismpc_footsteps_init(&g->fs, l.fs_mem, l.fs_bytes, p, err, errlen);
     if (st != ISMPC_OK)
         return st;
-    off += align16(fbytes);
-    mbytes = ismpc_mpc_work_size(p);
-    st = ismpc_mpc_init(&g->mpc, base + off, mbytes, p, err, errlen);
+    st = ismpc_mpc_init(&g->mpc, l.mpc_mem, l.mpc_bytes, p, err, errlen);
     if (st != ISMPC_OK)
         return st;
     set_foot(&g->hist[0], start->right, ISMPC_FOOT_RIGHT);

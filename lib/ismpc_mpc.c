@@ -1,9 +1,9 @@
 #include "ismpc_mpc.h"
 
 #include <math.h>
-#include <stdint.h>
 #include <string.h>
 
+#include "ismpc_arena.h"
 #include "ismpc_internal.h"
 
 #include "ismpc_lip.h"
@@ -100,22 +100,6 @@ struct ismpc_mpc {
 /* ---- memory layout ------------------------------------------------------------------------ */
 
 typedef struct {
-    char *base;
-    size_t used, cap;
-} arena_t;
-
-static void *arena_take(arena_t *a, size_t bytes)
-{
-    size_t off = (a->used + 15u) & ~(size_t)15u;
-    void *p;
-    if (off + bytes > a->cap || off + bytes < off)
-        return NULL;
-    p = a->base ? a->base + off : NULL;
-    a->used = off + bytes;
-    return p ? p : (void *)(uintptr_t)1; /* non-NULL marker while sizing */
-}
-
-typedef struct {
     int C, P, max_free, max_n, max_m, max_sp, structured;
 } sizes_t;
 
@@ -137,91 +121,60 @@ static sizes_t sizes_of(const ismpc_params_t *p)
     return s;
 }
 
-/* Lay out (or, with base NULL, just measure) the workspace. Returns bytes used or 0. */
-static size_t layout(const ismpc_params_t *p, void *mem, size_t cap, ismpc_mpc_t **out)
+/* Lay out (or, with mem NULL, just measure) the workspace. Returns the bytes it needs, or 0. */
+static size_t layout(const ismpc_params_t *p, void *mem, size_t mem_size, ismpc_mpc_t **out)
 {
     const sizes_t s = sizes_of(p);
     const size_t n = (size_t)s.max_n, m = (size_t)s.max_m, C = (size_t)s.C;
-    arena_t a;
-    ismpc_mpc_t *w;
-    ismpc_qp_dims_t qd;
-    size_t qp_bytes;
+    const size_t F = (size_t)s.max_free;
+    ismpc_arena_t a;
+    ismpc_mpc_t dummy, *w;
+    size_t qp_bytes, need;
     void *qp_mem;
-    char *base = (char *)mem;
-    size_t align_pad = base ? (size_t)((16u - ((uintptr_t)base & 15u)) & 15u) : 15u;
 
-    a.base = base ? base + align_pad : NULL;
-    a.used = 0;
-    a.cap = cap > align_pad ? cap - align_pad : 0;
-    if (!base)
-        a.cap = (size_t)-1 / 2;
-    w = (ismpc_mpc_t *)arena_take(&a, sizeof *w);
-#define TAKE(field, count)                                                                        \
-    do {                                                                                          \
-        void *t_ = arena_take(&a, (count) * sizeof(double));                                      \
-        if (!t_)                                                                                  \
-            return 0;                                                                             \
-        if (base)                                                                                 \
-            w->field = (double *)t_;                                                              \
-    } while (0)
-    if (!w)
+    ismpc_arena_init(&a, mem, mem_size);
+    w = ismpc_arena_take(&a, sizeof *w);
+    if (!mem)
+        w = &dummy;
+    else if (!w)
         return 0;
-    TAKE(H, n * n);
-    TAKE(f, n);
-    TAKE(Aeq, 2 * n);
-    TAKE(beq, 2);
-    TAKE(A, m * n);
-    TAKE(sp_val, (size_t)s.max_sp);
-    TAKE(profile, 2 * C);
-    TAKE(h_free, 2 * (size_t)s.max_free + 2);
-    TAKE(lb, m);
-    TAKE(ub, m);
-    TAKE(x, n);
-    TAKE(y_eq, 2);
-    TAKE(y_in, m);
-    TAKE(stab_a, C);
-    TAKE(tail_w, (size_t)s.P + 1);
-    TAKE(jerk_MtM, C * C);
-    TAKE(jerk_M, C * C);
-    TAKE(jerk_free, C);
-    TAKE(center_sum, (size_t)s.max_free + 1);
-    TAKE(free_state, 3);
-    TAKE(pred[0], 3 * (C + 1));
-    TAKE(pred[1], 3 * (C + 1));
-    TAKE(last_x, n);
-    TAKE(zono, 3 * (2 * C + 2 * (size_t)s.max_free + 2));
-    TAKE(zono_fm, 4 * (size_t)s.max_free + 4);
-#undef TAKE
-    {
-        void *t1 = arena_take(&a, m * sizeof(active_entry_t));
-        void *t2 = arena_take(&a, m * sizeof(int));
-        void *t3 = arena_take(&a, m * sizeof(int));
-        void *t4 = arena_take(&a, m * sizeof(ismpc_qps_row_t));
-        void *t5 = arena_take(&a, 2 * sizeof(ismpc_qps_row_t));
-        void *t6 = arena_take(&a, (size_t)s.max_sp * sizeof(int));
-        void *t7 = arena_take(&a, sizeof(int));
-        void *t8 = arena_take(&a, m * sizeof(int));
-        void *t9 = arena_take(&a, (2 * (size_t)s.max_free + 2) * sizeof(int));
-        void *t10 = arena_take(&a, ((size_t)s.max_free + 1) * sizeof(long));
-        void *t11 = arena_take(&a, ((size_t)s.max_free + 1) * sizeof(long));
-        void *t12 = arena_take(&a, ((size_t)s.max_free + 1) * sizeof(long));
-        if (!t1 || !t2 || !t3 || !t4 || !t5 || !t6 || !t7 || !t8 || !t9 || !t10 || !t11 || !t12)
-            return 0;
-        if (base) {
-            w->saved = (active_entry_t *)t1;
-            w->rows = (int *)t2;
-            w->sides = (int *)t3;
-            w->rows_in = (ismpc_qps_row_t *)t4;
-            w->rows_eq = (ismpc_qps_row_t *)t5;
-            w->sp_idx = (int *)t6;
-            w->dense_stale = (int *)t7;
-            w->carry_row = (int *)t8;
-            w->free_map = (int *)t9;
-            w->free_land = (long *)t10;
-            w->saved_land = (long *)t11;
-            w->last_land = (long *)t12;
-        }
-    }
+    w->H = ismpc_arena_take(&a, n * n * sizeof(double));
+    w->f = ismpc_arena_take(&a, n * sizeof(double));
+    w->Aeq = ismpc_arena_take(&a, 2 * n * sizeof(double));
+    w->beq = ismpc_arena_take(&a, 2 * sizeof(double));
+    w->A = ismpc_arena_take(&a, m * n * sizeof(double));
+    w->sp_val = ismpc_arena_take(&a, (size_t)s.max_sp * sizeof(double));
+    w->profile = ismpc_arena_take(&a, 2 * C * sizeof(double));
+    w->h_free = ismpc_arena_take(&a, (2 * F + 2) * sizeof(double));
+    w->lb = ismpc_arena_take(&a, m * sizeof(double));
+    w->ub = ismpc_arena_take(&a, m * sizeof(double));
+    w->x = ismpc_arena_take(&a, n * sizeof(double));
+    w->y_eq = ismpc_arena_take(&a, 2 * sizeof(double));
+    w->y_in = ismpc_arena_take(&a, m * sizeof(double));
+    w->stab_a = ismpc_arena_take(&a, C * sizeof(double));
+    w->tail_w = ismpc_arena_take(&a, ((size_t)s.P + 1) * sizeof(double));
+    w->jerk_MtM = ismpc_arena_take(&a, C * C * sizeof(double));
+    w->jerk_M = ismpc_arena_take(&a, C * C * sizeof(double));
+    w->jerk_free = ismpc_arena_take(&a, C * sizeof(double));
+    w->center_sum = ismpc_arena_take(&a, (F + 1) * sizeof(double));
+    w->free_state = ismpc_arena_take(&a, 3 * sizeof(double));
+    w->pred[0] = ismpc_arena_take(&a, 3 * (C + 1) * sizeof(double));
+    w->pred[1] = ismpc_arena_take(&a, 3 * (C + 1) * sizeof(double));
+    w->last_x = ismpc_arena_take(&a, n * sizeof(double));
+    w->zono = ismpc_arena_take(&a, 3 * (2 * C + 2 * F + 2) * sizeof(double));
+    w->zono_fm = ismpc_arena_take(&a, (4 * F + 4) * sizeof(double));
+    w->saved = ismpc_arena_take(&a, m * sizeof(active_entry_t));
+    w->rows = ismpc_arena_take(&a, m * sizeof(int));
+    w->sides = ismpc_arena_take(&a, m * sizeof(int));
+    w->rows_in = ismpc_arena_take(&a, m * sizeof(ismpc_qps_row_t));
+    w->rows_eq = ismpc_arena_take(&a, 2 * sizeof(ismpc_qps_row_t));
+    w->sp_idx = ismpc_arena_take(&a, (size_t)s.max_sp * sizeof(int));
+    w->dense_stale = ismpc_arena_take(&a, sizeof(int));
+    w->carry_row = ismpc_arena_take(&a, m * sizeof(int));
+    w->free_map = ismpc_arena_take(&a, (2 * F + 2) * sizeof(int));
+    w->free_land = ismpc_arena_take(&a, (F + 1) * sizeof(long));
+    w->saved_land = ismpc_arena_take(&a, (F + 1) * sizeof(long));
+    w->last_land = ismpc_arena_take(&a, (F + 1) * sizeof(long));
     if (s.structured) {
         ismpc_qps_dims_t sd;
         sd.C = s.C;
@@ -233,10 +186,11 @@ static size_t layout(const ismpc_params_t *p, void *mem, size_t cap, ismpc_mpc_t
         qp_bytes = ismpc_qps_work_size(&sd);
         if (qp_bytes == 0)
             return 0;
-        qp_mem = arena_take(&a, qp_bytes);
-        if (!qp_mem)
+        qp_mem = ismpc_arena_take(&a, qp_bytes);
+        need = ismpc_arena_need(&a);
+        if (need == 0)
             return 0;
-        if (base) {
+        if (mem) {
             ismpc_qps_settings_t qs = ismpc_qps_settings_default();
             qs.max_iterations = p->qp_max_iterations;
             if (ismpc_qps_init(&w->qps, qp_mem, qp_bytes, &sd, &qs) != ISMPC_OK)
@@ -244,16 +198,18 @@ static size_t layout(const ismpc_params_t *p, void *mem, size_t cap, ismpc_mpc_t
             w->qp = NULL;
         }
     } else {
+        ismpc_qp_dims_t qd;
         qd.n = s.max_n;
         qd.meq = 2;
         qd.min = s.max_m;
         qp_bytes = ismpc_qp_work_size(&qd);
         if (qp_bytes == 0)
             return 0;
-        qp_mem = arena_take(&a, qp_bytes);
-        if (!qp_mem)
+        qp_mem = ismpc_arena_take(&a, qp_bytes);
+        need = ismpc_arena_need(&a);
+        if (need == 0)
             return 0;
-        if (base) {
+        if (mem) {
             ismpc_qp_settings_t qs = ismpc_qp_settings_default();
             qs.max_iterations = p->qp_max_iterations;
             if (ismpc_qp_init(&w->qp, qp_mem, qp_bytes, &qd, &qs) != ISMPC_OK)
@@ -261,9 +217,9 @@ static size_t layout(const ismpc_params_t *p, void *mem, size_t cap, ismpc_mpc_t
             w->qps = NULL;
         }
     }
-    if (base)
+    if (mem)
         *out = w;
-    return a.used + align_pad;
+    return need;
 }
 
 size_t ismpc_mpc_work_size(const ismpc_params_t *p)

@@ -24,7 +24,7 @@
 #include <stddef.h>
 #include <string.h>
 
-#define QP_ALIGN 16u
+#include "ismpc_arena.h"
 
 enum { KIND_EQ = 0, KIND_IN = 1 };
 
@@ -156,11 +156,6 @@ static void rotate(double *p, double *q, double c, double s, int n)
  * Sizes, settings, memory
  * ------------------------------------------------------------------------------------------- */
 
-static size_t round_up(size_t v)
-{
-    return (v + (QP_ALIGN - 1u)) & ~(size_t)(QP_ALIGN - 1u);
-}
-
 static int dims_valid(const ismpc_qp_dims_t *d)
 {
     /* the bound keeps n*n*sizeof(double) and friends far from size_t overflow */
@@ -169,21 +164,31 @@ static int dims_valid(const ismpc_qp_dims_t *d)
            && d->meq <= (1 << 24) && d->min <= (1 << 24);
 }
 
-/* Bytes used after the 16-byte aligned start; also used to carve the memory. */
-static size_t layout_size(const ismpc_qp_dims_t *d)
+/* The arrays after the struct, in one order for measuring (w a dummy) and for carving. */
+static size_t layout(const ismpc_qp_dims_t *d, ismpc_arena_t *a, ismpc_qp_t *w)
 {
-    size_t n = (size_t)d->n, m = (size_t)d->min;
-    size_t total = round_up(sizeof(struct ismpc_qp));
-    total += 2u * round_up(n * n * sizeof(double));  /* J, R */
-    total += 7u * round_up(n * sizeof(double));      /* x, x0, d, z, r, u, w */
-    total += round_up(m * sizeof(double));           /* row_norm */
-    total += 5u * round_up(n * sizeof(int));         /* ws_kind, ws_row, ws_sign, saved x2 */
-    total += round_up(m * sizeof(int));              /* in_ws */
-    total += round_up(n * n * sizeof(double));       /* H_prev */
-    total += round_up((size_t)d->meq * n * sizeof(double)); /* Aeq_prev */
-    total += round_up(m * n * sizeof(double));       /* A_prev */
-    total += round_up(m * sizeof(int));              /* want */
-    return total;
+    const size_t n = (size_t)d->n, m = (size_t)d->min;
+    w->J = ismpc_arena_take(a, n * n * sizeof(double));
+    w->R = ismpc_arena_take(a, n * n * sizeof(double));
+    w->x = ismpc_arena_take(a, n * sizeof(double));
+    w->x0 = ismpc_arena_take(a, n * sizeof(double));
+    w->d = ismpc_arena_take(a, n * sizeof(double));
+    w->z = ismpc_arena_take(a, n * sizeof(double));
+    w->r = ismpc_arena_take(a, n * sizeof(double));
+    w->u = ismpc_arena_take(a, n * sizeof(double));
+    w->w = ismpc_arena_take(a, n * sizeof(double));
+    w->row_norm = ismpc_arena_take(a, m * sizeof(double));
+    w->ws_kind = ismpc_arena_take(a, n * sizeof(int));
+    w->ws_row = ismpc_arena_take(a, n * sizeof(int));
+    w->ws_sign = ismpc_arena_take(a, n * sizeof(int));
+    w->saved_row = ismpc_arena_take(a, n * sizeof(int));
+    w->saved_side = ismpc_arena_take(a, n * sizeof(int));
+    w->in_ws = ismpc_arena_take(a, m * sizeof(int));
+    w->H_prev = ismpc_arena_take(a, n * n * sizeof(double));
+    w->Aeq_prev = ismpc_arena_take(a, (size_t)d->meq * n * sizeof(double));
+    w->A_prev = ismpc_arena_take(a, m * n * sizeof(double));
+    w->want = ismpc_arena_take(a, m * sizeof(int));
+    return ismpc_arena_need(a);
 }
 
 static int settings_valid(const ismpc_qp_settings_t *s)
@@ -207,25 +212,21 @@ ismpc_qp_settings_t ismpc_qp_settings_default(void)
 
 size_t ismpc_qp_work_size(const ismpc_qp_dims_t *max_dims)
 {
+    ismpc_arena_t a;
+    ismpc_qp_t dummy;
     if (!dims_valid(max_dims)) {
         return 0;
     }
-    return layout_size(max_dims) + QP_ALIGN;
-}
-
-static void *carve(unsigned char **cursor, size_t bytes)
-{
-    void *p = *cursor;
-    *cursor += round_up(bytes);
-    return p;
+    ismpc_arena_init(&a, NULL, 0);
+    ismpc_arena_take(&a, sizeof(struct ismpc_qp));
+    return layout(max_dims, &a, &dummy);
 }
 
 ismpc_status ismpc_qp_init(ismpc_qp_t **qp, void *mem, size_t mem_size,
                            const ismpc_qp_dims_t *max_dims, const ismpc_qp_settings_t *settings)
 {
     ismpc_qp_settings_t s;
-    unsigned char *base, *cursor;
-    size_t misalign, n, m;
+    ismpc_arena_t a;
     ismpc_qp_t *w;
 
     if (qp == NULL || mem == NULL || max_dims == NULL) {
@@ -242,40 +243,20 @@ ismpc_status ismpc_qp_init(ismpc_qp_t **qp, void *mem, size_t mem_size,
     if (mem_size < ismpc_qp_work_size(max_dims)) {
         return ISMPC_ERR_MEMORY;
     }
-    base = (unsigned char *)mem;
-    /* only <stddef.h> is allowed here: size_t holds a pointer on every target we build for */
-    misalign = (size_t)base % QP_ALIGN;
-    cursor = base + (misalign ? QP_ALIGN - misalign : 0u);
-
-    n = (size_t)max_dims->n;
-    m = (size_t)max_dims->min;
-    w = (ismpc_qp_t *)carve(&cursor, sizeof(struct ismpc_qp));
+    ismpc_arena_init(&a, mem, mem_size);
+    w = ismpc_arena_take(&a, sizeof(struct ismpc_qp));
+    if (w == NULL) {
+        return ISMPC_ERR_MEMORY;
+    }
     memset(w, 0, sizeof(*w));
+    if (layout(max_dims, &a, w) == 0) {
+        return ISMPC_ERR_MEMORY;
+    }
     w->max_dims = *max_dims;
     w->settings = s;
-    w->J = (double *)carve(&cursor, n * n * sizeof(double));
-    w->R = (double *)carve(&cursor, n * n * sizeof(double));
-    w->x = (double *)carve(&cursor, n * sizeof(double));
-    w->x0 = (double *)carve(&cursor, n * sizeof(double));
-    w->d = (double *)carve(&cursor, n * sizeof(double));
-    w->z = (double *)carve(&cursor, n * sizeof(double));
-    w->r = (double *)carve(&cursor, n * sizeof(double));
-    w->u = (double *)carve(&cursor, n * sizeof(double));
-    w->w = (double *)carve(&cursor, n * sizeof(double));
-    w->row_norm = (double *)carve(&cursor, m * sizeof(double));
-    w->ws_kind = (int *)carve(&cursor, n * sizeof(int));
-    w->ws_row = (int *)carve(&cursor, n * sizeof(int));
-    w->ws_sign = (int *)carve(&cursor, n * sizeof(int));
-    w->saved_row = (int *)carve(&cursor, n * sizeof(int));
-    w->saved_side = (int *)carve(&cursor, n * sizeof(int));
-    w->in_ws = (int *)carve(&cursor, m * sizeof(int));
-    w->H_prev = (double *)carve(&cursor, n * n * sizeof(double));
-    w->Aeq_prev = (double *)carve(&cursor, (size_t)max_dims->meq * n * sizeof(double));
-    w->A_prev = (double *)carve(&cursor, m * n * sizeof(double));
     w->n_saved = 0;
     w->fact_valid = 0;
     w->ws_from_user = 0;
-    w->want = (int *)carve(&cursor, m * sizeof(int));
     *qp = w;
     return ISMPC_OK;
 }

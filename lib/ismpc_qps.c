@@ -29,7 +29,8 @@
 #include <stddef.h>
 #include <string.h>
 
-#define QPS_ALIGN 16u
+#include "ismpc_arena.h"
+
 /* Sparse entries of a working-set row that the time shift can carry (more: the row is re-added). */
 #define CARRY_SP 8
 /* Largest ramp shift carried (each sample costs two rank-one downdates). */
@@ -115,11 +116,6 @@ static int out_of_time(const ismpc_qps_t *w)
  * Sizes, settings, memory
  * ------------------------------------------------------------------------------------------- */
 
-static size_t round_up(size_t v)
-{
-    return (v + (QPS_ALIGN - 1u)) & ~(size_t)(QPS_ALIGN - 1u);
-}
-
 static int dims_valid(const ismpc_qps_dims_t *d)
 {
     /* the limits keep every product below far from size_t overflow */
@@ -137,10 +133,10 @@ static int capacity(const ismpc_qps_dims_t *d)
 }
 
 /*
- * The arrays after the struct, 16-byte aligned, in one list for sizing and carving: with
- * base = NULL only the size is computed (the pointers go to a dummy).
+ * The arrays after the struct, in one list for measuring (w a dummy, the pointers come out NULL)
+ * and for carving.
  */
-static size_t layout(const ismpc_qps_dims_t *d, ismpc_qps_t *w, unsigned char *base)
+static size_t layout(const ismpc_qps_dims_t *d, ismpc_arena_t *a, ismpc_qps_t *w)
 {
     const size_t k = (size_t)capacity(d), n = 2u * (size_t)d->C + (size_t)d->nf;
     const size_t np = (size_t)d->n_profiles, c1 = (size_t)d->C + 1u, m = (size_t)d->min;
@@ -156,16 +152,12 @@ static size_t layout(const ismpc_qps_dims_t *d, ismpc_qps_t *w, unsigned char *b
                     &w->carry_row, &w->free_map, &w->mark, &w->kept_kind, &w->kept_row,
                     &w->kept_sign};
     const size_t ilen[] = {k, k, k, k, k, m, k, k, k, CARRY_SP * k, k, nf, nf, k, k, k};
-    size_t off = round_up(sizeof(struct ismpc_qps)), i;
-    for (i = 0; i < sizeof dlen / sizeof dlen[0]; ++i) {
-        *dptr[i] = base != NULL ? (double *)(void *)(base + off) : NULL;
-        off += round_up(dlen[i] * sizeof(double));
-    }
-    for (i = 0; i < sizeof ilen / sizeof ilen[0]; ++i) {
-        *iptr[i] = base != NULL ? (int *)(void *)(base + off) : NULL;
-        off += round_up(ilen[i] * sizeof(int));
-    }
-    return off;
+    size_t i;
+    for (i = 0; i < sizeof dlen / sizeof dlen[0]; ++i)
+        *dptr[i] = ismpc_arena_take(a, dlen[i] * sizeof(double));
+    for (i = 0; i < sizeof ilen / sizeof ilen[0]; ++i)
+        *iptr[i] = ismpc_arena_take(a, ilen[i] * sizeof(int));
+    return ismpc_arena_need(a);
 }
 
 static int settings_valid(const ismpc_qps_settings_t *s)
@@ -187,16 +179,20 @@ ismpc_qps_settings_t ismpc_qps_settings_default(void)
 
 size_t ismpc_qps_work_size(const ismpc_qps_dims_t *max_dims)
 {
+    ismpc_arena_t a;
     ismpc_qps_t dummy;
-    return dims_valid(max_dims) ? layout(max_dims, &dummy, NULL) + QPS_ALIGN : 0u;
+    if (!dims_valid(max_dims))
+        return 0u;
+    ismpc_arena_init(&a, NULL, 0);
+    ismpc_arena_take(&a, sizeof(struct ismpc_qps));
+    return layout(max_dims, &a, &dummy);
 }
 
 ismpc_status ismpc_qps_init(ismpc_qps_t **qp, void *mem, size_t mem_size,
                             const ismpc_qps_dims_t *max_dims, const ismpc_qps_settings_t *settings)
 {
     ismpc_qps_settings_t s;
-    unsigned char *base;
-    size_t misalign;
+    ismpc_arena_t a;
     ismpc_qps_t *w;
 
     if (qp == NULL || mem == NULL || max_dims == NULL)
@@ -209,12 +205,13 @@ ismpc_status ismpc_qps_init(ismpc_qps_t **qp, void *mem, size_t mem_size,
         return ISMPC_ERR_PARAM;
     if (mem_size < ismpc_qps_work_size(max_dims))
         return ISMPC_ERR_MEMORY;
-    /* as in ismpc_qp.c: size_t holds a pointer on every target we build for */
-    misalign = (size_t)mem % QPS_ALIGN;
-    base = (unsigned char *)mem + (misalign ? QPS_ALIGN - misalign : 0u);
-    w = (ismpc_qps_t *)(void *)base;
+    ismpc_arena_init(&a, mem, mem_size);
+    w = ismpc_arena_take(&a, sizeof(struct ismpc_qps));
+    if (w == NULL)
+        return ISMPC_ERR_MEMORY;
     memset(w, 0, sizeof(*w));
-    layout(max_dims, w, base);
+    if (layout(max_dims, &a, w) == 0)
+        return ISMPC_ERR_MEMORY;
     w->max_dims = *max_dims;
     w->settings = s;
     w->k_max = capacity(max_dims);

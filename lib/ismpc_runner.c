@@ -1,9 +1,9 @@
 #include "ismpc_runner.h"
 
 #include <math.h>
-#include <stdint.h>
 #include <string.h>
 
+#include "ismpc_arena.h"
 #include "ismpc_internal.h"
 
 #include "ismpc_feasibility.h"
@@ -28,18 +28,28 @@ struct ismpc_runner {
     int run_state;
 };
 
-static size_t runner_offset(void)
+/* The workspace: the struct, then the MPC's (explicit footsteps) or the generator's (velocity
+ * commands); mem NULL: measure. @return the bytes it needs, 0 on failure. */
+static size_t layout(const ismpc_scenario_t *sc, void *mem, size_t mem_size, ismpc_runner_t **r,
+                     void **inner, size_t *inner_bytes)
 {
-    return (sizeof(struct ismpc_runner) + 15u) & ~(size_t)15u;
+    ismpc_arena_t a;
+    *inner_bytes = sc->n_footsteps > 0 ? ismpc_mpc_work_size(&sc->params)
+                                       : ismpc_gait_work_size(&sc->params);
+    if (*inner_bytes == 0)
+        return 0;
+    ismpc_arena_init(&a, mem, mem_size);
+    *r = ismpc_arena_take(&a, sizeof(struct ismpc_runner));
+    *inner = ismpc_arena_take(&a, *inner_bytes);
+    return ismpc_arena_need(&a);
 }
 
 size_t ismpc_runner_work_size(const ismpc_scenario_t *sc)
 {
-    size_t m;
-    if (!sc)
-        return 0;
-    m = sc->n_footsteps > 0 ? ismpc_mpc_work_size(&sc->params) : ismpc_gait_work_size(&sc->params);
-    return m ? runner_offset() + m + 16u : 0;
+    ismpc_runner_t *r;
+    void *inner;
+    size_t inner_bytes;
+    return sc ? layout(sc, NULL, 0, &r, &inner, &inner_bytes) : 0;
 }
 
 ismpc_status ismpc_runner_init(ismpc_runner_t **out, void *mem, size_t mem_size,
@@ -47,8 +57,8 @@ ismpc_status ismpc_runner_init(ismpc_runner_t **out, void *mem, size_t mem_size,
                                char *err, size_t errlen)
 {
     ismpc_runner_t *r;
-    char *base;
-    size_t pad, need;
+    void *inner;
+    size_t need, inner_bytes;
     ismpc_status st;
     int i;
     if (!out || !mem || !sc)
@@ -66,9 +76,10 @@ ismpc_status ismpc_runner_init(ismpc_runner_t **out, void *mem, size_t mem_size,
         ismpc_internal_msg(err, errlen, "the scenario needs two initial footsteps or velocity commands");
         return ISMPC_ERR_PARAM;
     }
-    base = (char *)mem;
-    pad = (size_t)((16u - ((uintptr_t)base & 15u)) & 15u);
-    r = (ismpc_runner_t *)(void *)(base + pad);
+    if (layout(sc, mem, mem_size, &r, &inner, &inner_bytes) == 0) {
+        ismpc_internal_msg(err, errlen, "runner workspace layout failed");
+        return ISMPC_ERR_MEMORY;
+    }
     memset(r, 0, sizeof *r);
     r->p = sc->params;
     if (settings)
@@ -79,8 +90,7 @@ ismpc_status ismpc_runner_init(ismpc_runner_t **out, void *mem, size_t mem_size,
         if (st != ISMPC_OK)
             return st;
         r->plan = r->candidates;
-        st = ismpc_mpc_init(&r->mpc, base + pad + runner_offset(), mem_size - pad - runner_offset(),
-                            &r->p, err, errlen);
+        st = ismpc_mpc_init(&r->mpc, inner, inner_bytes, &r->p, err, errlen);
         if (st != ISMPC_OK)
             return st;
     } else {
@@ -91,8 +101,7 @@ ismpc_status ismpc_runner_init(ismpc_runner_t **out, void *mem, size_t mem_size,
         start.right[1] = -0.5 * r->p.ell;
         start.com[0] = sc->has_com ? sc->com[0] : 0.0;
         start.com[1] = sc->has_com ? sc->com[1] : 0.0;
-        st = ismpc_gait_init(&r->gait, base + pad + runner_offset(), mem_size - pad - runner_offset(),
-                             &r->p, &start, err, errlen);
+        st = ismpc_gait_init(&r->gait, inner, inner_bytes, &r->p, &start, err, errlen);
         if (st != ISMPC_OK)
             return st;
         st = ismpc_gait_set_velocity(r->gait, sc->vel, sc->n_vel);
