@@ -41,6 +41,8 @@ set(ISMPC_LIB_SOURCES
   lib/ismpc_lip.c
   lib/ismpc_qp.c
   lib/ismpc_qp_kkt.c
+  lib/ismpc_qps_expand.c
+  lib/ismpc_qps_shift.c
   lib/ismpc_qps.c
   lib/ismpc_timeline.c
   lib/ismpc_mpc.c
@@ -55,7 +57,7 @@ add_library(ismpc STATIC ${ISMPC_LIB_SOURCES})
 # The structured solver's kernels (triangular products and rotations over rows of its factor)
 # are loops over a few hundred doubles: GCC's -O2 cost model ("very cheap") leaves them scalar.
 if(CMAKE_C_COMPILER_ID STREQUAL "GNU")
-  set_source_files_properties(lib/ismpc_qps.c PROPERTIES COMPILE_OPTIONS
+  set_source_files_properties(lib/ismpc_qps.c lib/ismpc_qps_shift.c PROPERTIES COMPILE_OPTIONS
     "-ftree-vectorize;-fvect-cost-model=dynamic")
 endif()
 target_include_directories(ismpc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/lib)

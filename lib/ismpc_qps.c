@@ -15,7 +15,8 @@
  * change of the working set (within one addition, after its last dual step).
  *
  * Between solves the factor is carried through an MPC time shift announced by the caller
- * (ismpc_qps_set_shift(), carry()): a few rank-one downdates instead of re-adding every row.
+ * (ismpc_qps_set_shift(); ismpc_qps_shift.c): a few rank-one downdates instead of re-adding every
+ * row. The dense form of a problem is in ismpc_qps_expand.c.
  *
  * Structure: with the prefix sums
  *     G_{p,q}[L] = sum_{l<L} profile_p[l] profile_q[l]     (once per solve)
@@ -23,94 +24,13 @@
  * a dot product of two rows under D^{-1} costs O(1 + sparse entries) and a row value O(1 + sparse
  * entries); x itself is a sum of truncated profiles, built from suffix sums in O(C n_profiles).
  */
-#include "ismpc_qps.h"
+#include "ismpc_qps_internal.h"
 
 #include <math.h>
 #include <stddef.h>
 #include <string.h>
 
 #include "ismpc_arena.h"
-
-/* Sparse entries of a working-set row that the time shift can carry (more: the row is re-added). */
-#define CARRY_SP 8
-/* Largest ramp shift carried (each sample costs two rank-one downdates). */
-#define CARRY_MAX_SHIFT 4
-
-enum { KIND_EQ = 0, KIND_IN = 1 };
-
-struct ismpc_qps {
-    ismpc_qps_dims_t max_dims;
-    ismpc_qps_settings_t settings;
-    int k_max;       /* working-set capacity */
-    double *M;       /* [k_max(k_max+1)/2] inverse Cholesky factor L^{-1} of S, lower, packed rows */
-    double *mu;      /* [k_max] oriented multipliers of the working set */
-    double *v;       /* [k_max] N' D^{-1} n_p of the candidate row */
-    double *wv;      /* [k_max] M v = L^{-1} v (L would get the row [wv', d] when p is appended) */
-    double *r;       /* [k_max] S^{-1} v, the dual step direction */
-    double *tmp;     /* [k_max] scratch */
-    int *ws_kind;    /* [k_max] KIND_EQ / KIND_IN */
-    int *ws_row;     /* [k_max] row index in eq or in */
-    int *ws_sign;    /* [k_max] s_k */
-    int *saved_row;  /* [k_max] stored working set (inequality rows) for the warm start */
-    int *saved_side; /* [k_max] */
-    int n_saved;
-    int *in_ws;      /* [min] 0, or the side of row i in the working set */
-    double *row_norm; /* [min] 2-norms of the inequality rows */
-    double *x;       /* [n] current iterate */
-    double *x0;      /* [n] unconstrained minimiser -D^{-1} f */
-    double *dx;      /* [n] scratch: n_p - N r, primal corrections */
-    double *G;       /* [np*np*(C+1)] profile Gram prefix sums */
-    double *Q;       /* [np*2*(C+1)] prefix sums of the profiles times the iterate */
-    double *acc;     /* [np*2*(C+1)] gradient weight of each (profile, block, len) */
-    double *scat;    /* [nf] sparse part of the candidate, divided by h_free; zero between uses */
-    int k;           /* working-set size */
-    int k_eq;        /* equalities in the working set (at the front, or at the end after a carry) */
-    /* The last solve's working set, kept for carrying its factor through a time shift:
-     * row data of each inequality entry in ismpc_qps_active_set() order, the profiles and the
-     * Hessian; the shift the caller announced with ismpc_qps_set_shift(). */
-    int carry_ok;          /* the factor in M belongs to the last, solved, problem */
-    int carry_k, carry_keq; /* its working-set size and equalities */
-    int old_C, old_np, old_nf, old_k;
-    double old_h_ramp;
-    int *old_len, *old_prof, *old_sp_n; /* [k_max]; old_sp_n -1: too many sparse entries */
-    double *old_c;         /* [2 k_max] */
-    int *old_sp_idx;       /* [CARRY_SP k_max] */
-    double *old_sp_val;    /* [CARRY_SP k_max] */
-    double *old_profile;   /* [np C] */
-    double *old_h_free;    /* [nf] */
-    int shift;             /* announced ramp shift, -1: none */
-    int *carry_row;        /* [k_max] new row of each old entry, -1: gone */
-    int *free_map;         /* [nf] new index of each old free variable, -1: gone */
-    int *mark;             /* [nf] scratch */
-    double *z;             /* [k_max] downdate vector */
-    /* a copy of the carry state (ismpc_qps_keep_factor()): factor, working set, sizes */
-    double *kept_M;        /* [k_max(k_max+1)/2] */
-    int *kept_kind, *kept_row, *kept_sign; /* [k_max] */
-    int kept_k, kept_keq, have_kept;
-    ismpc_qp_clock_us_fn clock; /* deadline of ismpc_qps_set_deadline(): NULL, none */
-    void *clock_ctx;
-    double deadline_us;
-};
-
-/* A row being added: its multiplier is not in mu yet but is part of the iterate. */
-typedef struct {
-    int active, kind, row, sign;
-    double mu;
-} pending_t;
-
-typedef struct {
-    ismpc_qp_result_t status;
-    int iterations;
-    int refreshed; /* the multipliers were recomputed after a failed final check */
-    pending_t pend;
-} run_state_t;
-
-/* The deadline has passed (read before every working-set change: one clock call per
- * iteration, against an iteration's O(n + k^2)). */
-static int out_of_time(const ismpc_qps_t *w)
-{
-    return w->clock != NULL && w->clock(w->clock_ctx) >= w->deadline_us;
-}
 
 /* ---------------------------------------------------------------------------------------------
  * Sizes, settings, memory
@@ -264,27 +184,6 @@ ismpc_status ismpc_qps_set_active_set(ismpc_qps_t *qp, const int *rows, const in
     return ISMPC_OK;
 }
 
-ismpc_status ismpc_qps_set_shift(ismpc_qps_t *qp, int ramp_shift, const int *new_row, int count,
-                                 const int *free_map, int nf_old)
-{
-    int e;
-    if (qp == NULL || ramp_shift < 0 || count < 0 || nf_old < 0 || (count > 0 && new_row == NULL)
-        || (nf_old > 0 && free_map == NULL))
-        return ISMPC_ERR_ARG;
-    if (count > qp->k_max || nf_old > qp->max_dims.nf)
-        return ISMPC_ERR_DIMS;
-    qp->shift = -1;
-    /* only the working set of the last solve, with its free variables, can be carried */
-    if (!qp->carry_ok || count != qp->old_k || nf_old != qp->old_nf || ramp_shift > CARRY_MAX_SHIFT)
-        return ISMPC_OK;
-    for (e = 0; e < count; ++e)
-        qp->carry_row[e] = new_row[e];
-    for (e = 0; e < nf_old; ++e)
-        qp->free_map[e] = free_map[e];
-    qp->shift = ramp_shift;
-    return ISMPC_OK;
-}
-
 void ismpc_qps_set_deadline(ismpc_qps_t *qp, ismpc_qp_clock_us_fn clock, void *ctx,
                             double deadline_us)
 {
@@ -303,44 +202,6 @@ void ismpc_qps_reset(ismpc_qps_t *qp)
         qp->have_kept = 0;
         qp->shift = -1;
     }
-}
-
-void ismpc_qps_keep_factor(ismpc_qps_t *qp)
-{
-    size_t k;
-    if (qp == NULL)
-        return;
-    qp->have_kept = qp->carry_ok;
-    if (!qp->carry_ok)
-        return;
-    k = (size_t)qp->carry_k;
-    memcpy(qp->kept_M, qp->M, k * (k + 1u) / 2u * sizeof(double));
-    memcpy(qp->kept_kind, qp->ws_kind, k * sizeof(int));
-    memcpy(qp->kept_row, qp->ws_row, k * sizeof(int));
-    memcpy(qp->kept_sign, qp->ws_sign, k * sizeof(int));
-    qp->kept_k = qp->carry_k;
-    qp->kept_keq = qp->carry_keq;
-}
-
-int ismpc_qps_can_carry(const ismpc_qps_t *qp)
-{
-    return qp != NULL && qp->carry_ok;
-}
-
-int ismpc_qps_restore_factor(ismpc_qps_t *qp)
-{
-    size_t k;
-    if (qp == NULL || !qp->have_kept)
-        return 0;
-    k = (size_t)qp->kept_k;
-    memcpy(qp->M, qp->kept_M, k * (k + 1u) / 2u * sizeof(double));
-    memcpy(qp->ws_kind, qp->kept_kind, k * sizeof(int));
-    memcpy(qp->ws_row, qp->kept_row, k * sizeof(int));
-    memcpy(qp->ws_sign, qp->kept_sign, k * sizeof(int));
-    qp->carry_k = qp->kept_k;
-    qp->carry_keq = qp->kept_keq;
-    qp->carry_ok = 1; /* the rows' data (old_*) are still those of that solve */
-    return 1;
 }
 
 /* ---------------------------------------------------------------------------------------------
@@ -374,7 +235,7 @@ static ismpc_status check_rows(const ismpc_qps_problem_t *p, const ismpc_qps_row
     return ISMPC_OK;
 }
 
-static ismpc_status check_problem(const ismpc_qps_problem_t *p)
+ismpc_status ismpc_qps_check_problem(const ismpc_qps_problem_t *p)
 {
     const ismpc_qps_dims_t *d = &p->dims;
     ismpc_status rc;
@@ -446,7 +307,7 @@ static void compute_gram(ismpc_qps_t *w, const ismpc_qps_problem_t *p)
 }
 
 /* Q_{p,b}[L] for the vector vec (stacked like x). */
-static void update_prefix(ismpc_qps_t *w, const ismpc_qps_problem_t *p, const double *vec)
+void ismpc_qps_update_prefix(ismpc_qps_t *w, const ismpc_qps_problem_t *p, const double *vec)
 {
     const int C = p->dims.C, np = p->dims.n_profiles;
     int a, b, l;
@@ -465,7 +326,7 @@ static void update_prefix(ismpc_qps_t *w, const ismpc_qps_problem_t *p, const do
 }
 
 /* a x for the vector whose prefix sums Q currently holds. */
-static double row_value(const ismpc_qps_t *w, const ismpc_qps_problem_t *p,
+double ismpc_qps_row_value(const ismpc_qps_t *w, const ismpc_qps_problem_t *p,
                         const ismpc_qps_row_t *a, const double *vec)
 {
     const int C = p->dims.C, end = a->sp_begin + a->sp_count;
@@ -545,7 +406,7 @@ static void add_gradient(ismpc_qps_t *w, const ismpc_qps_problem_t *p, const ism
  * like x. The ramp part of a row with len L covers samples l < L: weights are accumulated per
  * (profile, block, len) and spread with suffix sums, O(C n_profiles + k + sparse entries).
  */
-static void add_rows(ismpc_qps_t *w, const ismpc_qps_problem_t *p, const double *coef,
+void ismpc_qps_add_rows(ismpc_qps_t *w, const ismpc_qps_problem_t *p, const double *coef,
                      const ismpc_qps_row_t *extra, double extra_coef, double *out)
 {
     const int C = p->dims.C, np = p->dims.n_profiles;
@@ -577,25 +438,19 @@ static void compute_x(ismpc_qps_t *w, const ismpc_qps_problem_t *p, const pendin
     int l;
     memcpy(x, p->f, (2u * (size_t)C + (size_t)nf) * sizeof(double));
     if (pend != NULL && pend->active)
-        add_rows(w, p, w->mu, row_of(p, pend->kind, pend->row), pend->sign * pend->mu, x);
+        ismpc_qps_add_rows(w, p, w->mu, row_of(p, pend->kind, pend->row), pend->sign * pend->mu, x);
     else
-        add_rows(w, p, w->mu, NULL, 0.0, x);
+        ismpc_qps_add_rows(w, p, w->mu, NULL, 0.0, x);
     for (l = 0; l < 2 * C; ++l)
         x[l] = -x[l] / p->h_ramp;
     for (l = 0; l < nf; ++l)
         x[2 * C + l] = -x[2 * C + l] / p->h_free[l];
-    update_prefix(w, p, x);
+    ismpc_qps_update_prefix(w, p, x);
 }
 
 /* ---------------------------------------------------------------------------------------------
  * Inverse Cholesky factor of S and working-set updates
  * ------------------------------------------------------------------------------------------- */
-
-/* Row i of M (i + 1 entries). */
-static double *mrow(const ismpc_qps_t *w, int i)
-{
-    return w->M + (size_t)i * (size_t)(i + 1) / 2u;
-}
 
 /* sum_{j<n} a[j] b[j] with four independent partial sums: the products are dot-product bound, and
  * one accumulator makes them wait on the latency of every addition. */
@@ -615,7 +470,7 @@ static double dot4(const double *a, const double *b, int n)
 }
 
 /* out = M b = L^{-1} b (k x k); out and b must not alias */
-static void apply_m(const ismpc_qps_t *w, const double *b, double *out)
+void ismpc_qps_apply_m(const ismpc_qps_t *w, const double *b, double *out)
 {
     int i;
     for (i = 0; i < w->k; ++i)
@@ -631,7 +486,7 @@ static void axpy(double *restrict out, const double *restrict m, double c, int n
 }
 
 /* out = M' b = L^{-T} b, by rows of M; out and b must not alias */
-static void apply_mt(const ismpc_qps_t *w, const double *b, double *out)
+void ismpc_qps_apply_mt(const ismpc_qps_t *w, const double *b, double *out)
 {
     int i;
     memset(out, 0, (size_t)w->k * sizeof(double));
@@ -655,13 +510,13 @@ static double prepare_candidate(ismpc_qps_t *w, const ismpc_qps_problem_t *p,
     return nn;
 }
 
-/* wv = M v, r = M' wv = S^{-1} v (unless ready: ws_drop() kept both). */
+/* wv = M v, r = M' wv = S^{-1} v (unless ready: ismpc_qps_ws_drop() kept both). */
 static void step_direction(ismpc_qps_t *w, int ready)
 {
     if (ready)
         return;
-    apply_m(w, w->v, w->wv);
-    apply_mt(w, w->wv, w->r);
+    ismpc_qps_apply_m(w, w->v, w->wv);
+    ismpc_qps_apply_mt(w, w->wv, w->r);
 }
 
 /*
@@ -681,7 +536,7 @@ static double residual_pivot(ismpc_qps_t *w, const ismpc_qps_problem_t *p,
     for (j = 0; j < w->k; ++j)
         w->tmp[j] = -w->r[j];
     memset(w->dx, 0, n * sizeof(double));
-    add_rows(w, p, w->tmp, a, sign, w->dx);
+    ismpc_qps_add_rows(w, p, w->tmp, a, sign, w->dx);
     for (j = 0; j < 2 * C; ++j)
         s += w->dx[j] * w->dx[j];
     s /= C > 0 ? p->h_ramp : 1.0;
@@ -743,13 +598,13 @@ static void rotate_rows(double *restrict a, const double *restrict m, double *re
  * the rotations), so that the next step direction costs O(k) here instead of O(k^2).
  * @return with keep_dir the component of wv rotated out: |wv|^2 loses its square.
  */
-static double ws_drop(ismpc_qps_t *w, int j, int keep_dir)
+double ismpc_qps_ws_drop(ismpc_qps_t *w, int j, int keep_dir)
 {
     const int k = w->k;
     double *A = w->tmp, wa = w->wv[j];
     int i, t;
     if (w->ws_kind[j] == KIND_IN) {
-        if (w->ws_row[j] >= 0) /* -1: an entry carry() could not map */
+        if (w->ws_row[j] >= 0) /* -1: an entry ismpc_qps_carry() could not map */
             w->in_ws[w->ws_row[j]] = 0;
     } else {
         w->k_eq--;
@@ -791,18 +646,20 @@ static void ws_residuals(const ismpc_qps_t *w, const ismpc_qps_problem_t *p, con
     int j;
     for (j = 0; j < w->k; ++j) {
         const int kind = w->ws_kind[j], row = w->ws_row[j], s = w->ws_sign[j];
-        out[j] = s * row_value(w, p, row_of(p, kind, row), vec) - row_rhs(p, kind, row, s);
+        out[j] = s * ismpc_qps_row_value(w, p, row_of(p, kind, row), vec)
+                 - row_rhs(p, kind, row, s);
     }
 }
 
 /* Multipliers of the working set as equalities: S mu = N' x0 - b, so that N' x = b. Leaves
- * v = N' x0 - b and wv = M v, the vectors ws_drop() needs to update mu as a step direction. */
+ * v = N' x0 - b and wv = M v, the vectors ismpc_qps_ws_drop() needs to update mu as a step
+ * direction. */
 static void solve_working_set(ismpc_qps_t *w, const ismpc_qps_problem_t *p)
 {
-    update_prefix(w, p, w->x0);
+    ismpc_qps_update_prefix(w, p, w->x0);
     ws_residuals(w, p, w->x0, w->v);
-    apply_m(w, w->v, w->wv);
-    apply_mt(w, w->wv, w->mu);
+    ismpc_qps_apply_m(w, w->v, w->wv);
+    ismpc_qps_apply_mt(w, w->wv, w->mu);
 }
 
 /* ---------------------------------------------------------------------------------------------
@@ -819,10 +676,11 @@ static int add_row(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t *st
 {
     const ismpc_qps_row_t *a = row_of(p, kind, row);
     const double b = row_rhs(p, kind, row, sign), nn = prepare_candidate(w, p, a, sign);
-    /* After a drop the direction, the pivot and the violation are updated, not recomputed: ws_drop()
-     * keeps wv and r, the pivot gains the square of the component rotated out (a sum of positive
-     * terms, no cancellation), the violation falls by t * pivot; x is rebuilt once, at the end. */
-    double viol = sign * row_value(w, p, a, w->x) - b, pivot = 0.0;
+    /* After a drop the direction, the pivot and the violation are updated, not recomputed:
+     * ismpc_qps_ws_drop() keeps wv and r, the pivot gains the square of the component rotated out
+     * (a sum of positive terms, no cancellation), the violation falls by t * pivot; x is rebuilt
+     * once, at the end. */
+    double viol = sign * ismpc_qps_row_value(w, p, a, w->x) - b, pivot = 0.0;
     int j, updated = 0;
     st->pend.active = 1;
     st->pend.kind = kind;
@@ -885,7 +743,7 @@ static int add_row(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t *st
         viol -= t * pivot;
         w->mu[block] = 0.0;
         {
-            const double out = ws_drop(w, block, 1);
+            const double out = ismpc_qps_ws_drop(w, block, 1);
             pivot += out * out;
         }
         updated = 1;
@@ -902,7 +760,7 @@ static int pick_violated(const ismpc_qps_t *w, const ismpc_qps_problem_t *p, int
         double ax, v;
         if (w->in_ws[i] != 0 || nrm == 0.0)
             continue;
-        ax = row_value(w, p, &p->in[i], w->x);
+        ax = ismpc_qps_row_value(w, p, &p->in[i], w->x);
         v = (p->lb[i] - ax) / nrm;
         if (v > best_v) {
             best_v = v;
@@ -922,8 +780,8 @@ static int pick_violated(const ismpc_qps_t *w, const ismpc_qps_problem_t *p, int
 /*
  * Solve on the working set as equalities (unless mu_solved: the caller just did, with
  * solve_working_set()); drop the most negative multiplier until none is. A drop updates mu like
- * a step direction (mu = M'M v, see ws_drop()) in O(k (k - j)) instead of solving again; the
- * multipliers are solved for afresh before the set is accepted.
+ * a step direction (mu = M'M v, see ismpc_qps_ws_drop()) in O(k (k - j)) instead of solving
+ * again; the multipliers are solved for afresh before the set is accepted.
  */
 static int drop_wrong_signs(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t *st,
                             int mu_solved)
@@ -954,266 +812,30 @@ static int drop_wrong_signs(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_st
             return 0;
         }
         memcpy(w->r, w->mu, (size_t)w->k * sizeof(double));
-        ws_drop(w, worst, 1);
+        ismpc_qps_ws_drop(w, worst, 1);
         memcpy(w->mu, w->r, (size_t)w->k * sizeof(double));
         fresh = 0;
         st->iterations++;
     }
 }
 
-/* ---------------------------------------------------------------------------------------------
- * Carrying the factor through a time shift
- * ------------------------------------------------------------------------------------------- */
-
 /* Relative pivot below which a stored row is not re-added by the warm start. */
 #define WARM_PIVOT 1e-8
-/* Smallest 1 - |L^{-1} z|^2 accepted by a downdate: below it S - z z' is too close to singular. */
-#define CARRY_MIN_MARGIN 1e-8
-/* Largest error of M S M' g = g (g all ones) accepted for a carried factor. */
-#define CARRY_MAX_DRIFT 1e-9
-
-/*
- * Downdate: S~ = S - z z'. By Sherman-Morrison S~^{-1} = S^{-1} + u u' / alpha^2 with p = M z,
- * alpha^2 = 1 - |p|^2, u = M' p, i.e. M~' M~ = M' (I + q q') M with q = p / alpha. With K lower
- * triangular, K'K = I + q q' (rotations folding q' into the identity from the last index on:
- * K_ii = rho_i, K_ic = beta_i q_c for c < i), M~ = K M. Row i of K M is rho_i M_i + beta_i
- * sum_{c<i} q_c M_c, one sweep with a running sum: O(k^2), an update of the inverse factor, so no
- * differences of large numbers. @return 0 if S - z z' is not safely positive definite (M is
- * left as it was).
- */
-static int downdate(ismpc_qps_t *w, const double *z)
-{
-    const int k = w->k;
-    double *q = w->wv, *beta = w->r, *rho = w->dx, *run = w->tmp, alpha, norm2 = 0.0, gamma = 1.0;
-    int i, c;
-    apply_m(w, z, q);
-    for (i = 0; i < k; ++i)
-        norm2 += q[i] * q[i];
-    if (!(1.0 - norm2 > CARRY_MIN_MARGIN))
-        return 0;
-    alpha = sqrt(1.0 - norm2);
-    for (i = 0; i < k; ++i)
-        q[i] /= alpha;
-    for (i = k - 1; i >= 0; --i) {
-        const double eps = gamma * q[i], h = sqrt(1.0 + eps * eps);
-        rho[i] = h;
-        beta[i] = eps / h * gamma;
-        gamma /= h;
-    }
-    memset(run, 0, (size_t)k * sizeof(double));
-    for (i = 0; i < k; ++i) {
-        double *Mi = mrow(w, i);
-        const double qi = q[i], ri = rho[i], bi = beta[i];
-        for (c = 0; c < i; ++c) {
-            const double m = Mi[c];
-            Mi[c] = ri * m + bi * run[c];
-            run[c] += qi * m;
-        }
-        run[i] = qi * Mi[i];
-        Mi[i] *= ri;
-    }
-    return 1;
-}
 
 /* Append an equality row with zero multiplier; @return 0 if it is (nearly) dependent. As in
  * append_rows(), the textbook pivot is accurate enough when it is not small (WARM_PIVOT). */
-static int append_equality(ismpc_qps_t *w, const ismpc_qps_problem_t *p, int row, int sign)
+int ismpc_qps_append_equality(ismpc_qps_t *w, const ismpc_qps_problem_t *p, int row, int sign)
 {
     const double nn = prepare_candidate(w, p, &p->eq[row], sign);
     double pivot = nn;
     int j;
-    apply_m(w, w->v, w->wv);
+    ismpc_qps_apply_m(w, w->v, w->wv);
     for (j = 0; j < w->k; ++j)
         pivot -= w->wv[j] * w->wv[j];
     if (w->k >= w->k_max || !(pivot > WARM_PIVOT * nn))
         return 0;
-    apply_mt(w, w->wv, w->r);
+    ismpc_qps_apply_mt(w, w->wv, w->r);
     ws_append(w, KIND_EQ, row, sign, 0.0, pivot);
-    return 1;
-}
-
-/* M S M' g = g for g = (1, ..., 1), to CARRY_MAX_DRIFT: S y from the rows (N y through the prefix
- * sums), O(k^2 + C n_profiles). Leaves Q holding the prefix sums of x again. */
-static int carried_factor_holds(ismpc_qps_t *w, const ismpc_qps_problem_t *p)
-{
-    const int C = p->dims.C, nf = p->dims.nf;
-    double worst = 0.0;
-    int j;
-    for (j = 0; j < w->k; ++j)
-        w->wv[j] = 1.0;
-    apply_mt(w, w->wv, w->r); /* y = M' g */
-    memset(w->dx, 0, (2u * (size_t)C + (size_t)nf) * sizeof(double));
-    add_rows(w, p, w->r, NULL, 0.0, w->dx);
-    for (j = 0; j < 2 * C; ++j)
-        w->dx[j] /= p->h_ramp;
-    for (j = 0; j < nf; ++j)
-        w->dx[2 * C + j] /= p->h_free[j];
-    update_prefix(w, p, w->dx);
-    for (j = 0; j < w->k; ++j)
-        w->tmp[j] = w->ws_sign[j] * row_value(w, p, &p->in[w->ws_row[j]], w->dx); /* S y */
-    apply_m(w, w->tmp, w->wv);
-    for (j = 0; j < w->k; ++j)
-        worst = fabs(w->wv[j] - 1.0) > worst ? fabs(w->wv[j] - 1.0) : worst;
-    update_prefix(w, p, w->x);
-    return worst <= CARRY_MAX_DRIFT;
-}
-
-/* Does old entry e, moved by the shift, equal row a of the new problem? (See carry().) */
-static int entry_matches(const ismpc_qps_t *w, const ismpc_qps_problem_t *p, int e,
-                         const ismpc_qps_row_t *a, const int *prefix_ok)
-{
-    const int len0 = w->old_len[e], end = a->sp_begin + a->sp_count;
-    int t, q = a->sp_begin;
-    if (w->old_sp_n[e] < 0)
-        return 0;
-    if (len0 == 0) {
-        if (a->len != 0)
-            return 0;
-    } else if (a->len != len0 - w->shift || a->len < 1 || a->profile != w->old_prof[e]
-               || a->len > prefix_ok[a->profile] || a->c[0] != w->old_c[2 * e]
-               || a->c[1] != w->old_c[2 * e + 1]) {
-        return 0;
-    }
-    for (t = 0; t < w->old_sp_n[e]; ++t) {
-        const int v = w->free_map[w->old_sp_idx[CARRY_SP * e + t]];
-        if (v < 0)
-            continue;
-        if (q >= end || p->sp_idx[q] != v || p->sp_val[q] != w->old_sp_val[CARRY_SP * e + t])
-            return 0;
-        q++;
-    }
-    return q == end;
-}
-
-/* Give up a partly carried working set: k = 0 and in_ws clear, as for a fresh solve. */
-static int carry_abandon(ismpc_qps_t *w)
-{
-    int j;
-    for (j = 0; j < w->k; ++j)
-        if (w->ws_kind[j] == KIND_IN && w->ws_row[j] >= 0)
-            w->in_ws[w->ws_row[j]] = 0;
-    w->k = 0;
-    w->k_eq = 0;
-    return 0;
-}
-
-/*
- * The warm start from the last solve's factor, when the caller announced a time shift
- * (ismpc_qps_set_shift()): each carried inequality row is the old one without its first `shift`
- * ramp samples and without the free variables that left, everything else unchanged (checked here
- * exactly, row by row; a row that differs is dropped from the factor and re-added the usual way).
- * With G' the new profile Gram sums, G'[L - s] = G[L] - sum_{l<s} p[l] p[l] for the shifted
- * profiles, so S loses 2 s rank-one terms (one per ramp block and sample), and one more per free
- * variable that left: a few O(k^2) downdates instead of re-adding k rows at O(k^2) each. The old
- * equality rows are dropped from the factor and the new ones appended at the end. Multipliers
- * are zero: warm_start() solves for them. @return 1 with the working set in place, 0 (k = 0) when
- * the factor cannot be carried.
- */
-static int carry(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t *st)
-{
-    const int C = p->dims.C, np = p->dims.n_profiles, nf = p->dims.nf, shift = w->shift;
-    int prefix_ok[ISMPC_QPS_MAX_PROFILES];
-    int e, j, a, t, failed = 0, k_old;
-    double rs, *z = w->z;
-    if (shift < 0 || !w->carry_ok || C != w->old_C || np != w->old_np
-        || (C > 0 && p->h_ramp != w->old_h_ramp))
-        return 0;
-    rs = C > 0 ? 1.0 / sqrt(p->h_ramp) : 0.0;
-    for (j = 0; j < nf; ++j)
-        w->mark[j] = 0;
-    for (e = 0; e < w->old_nf; ++e) {
-        const int v = w->free_map[e];
-        if (v < 0)
-            continue;
-        if (v >= nf || w->mark[v] || p->h_free[v] != w->old_h_free[e])
-            return 0;
-        w->mark[v] = 1;
-    }
-    for (a = 0; a < np; ++a) {
-        int l = 0;
-        while (l + shift < C && p->profile[(size_t)a * C + l]
-                                    == w->old_profile[(size_t)a * C + l + shift])
-            ++l;
-        prefix_ok[a] = l;
-    }
-    /* the last factor, without its equalities */
-    w->k = w->carry_k;
-    w->k_eq = w->carry_keq;
-    for (j = w->k - 1; j >= 0; --j)
-        if (w->ws_kind[j] == KIND_EQ)
-            ws_drop(w, j, 0);
-    k_old = w->k; /* entry j is old entry j */
-    if (k_old != w->old_k)
-        return carry_abandon(w);
-    for (e = 0; e < k_old; ++e) {
-        const int nr = w->carry_row[e], side = w->ws_sign[e];
-        if (nr < 0 || nr >= p->dims.min || w->in_ws[nr] != 0 || w->row_norm[nr] == 0.0
-            || !isfinite(side > 0 ? p->ub[nr] : p->lb[nr])
-            || !entry_matches(w, p, e, &p->in[nr], prefix_ok)) {
-            w->ws_row[e] = -1;
-            failed++;
-            continue;
-        }
-        w->ws_row[e] = nr;
-        w->in_ws[nr] = side;
-    }
-    if (4 * failed > k_old + 8) /* dropping them would cost more than re-adding everything */
-        return carry_abandon(w);
-    for (e = 0; e < k_old; ++e)
-        w->carry_row[e] = e; /* from here: the old entry of each factor row */
-    for (j = k_old - 1; j >= 0; --j) {
-        if (w->ws_row[j] >= 0)
-            continue;
-        ws_drop(w, j, 0);
-        memmove(w->carry_row + j, w->carry_row + j + 1, (size_t)(w->k - j) * sizeof(int));
-        if (out_of_time(w))
-            return carry_abandon(w); /* each drop and downdate is O(k^2): the deadline between */
-    }
-    /* the ramp samples that left: one downdate per block and sample */
-    for (t = 0; t < shift && C > 0; ++t) {
-        int b;
-        for (b = 0; b < 2; ++b) {
-            int any = 0;
-            for (j = 0; j < w->k; ++j) {
-                const int eo = w->carry_row[j];
-                z[j] = w->old_len[eo] > 0 ? w->ws_sign[j] * w->old_c[2 * eo + b] * rs
-                                                * w->old_profile[(size_t)w->old_prof[eo] * C + t]
-                                          : 0.0;
-                any |= z[j] != 0.0;
-            }
-            if ((any && !downdate(w, z)) || out_of_time(w))
-                return carry_abandon(w);
-        }
-    }
-    /* the free variables that left */
-    for (e = 0; e < w->old_nf; ++e) {
-        int any = 0;
-        if (w->free_map[e] >= 0)
-            continue;
-        for (j = 0; j < w->k; ++j) {
-            const int eo = w->carry_row[j];
-            double sum = 0.0;
-            for (t = 0; t < w->old_sp_n[eo]; ++t)
-                if (w->old_sp_idx[CARRY_SP * eo + t] == e)
-                    sum += w->old_sp_val[CARRY_SP * eo + t];
-            z[j] = w->ws_sign[j] * sum / sqrt(w->old_h_free[e]);
-            any |= z[j] != 0.0;
-        }
-        if ((any && !downdate(w, z)) || out_of_time(w))
-            return carry_abandon(w);
-    }
-    /* rounding accumulates over the ticks a row is carried: M S M' = I, checked on one probe */
-    if (!carried_factor_holds(w, p))
-        return carry_abandon(w);
-    for (j = 0; j < w->k; ++j)
-        w->mu[j] = 0.0;
-    /* the new equalities, at the end (run() adds them with dual steps when nothing is carried) */
-    for (j = 0; j < p->dims.meq; ++j) {
-        const double r = row_value(w, p, &p->eq[j], w->x) - p->beq[j];
-        if (!append_equality(w, p, j, r >= 0.0 ? 1 : -1))
-            return carry_abandon(w);
-        st->iterations++;
-    }
     return 1;
 }
 
@@ -1241,13 +863,13 @@ static int append_rows(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t
         if (st->iterations >= w->settings.max_iterations || out_of_time(w))
             break; /* the rows left out are found again if violated, and the checks stop there */
         nn = prepare_candidate(w, p, &p->in[row], side);
-        apply_m(w, w->v, w->wv);
+        ismpc_qps_apply_m(w, w->v, w->wv);
         pivot = nn;
         for (j = 0; j < w->k; ++j)
             pivot -= w->wv[j] * w->wv[j];
         if (w->k >= w->k_max || !(pivot > WARM_PIVOT * nn))
             continue;
-        apply_mt(w, w->wv, w->r);
+        ismpc_qps_apply_mt(w, w->wv, w->r);
         ws_append(w, KIND_IN, row, side, 0.0, pivot);
         st->iterations += counted;
         added++;
@@ -1284,7 +906,7 @@ static int warm_start(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t 
              * back so that the positions before stay valid) is cheaper than re-adding the rest */
             for (j = w->k - 1; j >= 0; --j)
                 if (w->ws_kind[j] == KIND_IN && w->mu[j] < 0.0)
-                    ws_drop(w, j, 0);
+                    ismpc_qps_ws_drop(w, j, 0);
             st->iterations += wrong;
             continue;
         }
@@ -1308,7 +930,7 @@ static int warm_start(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t 
             w->k_eq = 0;
             for (j = 0; j < n_eq; ++j) {
                 const int e = w->carry_row[j];
-                if (!append_equality(w, p, w->ws_row[e], w->ws_sign[e])) {
+                if (!ismpc_qps_append_equality(w, p, w->ws_row[e], w->ws_sign[e])) {
                     st->status = ISMPC_QP_INFEASIBLE; /* independent before: cannot happen */
                     return 0;
                 }
@@ -1333,10 +955,10 @@ static void refine(ismpc_qps_t *w, const ismpc_qps_problem_t *p)
     const int C = p->dims.C, nf = p->dims.nf;
     int j;
     ws_residuals(w, p, w->x, w->tmp);
-    apply_m(w, w->tmp, w->wv);
-    apply_mt(w, w->wv, w->r);
+    ismpc_qps_apply_m(w, w->tmp, w->wv);
+    ismpc_qps_apply_mt(w, w->wv, w->r);
     memset(w->dx, 0, (2u * (size_t)C + (size_t)nf) * sizeof(double));
-    add_rows(w, p, w->r, NULL, 0.0, w->dx);
+    ismpc_qps_add_rows(w, p, w->r, NULL, 0.0, w->dx);
     for (j = 0; j < 2 * C; ++j)
         w->x[j] -= w->dx[j] / p->h_ramp;
     for (j = 0; j < nf; ++j)
@@ -1346,7 +968,7 @@ static void refine(ismpc_qps_t *w, const ismpc_qps_problem_t *p)
         if (w->ws_kind[j] == KIND_IN && w->mu[j] < 0.0)
             w->mu[j] = 0.0; /* a weakly active row: rounding, not a wrong sign */
     }
-    update_prefix(w, p, w->x);
+    ismpc_qps_update_prefix(w, p, w->x);
 }
 
 /* Largest |s a x - b| of the working-set rows, divided by the row norm (0 for a zero norm). */
@@ -1380,9 +1002,9 @@ static void run(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t *st)
         st->status = ISMPC_QP_TIME_LIMIT; /* x is the unconstrained minimiser, the set empty */
         return;
     }
-    carried = w->settings.warm_start && carry(w, p, st);
+    carried = w->settings.warm_start && ismpc_qps_carry(w, p, st);
     for (i = 0; i < p->dims.meq && !carried; ++i) {
-        const double r = row_value(w, p, &p->eq[i], w->x) - p->beq[i];
+        const double r = ismpc_qps_row_value(w, p, &p->eq[i], w->x) - p->beq[i];
         if (!add_row(w, p, st, KIND_EQ, i, r >= 0.0 ? 1 : -1))
             return;
     }
@@ -1418,51 +1040,8 @@ static void run(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t *st)
 }
 
 /* ---------------------------------------------------------------------------------------------
- * Solve, expansion
+ * Solve
  * ------------------------------------------------------------------------------------------- */
-
-/* Keep what carry() needs of a solved problem: the factor stays in M. */
-static void keep_for_carry(ismpc_qps_t *w, const ismpc_qps_problem_t *p, const run_state_t *st)
-{
-    const int C = p->dims.C, np = p->dims.n_profiles, nf = p->dims.nf;
-    int j, e = 0;
-    /* a solve stopped at the deadline between working-set changes leaves the factor of the set
-     * it reached: the next tick can carry it and go on from there */
-    w->carry_ok = (st->status == ISMPC_QP_SOLVED || st->status == ISMPC_QP_TIME_LIMIT)
-                  && !st->pend.active;
-    if (!w->carry_ok)
-        return; /* the rows' data stay those of the last solved problem (ismpc_qps_restore_factor()) */
-    if (st->status == ISMPC_QP_SOLVED)
-        w->have_kept = 0; /* a kept copy belongs to an older solve */
-    w->carry_k = w->k;
-    w->carry_keq = w->k_eq;
-    for (j = 0; j < w->k; ++j) {
-        const ismpc_qps_row_t *a;
-        int t;
-        if (w->ws_kind[j] != KIND_IN)
-            continue;
-        a = &p->in[w->ws_row[j]];
-        w->old_len[e] = a->len;
-        w->old_prof[e] = a->len > 0 ? a->profile : 0;
-        w->old_c[2 * e] = a->c[0];
-        w->old_c[2 * e + 1] = a->c[1];
-        w->old_sp_n[e] = a->sp_count <= CARRY_SP ? a->sp_count : -1;
-        for (t = 0; t < a->sp_count && t < CARRY_SP; ++t) {
-            w->old_sp_idx[CARRY_SP * e + t] = p->sp_idx[a->sp_begin + t];
-            w->old_sp_val[CARRY_SP * e + t] = p->sp_val[a->sp_begin + t];
-        }
-        e++;
-    }
-    w->old_k = e;
-    w->old_C = C;
-    w->old_np = np;
-    w->old_nf = nf;
-    w->old_h_ramp = p->h_ramp;
-    if (C > 0 && np > 0)
-        memcpy(w->old_profile, p->profile, (size_t)np * (size_t)C * sizeof(double));
-    if (nf > 0)
-        memcpy(w->old_h_free, p->h_free, (size_t)nf * sizeof(double));
-}
 
 static void report(ismpc_qps_t *w, const ismpc_qps_problem_t *p, const run_state_t *st,
                    double *x, double *y_eq, double *y_in, ismpc_qp_info_t *info)
@@ -1499,11 +1078,11 @@ static void report(ismpc_qps_t *w, const ismpc_qps_problem_t *p, const run_state
     for (j = 0; j < nf; ++j)
         obj += x[2 * C + j] * (0.5 * p->h_free[j] * x[2 * C + j] + p->f[2 * C + j]);
     for (j = 0; j < p->dims.meq; ++j) {
-        const double v = fabs(row_value(w, p, &p->eq[j], x) - p->beq[j]);
+        const double v = fabs(ismpc_qps_row_value(w, p, &p->eq[j], x) - p->beq[j]);
         worst = v > worst ? v : worst;
     }
     for (j = 0; j < p->dims.min; ++j) {
-        const double ax = row_value(w, p, &p->in[j], x);
+        const double ax = ismpc_qps_row_value(w, p, &p->in[j], x);
         worst = p->lb[j] - ax > worst ? p->lb[j] - ax : worst;
         worst = ax - p->ub[j] > worst ? ax - p->ub[j] : worst;
     }
@@ -1535,7 +1114,7 @@ ismpc_status ismpc_qps_solve(ismpc_qps_t *qp, const ismpc_qps_problem_t *prob, d
     if (d->C > mx->C || d->nf > mx->nf || d->n_profiles > mx->n_profiles || d->meq > mx->meq
         || d->min > mx->min || d->nnz > mx->nnz)
         return ISMPC_ERR_DIMS;
-    rc = check_problem(prob);
+    rc = ismpc_qps_check_problem(prob);
     if (rc != ISMPC_OK)
         return rc;
 
@@ -1552,49 +1131,8 @@ ismpc_status ismpc_qps_solve(ismpc_qps_t *qp, const ismpc_qps_problem_t *prob, d
     st.status = ISMPC_QP_SOLVED;
     run(qp, prob, &st);
     qp->shift = -1; /* announced for this solve only */
-    update_prefix(qp, prob, qp->x);
+    ismpc_qps_update_prefix(qp, prob, qp->x);
     report(qp, prob, &st, x, y_eq, y_in, info);
-    keep_for_carry(qp, prob, &st);
-    return ISMPC_OK;
-}
-
-static void expand_rows(const ismpc_qps_problem_t *p, const ismpc_qps_row_t *rows, int m,
-                        double *A)
-{
-    const int C = p->dims.C;
-    const size_t n = 2u * (size_t)C + (size_t)p->dims.nf;
-    int i, b, l, e;
-    memset(A, 0, (size_t)m * n * sizeof(double));
-    for (i = 0; i < m; ++i) {
-        const ismpc_qps_row_t *a = &rows[i];
-        double *Ai = A + (size_t)i * n;
-        for (b = 0; b < 2; ++b)
-            for (l = 0; l < a->len; ++l)
-                Ai[(size_t)b * C + l] = a->c[b] * p->profile[(size_t)a->profile * C + l];
-        for (e = a->sp_begin; e < a->sp_begin + a->sp_count; ++e)
-            Ai[2 * (size_t)C + (size_t)p->sp_idx[e]] += p->sp_val[e];
-    }
-}
-
-ismpc_status ismpc_qps_expand(const ismpc_qps_problem_t *prob, double *H, double *Aeq, double *A)
-{
-    size_t n, i;
-    ismpc_status rc;
-    if (prob == NULL || H == NULL)
-        return ISMPC_ERR_ARG;
-    rc = check_problem(prob);
-    if (rc != ISMPC_OK)
-        return rc;
-    if ((prob->dims.meq > 0 && Aeq == NULL) || (prob->dims.min > 0 && A == NULL))
-        return ISMPC_ERR_ARG;
-    n = 2u * (size_t)prob->dims.C + (size_t)prob->dims.nf;
-    memset(H, 0, n * n * sizeof(double));
-    for (i = 0; i < n; ++i)
-        H[i * n + i] = i < 2u * (size_t)prob->dims.C ? prob->h_ramp
-                                                    : prob->h_free[i - 2u * (size_t)prob->dims.C];
-    if (prob->dims.meq > 0)
-        expand_rows(prob, prob->eq, prob->dims.meq, Aeq);
-    if (prob->dims.min > 0)
-        expand_rows(prob, prob->in, prob->dims.min, A);
+    ismpc_qps_keep_for_carry(qp, prob, &st);
     return ISMPC_OK;
 }
