@@ -46,6 +46,11 @@ set(ISMPC_LIB_SOURCES
   lib/ismpc_qps.c
   lib/ismpc_timeline.c
   lib/ismpc_mpc.c
+  lib/ismpc_mpc_build.c
+  lib/ismpc_mpc_standard.c
+  lib/ismpc_mpc_feasible.c
+  lib/ismpc_mpc_warm.c
+  lib/ismpc_mpc_fallback.c
   lib/ismpc_feasibility.c
   lib/ismpc_scenario.c
   lib/ismpc_runner.c
