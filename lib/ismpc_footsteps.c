@@ -386,7 +386,7 @@ static ismpc_status position_qp(ismpc_footsteps_t *w, int F, double x0, double y
     difference_cost(w->H, w->f, n, 0, F, w->target, x0);
     difference_cost(w->H, w->f, n, F, F, w->target + F, y0);
     for (j = 1; j <= F; j++) {
-        /* kinematic constraint (7) in footstep j-1's frame, as in lib/ismpc_mpc.c */
+        /* kinematic constraint (7) in footstep j-1's frame, as in lib/ismpc_mpc_build.c */
         const double c = cos(w->theta[j - 1]), sn = sin(w->theta[j - 1]);
         const double sign = w->side[j];
         double *rx = w->A + (size_t)(2 * (j - 1)) * (size_t)n, *ry = rx + n;

@@ -44,7 +44,7 @@
  *     s.t. kinematic constraints (7) of each footstep in its predecessor's frame:
  *          R_{j-1}' (p_j - p_{j-1}) in [-d_ax/2, d_ax/2] x [s_j ell - d_ay/2, s_j ell + d_ay/2],
  *     p_0 = the support foot's position (fixed), s_j = +1 for a left foot, -1 for a right foot
- *     (written exactly as lib/ismpc_mpc.c writes (7)).
+ *     (written exactly as lib/ismpc_mpc_build.c writes (7)).
  * The displacement target is
  *     Delta_j = (c(t_s^j) - c(t_s^{j-1})) + s_j R_j (0, ell/2)' - s_{j-1} R_{j-1} (0, ell/2)'
  * with c the reference path's position and R_j the rotation by theta_j from the orientation QP.

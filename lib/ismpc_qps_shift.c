@@ -136,8 +136,8 @@ static int carry_abandon(ismpc_qps_t *w)
  * profiles, so S loses 2 s rank-one terms (one per ramp block and sample), and one more per free
  * variable that left: a few O(k^2) downdates instead of re-adding k rows at O(k^2) each. The old
  * equality rows are dropped from the factor and the new ones appended at the end. Multipliers
- * are zero: warm_start() solves for them. @return 1 with the working set in place, 0 (k = 0) when
- * the factor cannot be carried.
+ * are zero: warm_start() (ismpc_qps.c) solves for them. @return 1 with the working set in place,
+ * 0 (k = 0) when the factor cannot be carried.
  */
 int ismpc_qps_carry(ismpc_qps_t *w, const ismpc_qps_problem_t *p, run_state_t *st)
 {
