@@ -43,6 +43,8 @@ static size_t layout(const ismpc_params_t *p, void *mem, size_t mem_size, ismpc_
     const size_t F = (size_t)s.max_free;
     ismpc_arena_t a;
     ismpc_mpc_t dummy, *w;
+    ismpc_qps_dims_t sd;
+    ismpc_qp_dims_t qd;
     size_t qp_bytes, need;
     void *qp_mem;
 
@@ -90,7 +92,6 @@ static size_t layout(const ismpc_params_t *p, void *mem, size_t mem_size, ismpc_
     w->saved_land = ismpc_arena_take(&a, (F + 1) * sizeof(long));
     w->last_land = ismpc_arena_take(&a, (F + 1) * sizeof(long));
     if (s.structured) {
-        ismpc_qps_dims_t sd;
         sd.C = s.C;
         sd.nf = 2 * s.max_free + 2;
         sd.n_profiles = 2;
@@ -98,41 +99,32 @@ static size_t layout(const ismpc_params_t *p, void *mem, size_t mem_size, ismpc_
         sd.min = s.max_m;
         sd.nnz = s.max_sp;
         qp_bytes = ismpc_qps_work_size(&sd);
-        if (qp_bytes == 0)
-            return 0;
-        qp_mem = ismpc_arena_take(&a, qp_bytes);
-        need = ismpc_arena_need(&a);
-        if (need == 0)
-            return 0;
-        if (mem) {
-            ismpc_qps_settings_t qs = ismpc_qps_settings_default();
-            qs.max_iterations = p->qp_max_iterations;
-            if (ismpc_qps_init(&w->qps, qp_mem, qp_bytes, &sd, &qs) != ISMPC_OK)
-                return 0;
-            w->qp = NULL;
-        }
     } else {
-        ismpc_qp_dims_t qd;
         qd.n = s.max_n;
         qd.meq = 2;
         qd.min = s.max_m;
         qp_bytes = ismpc_qp_work_size(&qd);
-        if (qp_bytes == 0)
-            return 0;
-        qp_mem = ismpc_arena_take(&a, qp_bytes);
-        need = ismpc_arena_need(&a);
-        if (need == 0)
-            return 0;
-        if (mem) {
-            ismpc_qp_settings_t qs = ismpc_qp_settings_default();
-            qs.max_iterations = p->qp_max_iterations;
-            if (ismpc_qp_init(&w->qp, qp_mem, qp_bytes, &qd, &qs) != ISMPC_OK)
-                return 0;
-            w->qps = NULL;
-        }
     }
-    if (mem)
-        *out = w;
+    if (qp_bytes == 0)
+        return 0;
+    qp_mem = ismpc_arena_take(&a, qp_bytes);
+    need = ismpc_arena_need(&a);
+    if (need == 0 || !mem)
+        return need;
+    if (s.structured) {
+        ismpc_qps_settings_t qs = ismpc_qps_settings_default();
+        qs.max_iterations = p->qp_max_iterations;
+        if (ismpc_qps_init(&w->qps, qp_mem, qp_bytes, &sd, &qs) != ISMPC_OK)
+            return 0;
+        w->qp = NULL;
+    } else {
+        ismpc_qp_settings_t qs = ismpc_qp_settings_default();
+        qs.max_iterations = p->qp_max_iterations;
+        if (ismpc_qp_init(&w->qp, qp_mem, qp_bytes, &qd, &qs) != ISMPC_OK)
+            return 0;
+        w->qps = NULL;
+    }
+    *out = w;
     return need;
 }
 
