@@ -84,7 +84,7 @@ target_compile_definitions(ismpc-bench PRIVATE ISMPC_SOURCE_DIR="${CMAKE_CURRENT
 
 # LCM types, daemons and the LCM tools ---------------------------------------------------------
 include(lcmtypes/lcmtypes.cmake)
-foreach(part daemons/ismpcd.cmake daemons/kinctl.cmake daemons/simd.cmake tools/lcmtools.cmake
+foreach(part daemons/ismpcd.cmake daemons/robotctl.cmake daemons/simd.cmake tools/lcmtools.cmake
              tools/render.cmake)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part})
     include(${part})
@@ -118,7 +118,7 @@ if(ISMPC_TESTS)
                              ISMPC_TEST_MODELS="${CMAKE_CURRENT_SOURCE_DIR}/models")
   add_test(NAME robot_conf COMMAND test_robot_conf)
   include(tests/daemons.cmake)
-  foreach(part tests/models.cmake tests/kinctl.cmake tests/sim.cmake tests/render.cmake
+  foreach(part tests/models.cmake tests/robotctl.cmake tests/sim.cmake tests/render.cmake
                tests/report.cmake)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part})
       include(${part})

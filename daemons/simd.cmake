@@ -1,5 +1,5 @@
 # simd: the simulated robot. The daemon and the LIP plant are C99; the ODE plant is C++17 (ODE,
-# and the robot model and kinematic controller of daemons/kinctl.cmake) behind the same C plant
+# and the robot model and kinematic controller of daemons/robotctl.cmake) behind the same C plant
 # interface, daemons/simd/simd_plant.h, so the executable links as C++.
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 
@@ -21,4 +21,4 @@ target_compile_definitions(simd PRIVATE _POSIX_C_SOURCE=200809L SIMD_VERSION="${
                            ISMPC_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 target_compile_features(simd PRIVATE cxx_std_17)
 set_target_properties(simd PROPERTIES LINKER_LANGUAGE CXX)
-target_link_libraries(simd ismpc ismpc_common ismpc_lcmtypes ismpc_kinctl PkgConfig::ODE)
+target_link_libraries(simd ismpc ismpc_common ismpc_lcmtypes ismpc_robotctl PkgConfig::ODE)

@@ -28,7 +28,7 @@ if(ISMPC_HAVE_RENDER)
                        LABELS render)
 
   add_executable(render_make_log tests/render/make_log.c)
-  target_link_libraries(render_make_log ismpc_common ismpc_kinctl ismpc_lcmtypes m)
+  target_link_libraries(render_make_log ismpc_common ismpc_robotctl ismpc_lcmtypes m)
   set_target_properties(render_make_log PROPERTIES LINKER_LANGUAGE CXX)
   add_executable(render_png_check tests/render/png_check.c)
   target_link_libraries(render_png_check PkgConfig::ISMPC_LIBPNG)

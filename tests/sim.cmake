@@ -15,7 +15,7 @@
 #   sim_lip_<scenario>       closed loop on the LIP plant (the MPC's own model: the checks hold to
 #                            rounding, see check_closed_loop.py's BOUNDS), and the push tests
 #                            sim_push_<robot> on it;
-#   sim_ode_open_<scenario>  the ODE robots (models/, kinctl, simd --plant ode) with ismpcd
+#   sim_ode_open_<scenario>  the ODE robots (models/, robotctl, simd --plant ode) with ismpcd
 #                            --open-loop (its own model's state): label sim_ode;
 #   sim_ode_<scenario>       the ODE robots in closed loop on the shipped configuration
 #                            (models/<robot>/*.conf: ismpcd's observer, the robot-side

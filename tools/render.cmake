@@ -1,6 +1,6 @@
 # ismpc-render: off-screen pictures of the robot from an LCM log (snapshots, stroboscopic
 # composites) through OSMesa + GLU + libpng. Optional: without any of the three, or without the
-# robot model library (ismpc_kinctl), nothing is built and the rest of the project is unaffected.
+# robot model library (ismpc_robotctl), nothing is built and the rest of the project is unaffected.
 #
 #   ismpc_render   static library: render.h's OSMesa backend, the scene, the PNG writer, the walk
 #                  drawn (recording.h: an LCM log, a running simulation, ismpc-plan's CSVs)
@@ -25,8 +25,8 @@ endforeach()
 if(render_missing)
   message(STATUS "ismpc-render not built: pkg-config finds no ${render_missing} "
                  "(Debian: libosmesa6-dev libglu1-mesa-dev libpng-dev)")
-elseif(NOT TARGET ismpc_kinctl)
-  message(STATUS "ismpc-render not built: no robot model library (target ismpc_kinctl)")
+elseif(NOT TARGET ismpc_robotctl)
+  message(STATUS "ismpc-render not built: no robot model library (target ismpc_robotctl)")
 else()
   set(ISMPC_HAVE_RENDER ON)
   add_library(ismpc_render STATIC
@@ -40,7 +40,7 @@ else()
   # "render/render.h" from the tool and the tests
   target_include_directories(ismpc_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools)
   target_compile_definitions(ismpc_render PRIVATE _POSIX_C_SOURCE=200809L)
-  target_link_libraries(ismpc_render PUBLIC ismpc_kinctl ismpc_lcmtypes ismpc_toolsupport
+  target_link_libraries(ismpc_render PUBLIC ismpc_robotctl ismpc_lcmtypes ismpc_toolsupport
                         PkgConfig::ISMPC_OSMESA PkgConfig::ISMPC_GLU PkgConfig::ISMPC_LIBPNG m)
 
   add_executable(ismpc-render tools/ismpc_render.c tools/render/render_options.c)

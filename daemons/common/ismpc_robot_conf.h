@@ -63,7 +63,7 @@ typedef struct {
                                (1: the measured state) */
 } ismpc_generator_conf_t;
 
-/** stabilizer.conf: the robot-side controller's gains (daemons/kinctl/, simd's ODE plant). */
+/** stabilizer.conf: the robot-side controller's gains (daemons/robotctl/, simd's ODE plant). */
 typedef struct {
     double servo_gain;         /**< 1/s, joint position servo gain (simulated servos) */
     double com_integrator;     /**< per period, in [0, 1]: CoM tracking integrator gain (0: off) */

@@ -29,7 +29,7 @@
  * the mass-weighted sums over the ODE bodies at the end of the period.
  *
  * The references kinctl solves for are the plan's, through the robot-side stabilizer
- * (daemons/kinctl/stabilizer.h: DCM feedback, CoM integrator, foot force difference control) fed
+ * (daemons/robotctl/stabilizer.h: DCM feedback, CoM integrator, foot force difference control) fed
  * with the measured CoM and the soles' contacts and forces, its gains from the robot's
  * configuration (models/<robot>/stabilizer.conf; models/README.md says why each has its value).
  *

@@ -66,11 +66,11 @@ typedef struct {
     double com_int_dcm;        /**< in [0, 1]: the CoM integrator takes the error of
                                     c + com_int_dcm v / omega (0: the CoM position); ODE only */
     double dcm_fb_gain;        /**< ZMP shift per DCM error of the DCM feedback
-                                    (daemons/kinctl/dcm_feedback.h), 0: off, else > 1; ODE only */
+                                    (daemons/robotctl/dcm_feedback.h), 0: off, else > 1; ODE only */
     double dcm_fb_max;         /**< m, bound on the DCM feedback's ZMP shift per axis, > 0 */
     double dcm_fb_filter;      /**< s, time constant of the DCM feedback's error filter, >= 0 */
     double foot_force_tc;      /**< s, time constant of the foot force difference control
-                                    (daemons/kinctl/foot_force.h), >= 0 (0: off); ODE plant only */
+                                    (daemons/robotctl/foot_force.h), >= 0 (0: off); ODE plant only */
     double sole_size[2];       /**< m, the sole rectangle (length, width: robot.conf); a physics
                                     plant checks its model against it */
     double period;             /**< s, control period: one step(), > 0 */

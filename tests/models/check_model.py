@@ -91,7 +91,7 @@ FIGURES = {
         torso_frame="torso",
     ),
 }
-KIN_MAX_JOINTS, KIN_MAX_GEOMS, KIN_MAX_FRAMES = 40, 16, 96  # daemons/kinctl/kin_model.h
+KIN_MAX_JOINTS, KIN_MAX_GEOMS, KIN_MAX_FRAMES = 40, 16, 96  # daemons/robotctl/kin_model.h
 
 # --------------------------------------------------------------------------------------------
 # Reporting

@@ -1,5 +1,5 @@
 /*
- * Private to daemons/kinctl: the model's storage and the small rotation helpers that the model
+ * Private to daemons/robotctl: the model's storage and the small rotation helpers that the model
  * and the controller share. C++17 only; the public API is kin_model.h / kinctl.h.
  */
 #ifndef KIN_INTERNAL_H

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- Loader fixture (test_kinctl.c: merging, order, frames, FK, Jacobians). Hand-computed values
+<!-- Loader fixture (test_robotctl.c: merging, order, frames, FK, Jacobians). Hand-computed values
      are in the tests. Tree (file order of the joints: plate_fixed, z_yaw, slide, a_pitch,
      tip_fixed, weight_fixed, marker_fixed, mimic_yaw):
 

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- IK fixture (test_kinctl.c): a small NAO-like biped, 0.5 m tall. Each leg: hip yaw-pitch (axis
+<!-- IK fixture (test_robotctl.c): a small NAO-like biped, 0.5 m tall. Each leg: hip yaw-pitch (axis
      at 45 deg in the y-z plane; r_hip_yaw_pitch mimics l_hip_yaw_pitch as on NAO), hip roll, hip
      pitch, knee, ankle pitch, ankle roll; soles are frames 4 cm below the ankles. The knees cannot
      straighten (lower limit 0.2 rad), so that a CoM raised too high meets a joint limit before

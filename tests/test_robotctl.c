@@ -1,7 +1,8 @@
 /*
- * The robot model and the kinematic controller (daemons/kinctl), through their C API only.
+ * The robot-side control library (daemons/robotctl): the robot model, the kinematic controller,
+ * DCM feedback and foot force control, through their C API only.
  *
- * Fixtures (tests/data/kinctl/): chain.urdf (merging, order, frames: values computed by hand in
+ * Fixtures (tests/data/robotctl/): chain.urdf (merging, order, frames: values computed by hand in
  * the comments below), biped.urdf (a small NAO-like biped with a mimic joint, for the IK), and
  * broken files for the error paths. The shipped NAO and HRP-4 models (models/) stand and walk a
  * synthetic CoM shift and swing; their absence is a failure.
@@ -22,7 +23,7 @@
 static const double PI = 3.14159265358979323846;
 #define DEG (PI / 180.0)
 
-#define DATA(name) KINCTL_TEST_DATA "/" name
+#define DATA(name) ROBOTCTL_TEST_DATA "/" name
 
 
 /* Small helpers -------------------------------------------------------------------------------- */
@@ -1302,9 +1303,9 @@ END_TEST
 
 int main(void)
 {
-    Suite *s = suite_create("kinctl");
+    Suite *s = suite_create("robotctl");
     TCase *model = tcase_create("model");
-    TCase *ctl = tcase_create("kinctl");
+    TCase *ctl = tcase_create("controller");
     TCase *robots = tcase_create("robots");
     SRunner *sr;
     int failed;
