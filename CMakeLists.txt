@@ -82,6 +82,10 @@ add_executable(ismpc-bench tools/ismpc_bench.c)
 target_link_libraries(ismpc-bench ismpc_toolsupport)
 target_compile_definitions(ismpc-bench PRIVATE ISMPC_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
+# The shipped scenarios: the paper's simulations and the robots' walks (tools/README.md), which
+# the tests, the demo and ismpc-bench run
+set(ISMPC_SCENARIO_DIR ${CMAKE_CURRENT_SOURCE_DIR}/tools/scenarios)
+
 # LCM types, daemons and the LCM tools ---------------------------------------------------------
 include(lcmtypes/lcmtypes.cmake)
 foreach(part daemons/ismpcd.cmake daemons/robotctl.cmake daemons/simd.cmake tools/lcmtools.cmake
@@ -102,14 +106,14 @@ if(ISMPC_TESTS)
       target_sources(test_${t} PRIVATE tests/alloc_counter.c)
     endif()
     target_link_libraries(test_${t} ismpc_toolsupport PkgConfig::CHECK)
-    target_compile_definitions(test_${t} PRIVATE ISMPC_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests")
+    target_compile_definitions(test_${t} PRIVATE ISMPC_SCENARIO_DIR="${ISMPC_SCENARIO_DIR}")
     add_test(NAME ${t} COMMAND test_${t})
     set_tests_properties(${t} PROPERTIES ENVIRONMENT "CK_DEFAULT_TIMEOUT=600" TIMEOUT 900)
   endforeach()
   # ismpcd's input checks (no LCM traffic: the message structs only).
   add_executable(test_ismpcd_input tests/test_ismpcd_input.c tests/ismpc_test_util.c)
   target_link_libraries(test_ismpcd_input ismpcd_core ismpc_toolsupport PkgConfig::CHECK)
-  target_compile_definitions(test_ismpcd_input PRIVATE ISMPC_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests")
+  target_compile_definitions(test_ismpcd_input PRIVATE ISMPC_SCENARIO_DIR="${ISMPC_SCENARIO_DIR}")
   add_test(NAME ismpcd_input COMMAND test_ismpcd_input)
   # The robot configuration reader of daemons/common and the shipped models/<robot>/ files.
   add_executable(test_robot_conf tests/test_robot_conf.c tests/ismpc_test_util.c)
@@ -126,7 +130,7 @@ if(ISMPC_TESTS)
   endforeach()
   # The command-line tools on shipped fixtures and on bad input.
   add_test(NAME tools_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_tools.sh
-           $<TARGET_FILE:ismpc-plan> $<TARGET_FILE:ismpc-qpsolve> ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+           $<TARGET_FILE:ismpc-plan> $<TARGET_FILE:ismpc-qpsolve> ${ISMPC_SCENARIO_DIR})
   set_tests_properties(tools_cli PROPERTIES TIMEOUT 600)
   # The offline plot script (tools/ismpc_plot_plan.py) on small synthetic runs.
   add_test(NAME plot_plan COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_plot.sh

@@ -77,7 +77,7 @@ demo: build
 	@mkdir -p $(DEMO)
 	@for s in hrp4_cusp sim2_ismpc_periodic sim2_standard sim4_anticipative sim4_periodic; do \
 	  echo "== $$s"; \
-	  $(RELEASE)/ismpc-plan tests/scenarios/$$s.scn --summary --csv $(DEMO)/$$s.csv \
+	  $(RELEASE)/ismpc-plan tools/scenarios/$$s.scn --summary --csv $(DEMO)/$$s.csv \
 	    --footsteps $(DEMO)/$$s.footsteps.csv --plot $(DEMO)/$$s.png; rc=$$?; \
 	  [ $$rc -eq 0 ] || [ $$rc -eq 3 ] || exit $$rc; \
 	done
@@ -85,8 +85,8 @@ demo: build
 	  GALLIUM_DRIVER=llvmpipe LP_NUM_THREADS=1 $(RELEASE)/ismpc-render --csv $(DEMO)/hrp4_cusp.csv \
 	    --footsteps $(DEMO)/hrp4_cusp.footsteps.csv --robot hrp4 --strobe 16 --size 800x500 \
 	    --out $(DEMO)/hrp4_cusp_lip_strobe.png; fi
-	@tools/demo-daemons.sh $(RELEASE) $(DEMO) tests/scenarios/hrp4_cusp.scn tests/scenarios/nao_l.scn
-	@tools/demo-daemons.sh $(RELEASE) $(DEMO) --plant ode tests/scenarios/nao_l.scn tests/scenarios/hrp4_cusp.scn
+	@tools/demo-daemons.sh $(RELEASE) $(DEMO) tools/scenarios/hrp4_cusp.scn tools/scenarios/nao_l.scn
+	@tools/demo-daemons.sh $(RELEASE) $(DEMO) --plant ode tools/scenarios/nao_l.scn tools/scenarios/hrp4_cusp.scn
 	@echo "demo: plots and snapshots in $(DEMO)/*.png, LCM logs in $(DEMO)/*.lcm"
 
 report: build

@@ -39,7 +39,7 @@ if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay AN
 
   # 1. lockstep walks; their logs are fixtures of the replay and plot tests
   ismpc_daemon_test(daemon_walk_lockstep_nao 7731 120 test_walk.sh
-                    --robot nao --scenario ${CMAKE_CURRENT_SOURCE_DIR}/tests/scenarios/nao_forward.scn
+                    --robot nao --scenario ${ISMPC_SCENARIO_DIR}/nao_forward.scn
                     --duration 8)
   set_tests_properties(daemon_walk_lockstep_nao PROPERTIES FIXTURES_SETUP daemon_nao_log)
   ismpc_daemon_test(daemon_walk_lockstep_hrp4 7732 120 test_walk.sh

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Seeded file fuzzing of ismpc-plan (scenario files) and ismpc-qpsolve (QP files).
 
-Each mutant is a shipped scenario (tests/scenarios/*.scn, its duration set to 1 s so that a run is
+Each mutant is a shipped scenario (tools/scenarios/*.scn, its duration set to 1 s so that a run is
 short) or QP fixture (tests/data/qp/*.qp) changed by one to three of: a number replaced by an
 extreme (0, -1, 1e18, 1e308, 1e-308, nan, inf, 2^31, an empty token, ...), a byte flipped, a range
 deleted, random bytes inserted, a line duplicated or dropped, the file cut short. The durations
@@ -95,7 +95,7 @@ def main():
     rng = random.Random(args.seed)
 
     scenarios = []
-    for path in sorted(glob.glob(os.path.join(args.src, "tests", "scenarios", "*.scn"))):
+    for path in sorted(glob.glob(os.path.join(args.src, "tools", "scenarios", "*.scn"))):
         with open(path, "rb") as f:
             text = f.read()
         scenarios.append((os.path.basename(path), re.sub(rb"(?m)^(\s*duration\s*=\s*)\S+", rb"\g<1>1", text)))
@@ -104,7 +104,8 @@ def main():
         with open(path, "rb") as f:
             qps.append((os.path.basename(path), f.read()))
     if not scenarios or not qps:
-        print(f"fuzz_files: no scenarios or QP fixtures under {args.src}/tests", file=sys.stderr)
+        print(f"fuzz_files: no scenarios in {args.src}/tools/scenarios or no QP fixtures in "
+              f"{args.src}/tests/data/qp", file=sys.stderr)
         return 2
 
     failures = []

@@ -8,15 +8,15 @@
 
 #include "ismpc_file.h"
 
-#ifndef ISMPC_TEST_DATA
-#define ISMPC_TEST_DATA "tests"
+#ifndef ISMPC_SCENARIO_DIR
+#define ISMPC_SCENARIO_DIR "tools/scenarios"
 #endif
 
-void tu_load_scenario(ismpc_scenario_t *sc, const char *relpath)
+void tu_load_scenario(ismpc_scenario_t *sc, const char *file)
 {
     char path[1024], err[512];
     char *text;
-    snprintf(path, sizeof path, "%s/%s", ISMPC_TEST_DATA, relpath);
+    snprintf(path, sizeof path, "%s/%s", ISMPC_SCENARIO_DIR, file);
     text = ismpc_file_read_text(path, 0, err, sizeof err);
     ck_assert_msg(text != NULL, "%s", err);
     if (ismpc_scenario_parse(sc, text, path, err, sizeof err) != ISMPC_OK) {

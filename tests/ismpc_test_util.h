@@ -6,8 +6,9 @@
 
 #include "ismpc.h"
 
-/** Parse tests/<relpath> (ISMPC_TEST_DATA) into @p sc; aborts the test on error. */
-void tu_load_scenario(ismpc_scenario_t *sc, const char *relpath);
+/** Parse the shipped scenario tools/scenarios/<file> (ISMPC_SCENARIO_DIR) into @p sc; aborts the
+    test on error. */
+void tu_load_scenario(ismpc_scenario_t *sc, const char *file);
 
 /** Parse scenario text; aborts the test on error. */
 void tu_parse_scenario(ismpc_scenario_t *sc, const char *text);

@@ -27,7 +27,7 @@
 
 if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay AND TARGET ismpc-record)
   set(sim_src ${CMAKE_CURRENT_SOURCE_DIR}/tests/sim)
-  set(sim_scn ${CMAKE_CURRENT_SOURCE_DIR}/tests/scenarios)
+  set(sim_scn ${ISMPC_SCENARIO_DIR})
   set(sim_out ${CMAKE_CURRENT_BINARY_DIR}/sim-tests)
   set(sim_python ${CMAKE_CURRENT_SOURCE_DIR}/.venv/bin/python)
   set(sim_common

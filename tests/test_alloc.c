@@ -64,10 +64,10 @@ static void run_without_allocating(const char *file, const char *extra_beta)
 
 START_TEST(ticks_allocate_nothing)
 {
-    run_without_allocating("scenarios/sim3_anticipative.scn", NULL);
-    run_without_allocating("scenarios/sim1_standard.scn", NULL);
-    run_without_allocating("scenarios/sim3_anticipative.scn", "1e4"); /* footstep variables */
-    run_without_allocating("scenarios/nao_forward.scn", NULL);        /* the gait generator */
+    run_without_allocating("sim3_anticipative.scn", NULL);
+    run_without_allocating("sim1_standard.scn", NULL);
+    run_without_allocating("sim3_anticipative.scn", "1e4"); /* footstep variables */
+    run_without_allocating("nao_forward.scn", NULL);        /* the gait generator */
 }
 END_TEST
 

@@ -27,7 +27,7 @@ static fixture_t *setup(long tick)
     void *mem;
     char err[256];
     long k;
-    tu_load_scenario(&f->sc, "scenarios/sim3_anticipative.scn");
+    tu_load_scenario(&f->sc, "sim3_anticipative.scn");
     need = ismpc_runner_work_size(&f->sc);
     mem = malloc(need);
     ck_assert_int_eq(ismpc_runner_init(&r, mem, need, &f->sc, NULL, err, sizeof err), ISMPC_OK);
@@ -295,8 +295,8 @@ END_TEST
 /* The runner stores (26) where it applies to the run's tail and nothing where it does not. */
 START_TEST(runner_stores_the_bounds_of_its_tail)
 {
-    const char *files[3] = {"scenarios/sim3_truncated.scn", "scenarios/sim3_periodic.scn",
-                            "scenarios/sim3_anticipative.scn"};
+    const char *files[3] = {"sim3_truncated.scn", "sim3_periodic.scn",
+                            "sim3_anticipative.scn"};
     const int expect[3] = {1, 0, 1};
     int k;
     for (k = 0; k < 3; k++) {

@@ -45,7 +45,7 @@ static void run_walk(const char *file, ismpc_scenario_t *sc, gait_ctx_t *ctx)
     tu_run_t run;
     int j, k;
     char path[256];
-    snprintf(path, sizeof path, "scenarios/%s.scn", file);
+    snprintf(path, sizeof path, "%s.scn", file);
     tu_load_scenario(sc, path);
     memset(ctx, 0, sizeof *ctx);
     tu_run(sc, &run, keep, ctx);

@@ -279,7 +279,7 @@ START_TEST(soft_fallback_keeps_planning_and_says_so)
     ismpc_scenario_t *sc = malloc(sizeof *sc);
     fallback_ctx_t ctx = {0, -1, 0};
     tu_run_t run;
-    tu_load_scenario(sc, "scenarios/sim3_truncated.scn");
+    tu_load_scenario(sc, "sim3_truncated.scn");
     sc->params.fallback = ISMPC_FALLBACK_SOFT;
     tu_run(sc, &run, count_fallbacks, &ctx);
     ck_assert_int_eq(ctx.first_tick, 462); /* where the run without fallback stops */
@@ -298,7 +298,7 @@ START_TEST(iteration_cap_stops_the_run)
 {
     ismpc_scenario_t *sc = malloc(sizeof *sc);
     tu_run_t run;
-    tu_load_scenario(sc, "scenarios/sim3_anticipative.scn");
+    tu_load_scenario(sc, "sim3_anticipative.scn");
     sc->params.qp_max_iterations = 3;
     tu_run(sc, &run, NULL, NULL);
     ck_assert_msg(run.run_state == ISMPC_RUN_ITERATION_LIMIT, "ended '%s'", ismpc_run_state_str(run.run_state));
@@ -316,7 +316,7 @@ START_TEST(warm_start_gives_the_cold_answer)
     void *mem;
     char err[256];
     int k;
-    tu_load_scenario(sc, "scenarios/sim3_anticipative.scn");
+    tu_load_scenario(sc, "sim3_anticipative.scn");
     need = ismpc_runner_work_size(sc);
     mem = malloc(need);
     ck_assert_int_eq(ismpc_runner_init(&r, mem, need, sc, NULL, err, sizeof err), ISMPC_OK);
@@ -412,8 +412,8 @@ static void paths_agree(const char *file, double duration)
 
 START_TEST(structured_and_dense_paths_agree)
 {
-    paths_agree("scenarios/nao_forward_backward.scn", 6.0);
-    paths_agree("scenarios/hrp4_speedup.scn", 4.0);
+    paths_agree("nao_forward_backward.scn", 6.0);
+    paths_agree("hrp4_speedup.scn", 4.0);
 }
 END_TEST
 
@@ -467,7 +467,7 @@ START_TEST(zmp_centring_cost_term)
     double q0 = 0.0, J0 = 0.0, worst = 0.0;
     int trial, i, j;
     unsigned seed = 12345u;
-    tu_load_scenario(sc, "scenarios/sim3_anticipative.scn");
+    tu_load_scenario(sc, "sim3_anticipative.scn");
     p = sc->params;
     p.beta = 1e4;
     p.zmp_center_weight = 300.0;
@@ -781,8 +781,8 @@ static void feasible_set_agrees(const char *file, int every, int *n_in, int *n_o
 START_TEST(feasible_set_decides_as_the_solver)
 {
     int n_in = 0, n_out = 0;
-    feasible_set_agrees("scenarios/nao_circle.scn", 40, &n_in, &n_out);     /* free, rotating */
-    feasible_set_agrees("scenarios/sim4_anticipative.scn", 40, &n_in, &n_out); /* fixed footsteps */
+    feasible_set_agrees("nao_circle.scn", 40, &n_in, &n_out);     /* free, rotating */
+    feasible_set_agrees("sim4_anticipative.scn", 40, &n_in, &n_out); /* fixed footsteps */
     ck_assert_msg(n_in > 100 && n_out > 100, "%d feasible and %d infeasible right-hand sides", n_in,
                   n_out);
 }

@@ -1,6 +1,6 @@
 /*
  * The paper's LIP simulations (Sec. VII-A and VII-B3) as assertions, on the shipped scenario files
- * (tests/scenarios/, geometry in gen_paper_sims.py): h_c = 0.78 m, Ts = 0.5 s split 0.4 / 0.1,
+ * (tools/scenarios/, geometry in gen_paper_sims.py): h_c = 0.78 m, Ts = 0.5 s split 0.4 / 0.1,
  * d_z = 0.04 m, delta = 0.01 s, fixed footsteps. Every run also checks: the predicted ZMP of every
  * solved QP lies in its region, every solution satisfies the KKT conditions, and the exact
  * feasibility interval agrees with the solver's verdict at every tick.
@@ -35,7 +35,7 @@ static void run_file(const char *file, tu_run_t *run)
     ismpc_scenario_t *sc = malloc(sizeof *sc);
     char path[256];
     ck_assert(sc != NULL);
-    snprintf(path, sizeof path, "scenarios/%s.scn", file);
+    snprintf(path, sizeof path, "%s.scn", file);
     tu_load_scenario(sc, path);
     tu_run(sc, run, NULL, NULL);
     check_invariants(file, run, sc->params.controller == ISMPC_CONTROLLER_ISMPC);
@@ -135,7 +135,7 @@ static void run_centring(const char *file, tu_run_t *run, centring_ctx_t *ctx)
     ismpc_scenario_t *sc = malloc(sizeof *sc);
     char path[256];
     ck_assert(sc != NULL);
-    snprintf(path, sizeof path, "scenarios/%s.scn", file);
+    snprintf(path, sizeof path, "%s.scn", file);
     tu_load_scenario(sc, path);
     memset(ctx, 0, sizeof *ctx);
     tu_run(sc, run, centring_hook, ctx);
@@ -239,7 +239,7 @@ static void run_fig12(const char *file, double Tp, tu_run_t *run, fig12_ctx_t *c
     ismpc_scenario_t *sc = malloc(sizeof *sc);
     char path[256];
     ck_assert(sc != NULL);
-    snprintf(path, sizeof path, "scenarios/%s.scn", file);
+    snprintf(path, sizeof path, "%s.scn", file);
     tu_load_scenario(sc, path);
     if (Tp > 0.0)
         sc->params.Tp = Tp;
@@ -334,7 +334,7 @@ static void terminal_hook(const ismpc_runner_t *r, const ismpc_runner_record_t *
 
 START_TEST(stability_constraints_equal_terminal_constraints)
 {
-    const char *files[2] = {"scenarios/sim3_truncated.scn", "scenarios/sim3_periodic.scn"};
+    const char *files[2] = {"sim3_truncated.scn", "sim3_periodic.scn"};
     int k;
     for (k = 0; k < 2; k++) {
         ismpc_scenario_t *sc = malloc(sizeof *sc);
@@ -363,7 +363,7 @@ START_TEST(anticipative_position_form_is_recursively_feasible)
     tu_run_t run;
     char err[256];
     double eta, vmax, tp_min;
-    tu_load_scenario(sc, "scenarios/sim3_anticipative.scn");
+    tu_load_scenario(sc, "sim3_anticipative.scn");
     sc->params.Tc = 0.5;
     sc->params.Tp = 1.5;
     eta = ismpc_params_eta(&sc->params);

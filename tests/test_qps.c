@@ -1848,7 +1848,7 @@ START_TEST(test_mpc_qps)
     ck_assert_msg(run.max_kkt < 1e-6, "kkt %g", run.max_kkt);
     ck_assert_int_gt(ctx.compared, 0);
 
-    tu_load_scenario(sc, "scenarios/sim3_truncated.scn");
+    tu_load_scenario(sc, "sim3_truncated.scn");
     sc->params.qp_solver = ISMPC_QP_SOLVER_STRUCTURED;
     sc->params.fallback = ISMPC_FALLBACK_SOFT;
     ctx.compared = 0;
@@ -1898,7 +1898,7 @@ START_TEST(test_mpc_carried_equals_cold)
     mpc_ctx_t ctx = {0, 0, 0.0, 0.0};
     tu_run_t run;
     ck_assert_ptr_nonnull(sc);
-    tu_load_scenario(sc, "scenarios/hrp4_speedup.scn");
+    tu_load_scenario(sc, "hrp4_speedup.scn");
     sc->params.qp_solver = ISMPC_QP_SOLVER_STRUCTURED;
     sc->params.delta = 0.005;
     sc->duration = 2.6; /* the end of the initial double support and two footsteps entering */

@@ -2,19 +2,19 @@
 # Command-line tests of ismpc-plan (outputs, exit codes, error messages), including a QP dumped by
 # ismpc-plan and replayed by ismpc-qpsolve (ismpc-qpsolve's own tests: test_qpsolve.sh, ctest
 # qpsolve_cli).
-# usage: tests/test_tools.sh ISMPC_PLAN ISMPC_QPSOLVE TESTS_DIR
+# usage: tests/test_tools.sh ISMPC_PLAN ISMPC_QPSOLVE SCENARIO_DIR
 set -u
-[ $# -eq 3 ] || { echo "usage: $0 ISMPC_PLAN ISMPC_QPSOLVE TESTS_DIR" >&2; exit 2; }
+[ $# -eq 3 ] || { echo "usage: $0 ISMPC_PLAN ISMPC_QPSOLVE SCENARIO_DIR" >&2; exit 2; }
 PLAN=$1
 QPSOLVE=$2
-TESTS=$3
+SCENARIOS=$3
 TMP=$(mktemp -d "${TMPDIR:-/tmp}/test_tools.XXXXXX") || exit 2
 trap 'rm -rf "$TMP"' EXIT
 failures=0
 fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
 
 # a short scenario: 3 s of sim3 with the anticipative tail
-sed 's/^duration .*/duration = 3/' "$TESTS/scenarios/sim3_anticipative.scn" > "$TMP/short.scn"
+sed 's/^duration .*/duration = 3/' "$SCENARIOS/sim3_anticipative.scn" > "$TMP/short.scn"
 
 "$PLAN" "$TMP/short.scn" --csv "$TMP/t.csv" --footsteps "$TMP/f.csv" --summary > "$TMP/s.json" 2> "$TMP/err"
 rc=$?
@@ -35,7 +35,7 @@ for k in ("qp_us", "tick_us"):
 PY
 
 # a run that loses feasibility ends early with exit 3 and says when
-"$PLAN" "$TESTS/scenarios/sim4_periodic.scn" --summary > "$TMP/s4.json" 2>/dev/null
+"$PLAN" "$SCENARIOS/sim4_periodic.scn" --summary > "$TMP/s4.json" 2>/dev/null
 rc=$?
 [ $rc -eq 3 ] || fail "sim4 periodic: exit $rc, expected 3"
 python3 -c "import json,sys; s=json.load(open(sys.argv[1])); assert s['all_feasible'] is False and s['first_infeasible_t'] > 1.0, s" "$TMP/s4.json" \
@@ -64,7 +64,7 @@ printf 'robot = nao\nduration = 2\nvel = 0 0.1 0 0\nfootstep = 0 -0.05 0 0\nfoot
 "$PLAN" --help > /dev/null || fail "--help"
 
 # QP dumps replay with ismpc-qpsolve to the same verdict
-sed 's/^duration .*/duration = 0.05/' "$TESTS/scenarios/sim3_anticipative.scn" > "$TMP/tiny.scn"
+sed 's/^duration .*/duration = 0.05/' "$SCENARIOS/sim3_anticipative.scn" > "$TMP/tiny.scn"
 "$PLAN" "$TMP/tiny.scn" --dump-qp "$TMP/qp" > /dev/null 2> "$TMP/err" || fail "dump run: $(cat "$TMP/err")"
 n=$(ls "$TMP/qp" | wc -l)
 [ "$n" -eq 5 ] || fail "expected 5 dumped QPs, found $n"

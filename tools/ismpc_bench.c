@@ -358,7 +358,7 @@ static int load(ismpc_scenario_t *sc, const char *file)
 {
     char path[4096], err[512];
     char *text;
-    snprintf(path, sizeof path, "%s/tests/scenarios/%s", ISMPC_SOURCE_DIR, file);
+    snprintf(path, sizeof path, "%s/tools/scenarios/%s", ISMPC_SOURCE_DIR, file);
     text = ismpc_file_read_text(path, 0, err, sizeof err);
     if (!text || ismpc_scenario_parse(sc, text, path, err, sizeof err) != ISMPC_OK) {
         fprintf(stderr, "ismpc-bench: %s\n", err);

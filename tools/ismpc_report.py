@@ -3,7 +3,7 @@
 
   ismpc_report.py --build DIR [--run] [--out DIR] [--only REGEX]
 
-With --run, runs the suite first, with one progress line per run: every tests/scenarios/*.scn
+With --run, runs the suite first, with one progress line per run: every tools/scenarios/*.scn
 through ismpc-plan (artefacts in BUILD/offline-runs/<scenario>/), then `ctest -L sim` (the
 closed-loop scenarios and the push tests of tests/sim.cmake, artefacts in BUILD/sim-tests/<test>/).
 Without --run, collects what the build tree holds (what `make test` left): the closed-loop and
@@ -45,7 +45,7 @@ import traceback
 PROG = "ismpc_report.py"
 EXIT_NOT_WRITTEN = 2
 SRC = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-SCENARIO_DIR = os.path.join(SRC, "tests", "scenarios")
+SCENARIO_DIR = os.path.join(SRC, "tools", "scenarios")
 PAPER_SIMS_TEST = os.path.join(SRC, "tests", "test_paper_sims.c")
 OFFLINE_DIR, SIM_DIR, DAEMON_DIR = "offline-runs", "sim-tests", "daemon-tests"
 

@@ -1,6 +1,6 @@
 #!/bin/bash
 # bench_latency.sh BUILD_DIR: lockstep answer latency (simd: wall time from publishing state k to
-# receiving the plan that answers it), for a 10 s NAO walk (100 Hz, tests/scenarios/nao_forward.scn)
+# receiving the plan that answers it), for a 10 s NAO walk (100 Hz, tools/scenarios/nao_forward.scn)
 # and a 5 s HRP-4 walk (200 Hz, tests/daemons/hrp4_short.scn), each run of ismpcd --lockstep,
 # simd --lockstep (LIP plant) and ismpc-cmd in a private network namespace (tools/netns-run).
 # Prints simd's latency line of each run (p50 / p99 / max over the last <= 1024 ticks; the NAO
@@ -40,4 +40,4 @@ run() { # ROBOT SCENARIO SECONDS
     echo "bench_latency: $robot, $secs s lockstep walk: $(grep 'lockstep answer latency' "$out/simd.err")"
 }
 
-run nao "$src/tests/scenarios/nao_forward.scn" 10 && run hrp4 "$here/hrp4_short.scn" 5
+run nao "$src/tools/scenarios/nao_forward.scn" 10 && run hrp4 "$here/hrp4_short.scn" 5

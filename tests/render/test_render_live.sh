@@ -25,7 +25,7 @@ while [ $# -gt 0 ]; do
 done
 MAX_DIFFER_FRACTION=0.002
 ROBOT=hrp4
-SCENARIO=$SRC/tests/scenarios/hrp4_forward_backward.scn
+SCENARIO=$SRC/tools/scenarios/hrp4_forward_backward.scn
 DURATION=3.5
 require_files "$ISMPCD" "$SIMD" "$CMD" "$RENDER" "$PNG_CHECK" "$SCENARIO"
 : "${GALLIUM_DRIVER:=llvmpipe}" "${LP_NUM_THREADS:=1}"

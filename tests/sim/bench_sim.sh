@@ -15,7 +15,7 @@ for run in nao:nao_forward hrp4:hrp4_forward_backward; do
         --ismpcd "$build/ismpcd" --simd "$build/simd" --cmd "$build/ismpc-cmd" \
         --replay "$build/ismpc-replay" --python "$src/.venv/bin/python" \
         --types "$build/lcmgen/python" --src "$src" --robot "$robot" \
-        --scenario "$src/tests/scenarios/$scenario.scn" --plant ode \
+        --scenario "$src/tools/scenarios/$scenario.scn" --plant ode \
         --config "$src/models/$robot/gait.conf" --open-loop >"$out.$scenario.log" 2>&1
     rc=$?
     [ "$rc" -eq 77 ] && { echo "$robot: SKIP (no user namespaces)"; continue; }

@@ -12,7 +12,7 @@ sends each foot back to its own first footprint instead (x = 0.15, 0.30, 0, 0: o
 transfer). Sim 2 ter adds the ZMP-centring cost term (zmp_center_weight, ours: the paper gives no
 weight) to Sim 2. Fig. 12's feasibility regions use Tc = 0.5 s, Tp = 1.0 s and the anticipative
 tail: a single step (the right foot forward, the left one beside it) and the regular walk.
-Run from the repository root: tests/scenarios/gen_paper_sims.py
+Run from the repository root: tools/scenarios/gen_paper_sims.py
 """
 import os
 
