@@ -26,6 +26,49 @@ void tu_load_scenario(ismpc_scenario_t *sc, const char *file)
     free(text);
 }
 
+/* The word after "expect:" when @p line is a "# expect: END" comment (length in *len), else NULL. */
+static const char *expect_word(const char *line, size_t *len)
+{
+    line += strspn(line, " \t");
+    if (*line != '#')
+        return NULL;
+    line += 1 + strspn(line + 1, " \t");
+    if (strncmp(line, "expect", 6) != 0)
+        return NULL;
+    line += 6 + strspn(line + 6, " \t");
+    if (*line != ':')
+        return NULL;
+    line += 1 + strspn(line + 1, " \t");
+    *len = strcspn(line, " \t\r\n#");
+    return *len > 0 ? line : NULL;
+}
+
+int tu_scenario_expected_end(const char *file)
+{
+    char path[1024], err[512];
+    char *text;
+    const char *line, *word = NULL;
+    size_t len = 0;
+    int k;
+    snprintf(path, sizeof path, "%s/%s", ISMPC_SCENARIO_DIR, file);
+    text = ismpc_file_read_text(path, 0, err, sizeof err);
+    ck_assert_msg(text != NULL, "%s", err);
+    for (line = text; line && !word; line = strchr(line, '\n') ? strchr(line, '\n') + 1 : NULL)
+        word = expect_word(line, &len);
+    if (!word) {
+        free(text);
+        return ISMPC_RUN_DONE;
+    }
+    for (k = ISMPC_RUN_RUNNING; k <= ISMPC_RUN_ITERATION_LIMIT; k++) {
+        const char *name = ismpc_run_state_str(k);
+        if (strlen(name) == len && strncmp(word, name, len) == 0)
+            break;
+    }
+    free(text);
+    ck_assert_msg(k <= ISMPC_RUN_ITERATION_LIMIT, "%s: '# expect:' names no run state", path);
+    return k;
+}
+
 void tu_parse_scenario(ismpc_scenario_t *sc, const char *text)
 {
     char err[512];

@@ -10,6 +10,11 @@
     test on error. */
 void tu_load_scenario(ismpc_scenario_t *sc, const char *file);
 
+/** How the shipped scenario @p file is expected to end (ISMPC_RUN_*): its "# expect: END" comment
+    line (END a name of ismpc_run_state_str(), tools/README.md), ISMPC_RUN_DONE without one;
+    aborts the test on an unreadable file or an unknown END. */
+int tu_scenario_expected_end(const char *file);
+
 /** Parse scenario text; aborts the test on error. */
 void tu_parse_scenario(ismpc_scenario_t *sc, const char *text);
 

@@ -47,6 +47,8 @@ static void run_walk(const char *file, ismpc_scenario_t *sc, gait_ctx_t *ctx)
     char path[256];
     snprintf(path, sizeof path, "%s.scn", file);
     tu_load_scenario(sc, path);
+    ck_assert_msg(tu_scenario_expected_end(path) == ISMPC_RUN_DONE, "%s: '# expect:' says it does not "
+                  "finish", path);
     memset(ctx, 0, sizeof *ctx);
     tu_run(sc, &run, keep, ctx);
     ck_assert_msg(run.run_state == ISMPC_RUN_DONE, "%s ended '%s' at t = %g", file,

@@ -42,9 +42,21 @@ static void run_file(const char *file, tu_run_t *run)
     free(sc);
 }
 
+/* The file's "# expect:" line (what the report checks ismpc-plan's run against) says the same. */
+static void expect_file_says(const char *file, int state)
+{
+    char name[256];
+    int says;
+    snprintf(name, sizeof name, "%s.scn", file);
+    says = tu_scenario_expected_end(name);
+    ck_assert_msg(says == state, "%s expects '%s', this test '%s'", name, ismpc_run_state_str(says),
+                  ismpc_run_state_str(state));
+}
+
 static void expect_bounded(const char *file)
 {
     tu_run_t run;
+    expect_file_says(file, ISMPC_RUN_DONE);
     run_file(file, &run);
     ck_assert_msg(run.run_state == ISMPC_RUN_DONE, "%s ended '%s' at t = %g", file,
                   ismpc_run_state_str(run.run_state), run.end_t);
@@ -56,6 +68,7 @@ static void expect_bounded(const char *file)
 static void expect_end(const char *file, int state)
 {
     tu_run_t run;
+    expect_file_says(file, state);
     run_file(file, &run);
     ck_assert_msg(run.run_state == state, "%s ended '%s' at t = %g, expected '%s'", file,
                   ismpc_run_state_str(run.run_state), run.end_t, ismpc_run_state_str(state));
@@ -152,7 +165,7 @@ START_TEST(sim2ter_centring_term_standard_diverges_earlier_ismpc_bounded)
 {
     tu_run_t plain, centred;
     centring_ctx_t cp, cc;
-    expect_end("sim2ter_standard", ISMPC_RUN_DIVERGED); /* as the report reads it */
+    expect_end("sim2ter_standard", ISMPC_RUN_DIVERGED);
     run_centring("sim2_standard", &plain, &cp);
     run_centring("sim2ter_standard", &centred, &cc);
     ck_assert_msg(plain.run_state == ISMPC_RUN_DIVERGED && centred.run_state == ISMPC_RUN_DIVERGED,
