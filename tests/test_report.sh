@@ -4,7 +4,7 @@
 #   sim_hrp4_l        a partial log, no result.json, ctest Failed            -> FAIL, says so
 #   sim_nao_l         result.json that is not JSON                           -> FAIL, a clear message
 #   sim_push_nao      the unpushed walk fell, its pushed run is older        -> FAIL, stale run ignored
-#   sim4_periodic     offline run, infeasible as tests/test_paper_sims.c expects -> PASS
+#   sim4_periodic     offline run, infeasible as its scenario expects        -> PASS
 #   sim1_standard     offline run that diverged, expected to finish          -> FAIL
 #   daemon_walk_lockstep_nao  a checker's output and the tiny log            -> PASS
 #   sim_nao_rotate    registered in CTestTestfile.cmake, never run           -> NOT RUN

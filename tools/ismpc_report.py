@@ -23,8 +23,8 @@ stops the report. Without --run nothing in the build tree changes but OUT.
 Pass criteria: a closed-loop or push test, ctest passed it (when the last ctest run has it) and
 its result.json says passed; a daemon test, ctest's verdict, else its check.out; an offline run,
 the invariants tests/test_paper_sims.c and tests/test_gait.c assert on the same scenarios, and
-the end test_paper_sims.c expects (the standard MPC diverging, the truncated and periodic tails
-turning infeasible; every other scenario finishing).
+the end its scenario file expects: the `# expect: END` line (tools/README.md; the standard MPC
+diverging, the truncated and periodic tails turning infeasible), `done` without one.
 
 Exit: 0 the report was written (whatever the scenarios did), 2 it could not be written.
 """
@@ -46,7 +46,6 @@ PROG = "ismpc_report.py"
 EXIT_NOT_WRITTEN = 2
 SRC = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SCENARIO_DIR = os.path.join(SRC, "tools", "scenarios")
-PAPER_SIMS_TEST = os.path.join(SRC, "tests", "test_paper_sims.c")
 OFFLINE_DIR, SIM_DIR, DAEMON_DIR = "offline-runs", "sim-tests", "daemon-tests"
 
 OFFLINE, CLOSED_LOOP, PUSH, DAEMON = "offline LIP", "closed loop", "push", "daemon"
@@ -60,6 +59,7 @@ SNAPSHOT_SIZE = "800x600"
 OUTPUT_TAIL = 40          # lines of a failing test's output shown
 TOOL_TIMEOUT = 300        # s, one plot or snapshot
 FRESH_SLACK = 2.0         # s, LastTestsFailed.log this much older than LastTest.log is of the same run
+EXPECT_LINE = re.compile(r"\s*#\s*expect\s*:\s*(\w+)")  # a scenario's expected end
 CTEST_VERDICT = re.compile(r"^\s*\d+/\d+ Test\s+#\d+: (\S+) \.*\s*(\*\*\*)?(\D+?)\s+([\d.]+) sec")
 
 
@@ -152,6 +152,20 @@ def scenario_robot(path):
     return None
 
 
+def expected_end(path):
+    """How the scenario's run ends, from its `# expect: END` line (a comment to the scenario parser;
+    tools/README.md); 'done' when it has none."""
+    try:
+        with open(path) as f:
+            for line in f:
+                m = EXPECT_LINE.match(line)
+                if m:
+                    return m.group(1)
+    except OSError as exc:
+        warn(f"{path}: {exc}: its run is expected to finish")
+    return "done"
+
+
 def cmake_cache(build):
     cache = {}
     try:
@@ -165,27 +179,15 @@ def cmake_cache(build):
     return cache
 
 
-def expected_ends():
-    """Scenario -> the end tests/test_paper_sims.c expects ('done' for every other scenario)."""
-    try:
-        with open(PAPER_SIMS_TEST) as f:
-            text = f.read()
-    except OSError:
-        warn(f"{PAPER_SIMS_TEST} unreadable: every offline run is expected to finish")
-        return {}
-    return {m.group(1): m.group(2).lower()
-            for m in re.finditer(r'expect_end\("(\w+)",\s*ISMPC_RUN_(\w+)\)', text)}
-
-
 def sole_sizes():
-    """Robot -> sole (length, width) m, from the closed-loop checker's ROBOTS table."""
+    """Robot -> sole (length, width) m, from models/<robot>/robot.conf."""
     try:
-        sys.path.insert(0, os.path.join(SRC, "tests", "sim"))
         sys.dont_write_bytecode = True  # no __pycache__ in the source tree
-        import check_closed_loop  # noqa: E402
-        return {r: v["sole"] for r, v in check_closed_loop.ROBOTS.items()}
+        import ismpc_robot  # noqa: E402 (tools/, beside this script)
+        return {r: (ismpc_robot.figures(r)["sole_length"], ismpc_robot.figures(r)["sole_width"])
+                for r in ismpc_robot.ROBOTS}
     except Exception as exc:  # the plots then use their default sole
-        warn(f"sole sizes from tests/sim/check_closed_loop.py: {exc}")
+        warn(f"sole sizes from models/<robot>/robot.conf: {exc}")
         return {}
 
 
@@ -319,7 +321,7 @@ def offline_verdict(summary, rc, expected):
 
     t_bad = summary.get("first_infeasible_t")
     at = f" at t = {t_bad:g} s" if t_bad is not None else ""
-    check("the run ends as tests/test_paper_sims.c expects", end == expected, end + at, f"== {expected}")
+    check("the run ends as its scenario expects", end == expected, end + at, f"== {expected}")
     want_rc = 0 if end == "done" else 3
     check("ismpc-plan exit status (0 finished, 3 stopped)", rc == want_rc, rc, f"== {want_rc}")
     viol = summary.get("max_zmp_violation")
@@ -905,14 +907,13 @@ def run_suite(build, scenarios, sim_tests, only):
     """--run: the offline scenarios, then the closed-loop tests; ctest's verdicts of the latter."""
     verdicts = {}
     progress = Progress(len(scenarios) + len(sim_tests))
-    expected = expected_ends()
     try:
         for scn in scenarios:
             name = os.path.splitext(os.path.basename(scn))[0]
             progress.start(name)
             _, wall = run_offline(build, scn)
             e = Entry(name, OFFLINE)
-            collect_offline(build, scn, expected.get(name, "done"), e)
+            collect_offline(build, scn, expected_end(scn), e)
             note = "" if e.note == "finished" else e.note
             progress.done(e.status if e.status == PASS else "FAIL", wall, note)
         if sim_tests:
@@ -925,7 +926,6 @@ def run_suite(build, scenarios, sim_tests, only):
 def collect(build, scenarios, groups, verdicts, ran_suite, chosen):
     """Every entry of the report, in the order of the page."""
     types = load_types(build)
-    expected = expected_ends()
     plant = cmake_cache(build).get("ISMPC_SIM_PLANT")
     entries = []
 
@@ -940,7 +940,7 @@ def collect(build, scenarios, groups, verdicts, ran_suite, chosen):
     for scn in scenarios:
         name = os.path.splitext(os.path.basename(scn))[0]
         if ran_suite or os.path.isdir(os.path.join(build, OFFLINE_DIR, name)):
-            guarded(Entry(name, OFFLINE), collect_offline, build, scn, expected.get(name, "done"))
+            guarded(Entry(name, OFFLINE), collect_offline, build, scn, expected_end(scn))
     for sub, prefix, registered in groups:
         d = os.path.join(build, sub)
         found = set(os.listdir(d)) if os.path.isdir(d) else set()
