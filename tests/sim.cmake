@@ -15,7 +15,7 @@
 #   sim_lip_<scenario>       closed loop on the LIP plant (the MPC's own model: the checks hold to
 #                            rounding, see check_closed_loop.py's BOUNDS), and the push tests
 #                            sim_push_<robot> on it;
-#   sim_ode_open_<scenario>  the ODE robots (models/, kinctl, simd --plant ode) with ismpcd
+#   sim_ode_open_<scenario>  the ODE robots (models/, robotctl, simd --plant ode) with ismpcd
 #                            --open-loop (its own model's state): label sim_ode;
 #   sim_ode_<scenario>       the ODE robots in closed loop on the shipped configuration
 #                            (models/<robot>/*.conf: ismpcd's observer, the robot-side
@@ -27,7 +27,7 @@
 
 if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay AND TARGET ismpc-record)
   set(sim_src ${CMAKE_CURRENT_SOURCE_DIR}/tests/sim)
-  set(sim_scn ${CMAKE_CURRENT_SOURCE_DIR}/tests/scenarios)
+  set(sim_scn ${ISMPC_SCENARIO_DIR})
   set(sim_out ${CMAKE_CURRENT_BINARY_DIR}/sim-tests)
   set(sim_python ${CMAKE_CURRENT_SOURCE_DIR}/.venv/bin/python)
   set(sim_common
