@@ -5,7 +5,8 @@
 
 With --run, runs the suite first, with one progress line per run: every tools/scenarios/*.scn
 through ismpc-plan (artefacts in BUILD/offline-runs/<scenario>/), then `ctest -L sim` (the
-closed-loop scenarios and the push tests of tests/sim.cmake, artefacts in BUILD/sim-tests/<test>/).
+closed-loop scenarios and the push tests of tests/sim/CMakeLists.txt, artefacts in
+BUILD/sim-tests/<test>/).
 Without --run, collects what the build tree holds (what `make test` left): the closed-loop and
 daemon tests' artefacts with ctest's verdicts from Testing/Temporary/LastTest*.log, the other
 tests' verdicts, and offline runs left by an earlier --run.
@@ -692,7 +693,7 @@ def render_snapshot(entry, img, build):
         return
     if not os.access(render, os.X_OK):
         entry.snapshot_why = ("no snapshot: ismpc-render is not built (it needs OSMesa, GLU, libpng and "
-                              "the robot model library; see tools/render.cmake)")
+                              "the robot model library; see tools/render/CMakeLists.txt)")
         return
     if entry.robot not in ("nao", "hrp4"):
         entry.snapshot_why = "no snapshot: the robot of this log is unknown"
@@ -723,7 +724,7 @@ def render_offline_snapshot(entry, img, build):
         return
     if not os.access(render, os.X_OK):
         entry.snapshot_why = ("no snapshot: ismpc-render is not built (it needs OSMesa, GLU, libpng and "
-                              "the robot model library; see tools/render.cmake)")
+                              "the robot model library; see tools/render/CMakeLists.txt)")
         return
     out = os.path.join(img, entry.name + "_strobe.png")
     robot = ["--robot", entry.robot] if entry.robot in ("nao", "hrp4") else []

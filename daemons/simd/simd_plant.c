@@ -1,4 +1,4 @@
-/* The plants simd can run: add a plant by listing its ops here (and its file in simd.cmake). */
+/* The plants simd can run: add a plant by listing its ops here (and its file in CMakeLists.txt). */
 #include "simd_plant.h"
 
 #include <stdio.h>

@@ -5,7 +5,7 @@
 # reading status messages (lcmwait.py), records the bus with ismpc-record and hands the
 # log to a Python checker that prints each measured value against its bound.
 #
-# Common options (from tests/daemons.cmake): --out DIR (artefacts; emptied first) --ismpcd P
+# Common options (from tests/daemons/CMakeLists.txt and tests/CMakeLists.txt): --out DIR (artefacts; emptied first) --ismpcd P
 # --simd P --cmd P --replay P --record P --python P (the venv's) --types DIR (<build>/lcmgen/python)
 # --src DIR (the source tree). Anything else is left in ARGS for the driver.
 # Environment: ISMPC_SANITIZED=1 (sanitizer build): every timeout x20 (SCALE).
@@ -64,7 +64,7 @@ require_netns() {
 require_files() {
     local f
     for f in "$@"; do
-        [ -n "$f" ] && [ -e "$f" ] || setup_error "missing '$f' (see tests/daemons.cmake for the arguments)"
+        [ -n "$f" ] && [ -e "$f" ] || setup_error "missing '$f' (see tests/daemons/CMakeLists.txt for the arguments)"
     done
 }
 

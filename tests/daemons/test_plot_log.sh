@@ -1,5 +1,5 @@
 #!/bin/bash
-# plot smoke test: ismpc-plot (the wrapper tools/lcmtools.cmake writes into the build tree: the
+# plot smoke test: ismpc-plot (the wrapper tools/CMakeLists.txt writes into the build tree: the
 # venv's Python on tools/ismpc_plot.py with this build's types) on the NAO lockstep walk's log
 # writes OUT/walk_{top,xy,timing}.png, each a non-trivial PNG. Reads a file only: no LCM traffic,
 # so no network namespace.

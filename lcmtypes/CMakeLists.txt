@@ -1,9 +1,8 @@
 # LCM message types: generated at build time by Debian's lcm-gen (never the venv's), never
-# committed. Outputs under ${ISMPC_LCMGEN}:
+# committed. Outputs under ${ISMPC_LCMGEN} (<build>/lcmgen, set by the top CMakeLists.txt):
 #   c/       C sources and headers, built into the static library ismpc_lcmtypes
 #   python/  the `ismpc` Python package (tools put this directory on sys.path)
 #   ismpc_lcmtypes.jar  Java classes, so that lcm-spy decodes our channels
-set(ISMPC_LCMGEN ${CMAKE_BINARY_DIR}/lcmgen)
 set(LCM_GEN /usr/bin/lcm-gen)
 if(NOT EXISTS ${LCM_GEN})
   message(FATAL_ERROR "lcm-gen not found at ${LCM_GEN}: run `make deps` (Debian package liblcm-bin)")
@@ -15,7 +14,7 @@ set(lcm_c_sources)
 set(lcm_c_headers)
 set(lcm_java_sources)
 foreach(t ${ISMPC_LCM_TYPES})
-  list(APPEND lcm_files ${CMAKE_CURRENT_SOURCE_DIR}/lcmtypes/ismpc_${t}.lcm)
+  list(APPEND lcm_files ${CMAKE_CURRENT_SOURCE_DIR}/ismpc_${t}.lcm)
   list(APPEND lcm_c_sources ${ISMPC_LCMGEN}/c/ismpc_${t}.c)
   list(APPEND lcm_c_headers ${ISMPC_LCMGEN}/c/ismpc_${t}.h)
   list(APPEND lcm_java_sources ${ISMPC_LCMGEN}/java/ismpc/${t}.java)

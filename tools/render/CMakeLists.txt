@@ -4,16 +4,16 @@
 #
 #   ismpc_render   static library: render.h's OSMesa backend, the scene, the PNG writer, the walk
 #                  drawn (recording.h: an LCM log, a running simulation, ismpc-plan's CSVs)
-#   ismpc-render   the command-line tool
+#   ismpc-render   the command-line tool (tools/CMakeLists.txt, when ismpc_render is built)
 #
 # Link order matters: OSMesa before GLU, and never libGL/libOpenGL (glvnd's dispatch would take
 # the gl* calls and every picture would be blank). glu.pc's Requires.private (opengl) is left out
-# of a shared link, so PkgConfig::ISMPC_GLU brings -lGLU alone. ISMPC_HAVE_RENDER tells
-# tests/render.cmake whether the tool exists.
-set(ISMPC_HAVE_RENDER OFF)
-pkg_check_modules(ISMPC_OSMESA QUIET IMPORTED_TARGET osmesa)
-pkg_check_modules(ISMPC_GLU QUIET IMPORTED_TARGET glu)
-pkg_check_modules(ISMPC_LIBPNG QUIET IMPORTED_TARGET libpng)
+# of a shared link, so PkgConfig::ISMPC_GLU brings -lGLU alone. The tests ask for the target
+# (tests/render/CMakeLists.txt: if(TARGET ismpc_render)); GLOBAL: the tool and the tests, in
+# other folders, link these too.
+pkg_check_modules(ISMPC_OSMESA QUIET IMPORTED_TARGET GLOBAL osmesa)
+pkg_check_modules(ISMPC_GLU QUIET IMPORTED_TARGET GLOBAL glu)
+pkg_check_modules(ISMPC_LIBPNG QUIET IMPORTED_TARGET GLOBAL libpng)
 set(render_missing)
 foreach(m OSMESA GLU LIBPNG)
   if(NOT ISMPC_${m}_FOUND)
@@ -28,25 +28,17 @@ if(render_missing)
 elseif(NOT TARGET ismpc_robotctl)
   message(STATUS "ismpc-render not built: no robot model library (target ismpc_robotctl)")
 else()
-  set(ISMPC_HAVE_RENDER ON)
   add_library(ismpc_render STATIC
-    tools/render/render_osmesa.c
-    tools/render/scene.c
-    tools/render/scene_draw.c
-    tools/render/png_write.c
-    tools/render/recording.c
-    tools/render/recording_csv.c
-    tools/render/recording_live.c)
+    render_osmesa.c
+    scene.c
+    scene_draw.c
+    png_write.c
+    recording.c
+    recording_csv.c
+    recording_live.c)
   # "render/render.h" from the tool and the tests
-  target_include_directories(ismpc_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/tools)
+  target_include_directories(ismpc_render PUBLIC ${PROJECT_SOURCE_DIR}/tools)
   target_compile_definitions(ismpc_render PRIVATE _POSIX_C_SOURCE=200809L)
   target_link_libraries(ismpc_render PUBLIC ismpc_robotctl ismpc_lcmtypes ismpc_toolsupport
                         PkgConfig::ISMPC_OSMESA PkgConfig::ISMPC_GLU PkgConfig::ISMPC_LIBPNG m)
-
-  add_executable(ismpc-render tools/ismpc_render.c tools/render/render_options.c)
-  target_compile_definitions(ismpc-render PRIVATE _POSIX_C_SOURCE=200809L
-                             ISMPC_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-  target_link_libraries(ismpc-render ismpc_render ismpc_toolsupport ismpc_lcmtypes)
-  # the model library is C++ inside
-  set_target_properties(ismpc-render PROPERTIES LINKER_LANGUAGE CXX)
 endif()

@@ -1,11 +1,11 @@
-# Closed-loop scenario tests (tests/sim/, included from the ISMPC_TESTS block of CMakeLists.txt):
+# Closed-loop scenario tests (the drivers and checkers in this folder):
 # ismpcd --lockstep + simd --lockstep --plant ${sim_plant} + ismpc-cmd --scenario, recorded by
 # ismpc-record and checked by tests/sim/check_closed_loop.py (no fall, CoM tracking, ZMP in the
 # support polygon, feet landing on the planned footsteps, where the robot ends; see
 # tests/sim/README.md). One test per scenario, sim_<scenario>, and one push test per robot,
 # sim_push_<robot>. Label `sim` (ctest -L sim). Artefacts in <build>/sim-tests/<test>/.
 #
-# As the daemon tests (tests/daemons.cmake): each driver runs in tools/netns-run (a private
+# As the daemon tests (tests/daemons/CMakeLists.txt): each driver runs in tools/netns-run (a private
 # network namespace, exit 77 = skip), with its own ISMPC_LCM_PORT (7760 + n), RUN_SERIAL
 # (the real-time runs must have the machine), ISMPC_SANITIZED=1 scales the drivers' waits
 # and dt_timeout_scale this file's timeouts by 20.
@@ -26,14 +26,14 @@
 # (sim_ode_closed_failing).
 
 if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay AND TARGET ismpc-record)
-  set(sim_src ${CMAKE_CURRENT_SOURCE_DIR}/tests/sim)
+  set(sim_src ${CMAKE_CURRENT_SOURCE_DIR})
   set(sim_scn ${ISMPC_SCENARIO_DIR})
-  set(sim_out ${CMAKE_CURRENT_BINARY_DIR}/sim-tests)
-  set(sim_python ${CMAKE_CURRENT_SOURCE_DIR}/.venv/bin/python)
+  set(sim_out ${PROJECT_BINARY_DIR}/sim-tests)
+  set(sim_python ${PROJECT_SOURCE_DIR}/.venv/bin/python)
   set(sim_common
     --ismpcd $<TARGET_FILE:ismpcd> --simd $<TARGET_FILE:simd> --cmd $<TARGET_FILE:ismpc-cmd>
     --replay $<TARGET_FILE:ismpc-replay> --record $<TARGET_FILE:ismpc-record> --python ${sim_python} --types ${ISMPC_LCMGEN}/python
-    --src ${CMAKE_CURRENT_SOURCE_DIR})
+    --src ${PROJECT_SOURCE_DIR})
   set(sim_timeout_scale 1)
   if(ISMPC_SANITIZE)
     set(sim_timeout_scale 20)
@@ -42,7 +42,8 @@ if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay AN
   # ismpc_sim_test(NAME PORT TIMEOUT_S LABELS COMMAND ARGS...): COMMAND run by netns-run
   function(ismpc_sim_test name port timeout labels)
     math(EXPR t "${timeout} * ${sim_timeout_scale}")
-    add_test(NAME ${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/netns-run ${ARGN})
+    add_test(NAME ${name} COMMAND ${PROJECT_SOURCE_DIR}/tools/netns-run ${ARGN}
+             WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
     set_tests_properties(${name} PROPERTIES ENVIRONMENT "ISMPC_LCM_PORT=${port}"
                          SKIP_RETURN_CODE 77 TIMEOUT ${t} LABELS "${labels}" RUN_SERIAL ON)
   endfunction()
@@ -99,12 +100,12 @@ if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay AN
   set(sim_push_force_hrp4 10)
   foreach(robot nao hrp4)
     ismpc_sim_test(sim_push_${robot} ${sim_port} 300 "sim"
-                   ${sim_python} ${sim_src}/push_recovery.py --build ${CMAKE_CURRENT_BINARY_DIR}
+                   ${sim_python} ${sim_src}/push_recovery.py --build ${PROJECT_BINARY_DIR}
                    --out ${sim_out}/sim_push_${robot} --plant lip --test ${robot}
                    --direction ${sim_push_direction} --force ${sim_push_force_${robot}})
     math(EXPR sim_port "${sim_port} + 1")
     ismpc_sim_test(sim_ode_push_${robot} ${sim_port} 300 "sim;sim_ode"
-                   ${sim_python} ${sim_src}/push_recovery.py --build ${CMAKE_CURRENT_BINARY_DIR}
+                   ${sim_python} ${sim_src}/push_recovery.py --build ${PROJECT_BINARY_DIR}
                    --out ${sim_out}/sim_ode_push_${robot} --plant ode --test ${robot}
                    --direction ${sim_push_direction} --force ${sim_push_force_${robot}})
     math(EXPR sim_port "${sim_port} + 1")
@@ -122,7 +123,7 @@ if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay AN
   # soft-fallback and slow feasible ticks overrun the 5 ms period): WILL_FAIL until then.
   foreach(robot nao hrp4)
     ismpc_sim_test(sim_battery_${robot} ${sim_port} ${sim_battery_timeout_${robot}} "sim;sim_ode"
-                   ${sim_python} ${sim_src}/battery.py --build ${CMAKE_CURRENT_BINARY_DIR}
+                   ${sim_python} ${sim_src}/battery.py --build ${PROJECT_BINARY_DIR}
                    --out ${sim_out}/sim_battery_${robot} --robot ${robot} --seed 1 --first 0 --count 8
                    --test --known-failing "${sim_battery_known_failing_${robot}}")
     math(EXPR sim_port "${sim_port} + 1")

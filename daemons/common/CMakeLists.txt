@@ -11,20 +11,19 @@
 #                    --models overrides it at run time)
 #   ismpc_signals    SIGINT/SIGTERM as a stop flag
 # C99 + POSIX; the headers have extern "C" guards for simd's C++.
-set(ISMPC_MODELS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/models" CACHE PATH "Default robot models folder")
+set(ISMPC_MODELS_DIR "${PROJECT_SOURCE_DIR}/models" CACHE PATH "Default robot models folder")
 add_library(ismpc_common STATIC
-  daemons/common/ismpc_channels.c
-  daemons/common/ismpc_clock.c
-  daemons/common/ismpc_file.c
-  daemons/common/ismpc_lcm_open.c
-  daemons/common/ismpc_number.c
-  daemons/common/ismpc_qp_file.c
-  daemons/common/ismpc_realtime.c
-  daemons/common/ismpc_robot_conf.c
-  daemons/common/ismpc_signals.c)
-target_include_directories(ismpc_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/daemons/common)
+  ismpc_channels.c
+  ismpc_clock.c
+  ismpc_file.c
+  ismpc_lcm_open.c
+  ismpc_number.c
+  ismpc_qp_file.c
+  ismpc_realtime.c
+  ismpc_robot_conf.c
+  ismpc_signals.c)
+target_include_directories(ismpc_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # PUBLIC: the headers use POSIX types (struct timespec)
 target_compile_definitions(ismpc_common PUBLIC _POSIX_C_SOURCE=200809L)
 target_compile_definitions(ismpc_common PRIVATE ISMPC_MODELS_DIR="${ISMPC_MODELS_DIR}")
-find_package(Threads REQUIRED)
 target_link_libraries(ismpc_common PUBLIC ismpc PkgConfig::LCM Threads::Threads)

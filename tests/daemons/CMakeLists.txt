@@ -1,5 +1,5 @@
-# Daemon tests: ismpcd, simd and the LCM tools talking over LCM (tests/daemons/, included from
-# the ISMPC_TESTS block of CMakeLists.txt).
+# Daemon tests: ismpcd, simd and the LCM tools talking over LCM (the drivers in this folder; the
+# options they share, dt_common, and dt_out, dt_timeout_scale come from tests/CMakeLists.txt).
 #
 # Each test is a shell driver run by tools/netns-run, i.e. in a private network namespace whose
 # only interface is lo (never the host network), with its own ISMPC_LCM_PORT so that tests can
@@ -13,25 +13,17 @@
 # deadline misses, and the lockstep walks' commands (ismpc-cmd, in robot time) land on time.
 
 if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay AND TARGET ismpc-record)
-  set(dt_src ${CMAKE_CURRENT_SOURCE_DIR}/tests/daemons)
-  set(dt_out ${CMAKE_CURRENT_BINARY_DIR}/daemon-tests)
-  set(dt_python ${CMAKE_CURRENT_SOURCE_DIR}/.venv/bin/python)
-  set(dt_common
-    --ismpcd $<TARGET_FILE:ismpcd> --simd $<TARGET_FILE:simd> --cmd $<TARGET_FILE:ismpc-cmd>
-    --replay $<TARGET_FILE:ismpc-replay> --record $<TARGET_FILE:ismpc-record> --python ${dt_python} --types ${ISMPC_LCMGEN}/python
-    --src ${CMAKE_CURRENT_SOURCE_DIR})
-  # ctest's own bound on a test (s); the drivers' waits are x20 in the sanitizer build, so is this
-  set(dt_timeout_scale 1)
-  if(ISMPC_SANITIZE)
-    set(dt_timeout_scale 20)
-  endif()
+  set(dt_src ${CMAKE_CURRENT_SOURCE_DIR})
+  # ctest's own bound on a test (s) is ${dt_timeout_scale} x the one given: the drivers' waits
+  # are x20 in the sanitizer build, so is this
 
   # ismpc_daemon_test(NAME PORT TIMEOUT_S SCRIPT ARGS...)
   function(ismpc_daemon_test name port timeout script)
     math(EXPR t "${timeout} * ${dt_timeout_scale}")
     add_test(NAME ${name}
-             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/netns-run ${dt_src}/${script}
-                     --out ${dt_out}/${name} ${dt_common} ${ARGN})
+             COMMAND ${PROJECT_SOURCE_DIR}/tools/netns-run ${dt_src}/${script}
+                     --out ${dt_out}/${name} ${dt_common} ${ARGN}
+             WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
     # RUN_SERIAL: see the top of this file
     set_tests_properties(${name} PROPERTIES ENVIRONMENT "ISMPC_LCM_PORT=${port}"
                          SKIP_RETURN_CODE 77 TIMEOUT ${t} LABELS daemons RUN_SERIAL ON)
@@ -53,7 +45,8 @@ if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay AN
   # the plot tool on the same log (no LCM traffic: reads the file only, no namespace needed)
   add_test(NAME daemon_plot
            COMMAND ${dt_src}/test_plot_log.sh --out ${dt_out}/daemon_plot
-                   --plot ${CMAKE_BINARY_DIR}/ismpc-plot --log ${dt_out}/daemon_walk_lockstep_nao/log.lcm)
+                   --plot ${PROJECT_BINARY_DIR}/ismpc-plot --log ${dt_out}/daemon_walk_lockstep_nao/log.lcm
+           WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
   math(EXPR t "120 * ${dt_timeout_scale}")
   set_tests_properties(daemon_plot PROPERTIES FIXTURES_REQUIRED daemon_nao_log TIMEOUT ${t}
                        SKIP_RETURN_CODE 77 LABELS daemons)
@@ -95,7 +88,8 @@ if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay AN
     # no LCM: ismpc-plan on scenario values that pass the number parser but not the generator
     add_test(NAME fault_scenario_values
              COMMAND ${dt_src}/test_scenario_values.sh $<TARGET_FILE:ismpc-plan>
-                     ${CMAKE_CURRENT_BINARY_DIR}/daemon-tests/fault_scenario_values)
+                     ${PROJECT_BINARY_DIR}/daemon-tests/fault_scenario_values
+             WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
     set_tests_properties(fault_scenario_values PROPERTIES LABELS "daemons;fuzz" TIMEOUT 60)
   endif()
 
@@ -104,10 +98,11 @@ if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay AN
   ismpc_daemon_test(daemon_fuzz_decoders 7756 120 test_fuzz_decoders.sh --seed 15 --count 3000)
   if(TARGET ismpc-plan AND TARGET ismpc-qpsolve)
     add_test(NAME fuzz_files
-             COMMAND ${dt_python} ${CMAKE_CURRENT_SOURCE_DIR}/tests/fuzz_files.py
+             COMMAND ${dt_python} ${PROJECT_SOURCE_DIR}/tests/fuzz_files.py
                      --plan $<TARGET_FILE:ismpc-plan> --qpsolve $<TARGET_FILE:ismpc-qpsolve>
-                     --src ${CMAKE_CURRENT_SOURCE_DIR} --out ${CMAKE_CURRENT_BINARY_DIR}/fuzz-files
-                     --seed 15 --count 400)
+                     --src ${PROJECT_SOURCE_DIR} --out ${PROJECT_BINARY_DIR}/fuzz-files
+                     --seed 15 --count 400
+             WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
     math(EXPR t "120 * ${dt_timeout_scale}")
     set_tests_properties(fuzz_files PROPERTIES TIMEOUT ${t} LABELS fuzz)
   endif()
