@@ -3,22 +3,11 @@
 
 #include <float.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "ismpc_errmsg.h"
 #include "ismpc_status.h"
-
-static void set_err(char *err, size_t errlen, const char *fmt, ...)
-{
-    va_list ap;
-    if (err == NULL || errlen == 0) {
-        return;
-    }
-    va_start(ap, fmt);
-    vsnprintf(err, errlen, fmt, ap);
-    va_end(ap);
-}
 
 /* Shortest of %.6g and %.17g that reads back as @p v, so that "lb 1 > ub 0.99999999999999989"
  * shows the difference and "lb 0.1" stays short. */
@@ -65,10 +54,10 @@ static int check_finite(const ismpc_qp_problem_t *p, char *err, size_t errlen)
             continue;
         }
         if (blocks[i].vector) {
-            set_err(err, errlen, "%s entry %ld is %s (H, f, Aeq, beq and A must be finite)",
+            ismpc_errmsg(err, errlen, "%s entry %ld is %s (H, f, Aeq, beq and A must be finite)",
                     blocks[i].name, col + 1, num(blocks[i].v[col], b, sizeof(b)));
         } else {
-            set_err(err, errlen,
+            ismpc_errmsg(err, errlen,
                     "%s row %ld, column %ld is %s (H, f, Aeq, beq and A must be finite)",
                     blocks[i].name, row + 1, col + 1,
                     num(blocks[i].v[row * blocks[i].cols + col], b, sizeof(b)));
@@ -104,16 +93,16 @@ static int check_bounds(const ismpc_qp_problem_t *p, char *err, size_t errlen)
     for (i = 0; i < p->dims.min; ++i) {
         double lo = p->lb[i], hi = p->ub[i];
         if (isnan(lo) || isnan(hi)) {
-            set_err(err, errlen, "%s entry %ld is nan (a bound may be -inf or inf, not nan)",
+            ismpc_errmsg(err, errlen, "%s entry %ld is nan (a bound may be -inf or inf, not nan)",
                     isnan(lo) ? "lb" : "ub", i + 1);
         } else if (lo == INFINITY) {
-            set_err(err, errlen, "lb entry %ld is inf: no x satisfies row %ld of A%s; a lower "
+            ismpc_errmsg(err, errlen, "lb entry %ld is inf: no x satisfies row %ld of A%s; a lower "
                     "bound may be -inf, not inf", i + 1, i + 1, bound_on(p, i, on, sizeof(on)));
         } else if (hi == -INFINITY) {
-            set_err(err, errlen, "ub entry %ld is -inf: no x satisfies row %ld of A%s; an upper "
-                    "bound may be inf, not -inf", i + 1, i + 1, bound_on(p, i, on, sizeof(on)));
+            ismpc_errmsg(err, errlen, "ub entry %ld is -inf: no x satisfies row %ld of A%s; an "
+                    "upper bound may be inf, not -inf", i + 1, i + 1, bound_on(p, i, on, sizeof(on)));
         } else if (lo > hi) {
-            set_err(err, errlen, "row %ld of A%s has lb %s > ub %s", i + 1,
+            ismpc_errmsg(err, errlen, "row %ld of A%s has lb %s > ub %s", i + 1,
                     bound_on(p, i, on, sizeof(on)), num(lo, b1, sizeof(b1)),
                     num(hi, b2, sizeof(b2)));
         } else {
@@ -135,8 +124,8 @@ static int check_symmetric(const ismpc_qp_problem_t *p, char *err, size_t errlen
             double up = H[i * n + j], lo = H[j * n + i];
             double scale = fmax(fmax(fabs(up), fabs(lo)), sqrt(fabs(H[i * n + i] * H[j * n + j])));
             if (fabs(up - lo) > ISMPC_QP_CHECK_SYM_TOL * scale) {
-                set_err(err, errlen, "H is not symmetric: row %ld, column %ld is %s but row %ld, "
-                        "column %ld is %s", i + 1, j + 1, num(up, b1, sizeof(b1)), j + 1, i + 1,
+                ismpc_errmsg(err, errlen, "H is not symmetric: row %ld, column %ld is %s but row "
+                        "%ld, column %ld is %s", i + 1, j + 1, num(up, b1, sizeof(b1)), j + 1, i + 1,
                         num(lo, b2, sizeof(b2)));
                 return ISMPC_ERR_NUMERIC;
             }
@@ -173,25 +162,25 @@ static int check_positive_definite(const ismpc_qp_problem_t *p, char *err, size_
     char b1[32], b2[32];
     long i, j;
     if (L == NULL) {
-        set_err(err, errlen, "out of memory for checking H (%ld x %ld)", n, n);
+        ismpc_errmsg(err, errlen, "out of memory for checking H (%ld x %ld)", n, n);
         return ISMPC_ERR_MEMORY;
     }
     for (j = 0; j < n; ++j) {
         double diag = H[j * n + j], piv = diag - dot4(L + j * n, L + j * n, j);
         if (!(piv > DBL_EPSILON * fabs(diag)) || !isfinite(piv)) {
             if (!(diag > 0.0)) {
-                set_err(err, errlen, "H is not positive definite: row %ld, column %ld is %s (every "
-                        "diagonal entry must be > 0)", j + 1, j + 1, num(diag, b1, sizeof(b1)));
+                ismpc_errmsg(err, errlen, "H is not positive definite: row %ld, column %ld is %s "
+                        "(every diagonal entry must be > 0)", j + 1, j + 1, num(diag, b1, sizeof(b1)));
             } else if (!isfinite(piv)) {
-                set_err(err, errlen, "H is not positive definite: its Cholesky factorisation "
+                ismpc_errmsg(err, errlen, "H is not positive definite: its Cholesky factorisation "
                         "overflows at row %ld", j + 1);
             } else if (piv < 0.0) {
-                set_err(err, errlen, "H is not positive definite: its Cholesky factorisation "
+                ismpc_errmsg(err, errlen, "H is not positive definite: its Cholesky factorisation "
                         "fails at row %ld, pivot %s < 0 (diagonal entry %s): the leading %ld x %ld "
                         "block of H is indefinite", j + 1, num(piv, b1, sizeof(b1)),
                         num(diag, b2, sizeof(b2)), j + 1, j + 1);
             } else {
-                set_err(err, errlen, "H is not positive definite: its Cholesky factorisation "
+                ismpc_errmsg(err, errlen, "H is not positive definite: its Cholesky factorisation "
                         "fails at row %ld, pivot %s <= DBL_EPSILON times the diagonal entry %s: "
                         "the leading %ld x %ld block of H is singular", j + 1,
                         num(piv, b1, sizeof(b1)), num(diag, b2, sizeof(b2)), j + 1, j + 1);
@@ -215,7 +204,7 @@ int ismpc_qp_check_problem(const ismpc_qp_problem_t *p, char *err, size_t errlen
     if (p == NULL || p->dims.n < 1 || p->dims.meq < 0 || p->dims.min < 0 || p->H == NULL
         || p->f == NULL || (p->dims.meq > 0 && (p->Aeq == NULL || p->beq == NULL))
         || (p->dims.min > 0 && (p->A == NULL || p->lb == NULL || p->ub == NULL))) {
-        set_err(err, errlen, "invalid problem (dims or a NULL array)");
+        ismpc_errmsg(err, errlen, "invalid problem (dims or a NULL array)");
         return ISMPC_ERR_ARG;
     }
     if ((rc = check_finite(p, err, errlen)) != ISMPC_OK

@@ -1,6 +1,7 @@
 # daemons/common: what the daemons and the tools share, one idea a module:
 #   ismpc_channels   channel names and the --channel-prefix rules
 #   ismpc_clock      monotonic and wall clocks, timespec deadlines
+#   ismpc_errmsg     the error message into a caller's buffer (char *err, size_t errlen)
 #   ismpc_file       whole text files read into memory
 #   ismpc_lcm_open   lcm_create() with the multicast-route hint
 #   ismpc_number     numbers from option and file values
@@ -15,6 +16,7 @@ set(ISMPC_MODELS_DIR "${PROJECT_SOURCE_DIR}/models" CACHE PATH "Default robot mo
 add_library(ismpc_common STATIC
   ismpc_channels.c
   ismpc_clock.c
+  ismpc_errmsg.c
   ismpc_file.c
   ismpc_lcm_open.c
   ismpc_number.c

@@ -2,30 +2,21 @@
 
 #include <errno.h>
 #include <fcntl.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
-#define CHUNK 65536
+#include "ismpc_errmsg.h"
 
-static void say(char *err, size_t errlen, const char *fmt, ...)
-{
-    va_list ap;
-    if (!err || !errlen)
-        return;
-    va_start(ap, fmt);
-    vsnprintf(err, errlen, fmt, ap);
-    va_end(ap);
-}
+#define CHUNK 65536
 
 /* @p n bytes of @p buf are the file: a text if they hold no NUL (then terminated and returned). */
 static char *as_text(const char *path, char *buf, size_t n, char *err, size_t errlen)
 {
     if (memchr(buf, '\0', n)) {
-        say(err, errlen, "%s: not a text file (contains NUL bytes)", path);
+        ismpc_errmsg(err, errlen, "%s: not a text file (contains NUL bytes)", path);
         free(buf);
         return NULL;
     }
@@ -39,7 +30,7 @@ char *ismpc_file_read_text(const char *path, size_t max_bytes, char *err, size_t
     char *buf = NULL;
     size_t n = 0, cap = 0;
     if (!f) {
-        say(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+        ismpc_errmsg(err, errlen, "%s: cannot open: %s", path, strerror(errno));
         return NULL;
     }
     for (;;) {
@@ -47,7 +38,7 @@ char *ismpc_file_read_text(const char *path, size_t max_bytes, char *err, size_t
         if (cap - n < 4096) {
             char *nb = realloc(buf, cap + CHUNK);
             if (!nb) {
-                say(err, errlen, "%s: out of memory", path);
+                ismpc_errmsg(err, errlen, "%s: out of memory", path);
                 free(buf);
                 fclose(f);
                 return NULL;
@@ -58,7 +49,7 @@ char *ismpc_file_read_text(const char *path, size_t max_bytes, char *err, size_t
         got = fread(buf + n, 1, cap - n - 1, f);
         n += got;
         if (max_bytes && n > max_bytes) {
-            say(err, errlen, "%s: larger than %zu bytes", path, max_bytes);
+            ismpc_errmsg(err, errlen, "%s: larger than %zu bytes", path, max_bytes);
             free(buf);
             fclose(f);
             return NULL;
@@ -67,7 +58,7 @@ char *ismpc_file_read_text(const char *path, size_t max_bytes, char *err, size_t
             break;
     }
     if (ferror(f)) {
-        say(err, errlen, "%s: read error: %s", path, strerror(errno));
+        ismpc_errmsg(err, errlen, "%s: read error: %s", path, strerror(errno));
         free(buf);
         fclose(f);
         return NULL;
@@ -84,17 +75,17 @@ static int open_regular(const char *path, size_t max_bytes, size_t *size, char *
     /* O_NONBLOCK: opening a FIFO must not wait for a writer; it is refused below */
     const int fd = open(path, O_RDONLY | O_NONBLOCK | O_NOCTTY);
     if (fd < 0) {
-        say(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+        ismpc_errmsg(err, errlen, "%s: cannot open: %s", path, strerror(errno));
         return -1;
     }
     if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
-        say(err, errlen, "%s: not a regular file", path);
+        ismpc_errmsg(err, errlen, "%s: not a regular file", path);
         close(fd);
         return -1;
     }
     if ((unsigned long long)st.st_size > (unsigned long long)max_bytes) {
-        say(err, errlen, "%s: %lld bytes, more than the %zu allowed", path, (long long)st.st_size,
-            max_bytes);
+        ismpc_errmsg(err, errlen, "%s: %lld bytes, more than the %zu allowed", path,
+            (long long)st.st_size, max_bytes);
         close(fd);
         return -1;
     }
@@ -121,7 +112,7 @@ char *ismpc_file_read_regular(const char *path, size_t max_bytes, char *err, siz
         return NULL;
     text = malloc(size + 1);
     if (!text) {
-        say(err, errlen, "%s: out of memory", path);
+        ismpc_errmsg(err, errlen, "%s: out of memory", path);
         close(fd);
         return NULL;
     }
@@ -130,7 +121,7 @@ char *ismpc_file_read_regular(const char *path, size_t max_bytes, char *err, siz
         if (r < 0 && errno == EINTR)
             continue;
         if (r < 0) {
-            say(err, errlen, "%s: read error: %s", path, strerror(errno));
+            ismpc_errmsg(err, errlen, "%s: read error: %s", path, strerror(errno));
             free(text);
             close(fd);
             return NULL;
@@ -141,7 +132,7 @@ char *ismpc_file_read_regular(const char *path, size_t max_bytes, char *err, siz
     }
     close(fd);
     if (got != size) {
-        say(err, errlen, "%s: read error: the file shrank while read", path);
+        ismpc_errmsg(err, errlen, "%s: read error: the file shrank while read", path);
         free(text);
         return NULL;
     }

@@ -3,26 +3,15 @@
 
 #include <errno.h>
 #include <limits.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "ismpc_errmsg.h"
 #include "ismpc_status.h"
 
 /* Largest dimension accepted from a file: keeps the storage size far from overflow. */
 #define QP_FILE_MAX_DIM 1000000L
-
-static void set_err(char *err, size_t errlen, const char *fmt, ...)
-{
-    va_list ap;
-    if (err == NULL || errlen == 0) {
-        return;
-    }
-    va_start(ap, fmt);
-    vsnprintf(err, errlen, fmt, ap);
-    va_end(ap);
-}
 
 /* ---------------------------------------------------------------------------------------------
  * Writing
@@ -52,7 +41,7 @@ int ismpc_qp_file_write(const char *path, const ismpc_qp_problem_t *p, char *err
     int failed;
 
     if (path == NULL || p == NULL) {
-        set_err(err, errlen, "ismpc_qp_file_write: NULL argument");
+        ismpc_errmsg(err, errlen, "ismpc_qp_file_write: NULL argument");
         return ISMPC_ERR_ARG;
     }
     n = p->dims.n;
@@ -61,13 +50,13 @@ int ismpc_qp_file_write(const char *path, const ismpc_qp_problem_t *p, char *err
     if (n < 1 || meq < 0 || min < 0 || p->H == NULL || p->f == NULL
         || (meq > 0 && (p->Aeq == NULL || p->beq == NULL))
         || (min > 0 && (p->A == NULL || p->lb == NULL || p->ub == NULL))) {
-        set_err(err, errlen, "%s: invalid problem (dims %ld %ld %ld or a NULL array)", path, n,
+        ismpc_errmsg(err, errlen, "%s: invalid problem (dims %ld %ld %ld or a NULL array)", path, n,
                 meq, min);
         return ISMPC_ERR_ARG;
     }
     fp = fopen(path, "w");
     if (fp == NULL) {
-        set_err(err, errlen, "%s: cannot open for writing: %s", path, strerror(errno));
+        ismpc_errmsg(err, errlen, "%s: cannot open for writing: %s", path, strerror(errno));
         return ISMPC_ERR_UNSUPPORTED;
     }
     fprintf(fp, "ismpc-qp 1\ndims %ld %ld %ld\n", n, meq, min);
@@ -80,7 +69,7 @@ int ismpc_qp_file_write(const char *path, const ismpc_qp_problem_t *p, char *err
     write_block(fp, "ub", p->ub, min > 0 ? 1 : 0, min);
     failed = ferror(fp);
     if (fclose(fp) != 0 || failed) {
-        set_err(err, errlen, "%s: write failed: %s", path, strerror(errno));
+        ismpc_errmsg(err, errlen, "%s: write failed: %s", path, strerror(errno));
         return ISMPC_ERR_UNSUPPORTED;
     }
     return ISMPC_OK;
@@ -185,7 +174,7 @@ static const char *short_tok(const char *t, char *buf, size_t size)
 
 static int parse_error(const reader_t *r, const char *section, const char *what)
 {
-    set_err(r->err, r->errlen, "%s:%d: section %s: %s", r->path, r->tok_line, section, what);
+    ismpc_errmsg(r->err, r->errlen, "%s:%d: section %s: %s", r->path, r->tok_line, section, what);
     return ISMPC_ERR_PARSE;
 }
 
@@ -295,13 +284,13 @@ static int load_text(const char *path, char **text, char *err, size_t errlen)
     size_t cap = 4096, len = 0, got;
     char *buf;
     if (fp == NULL) {
-        set_err(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+        ismpc_errmsg(err, errlen, "%s: cannot open: %s", path, strerror(errno));
         return ISMPC_ERR_UNSUPPORTED;
     }
     buf = malloc(cap);
     if (buf == NULL) {
         fclose(fp);
-        set_err(err, errlen, "%s: out of memory", path);
+        ismpc_errmsg(err, errlen, "%s: out of memory", path);
         return ISMPC_ERR_MEMORY;
     }
     while ((got = fread(buf + len, 1, cap - len - 1, fp)) > 0) {
@@ -311,7 +300,7 @@ static int load_text(const char *path, char **text, char *err, size_t errlen)
             if (bigger == NULL) {
                 free(buf);
                 fclose(fp);
-                set_err(err, errlen, "%s: out of memory", path);
+                ismpc_errmsg(err, errlen, "%s: out of memory", path);
                 return ISMPC_ERR_MEMORY;
             }
             buf = bigger;
@@ -321,14 +310,14 @@ static int load_text(const char *path, char **text, char *err, size_t errlen)
     if (ferror(fp)) {
         free(buf);
         fclose(fp);
-        set_err(err, errlen, "%s: read error", path);
+        ismpc_errmsg(err, errlen, "%s: read error", path);
         return ISMPC_ERR_UNSUPPORTED;
     }
     fclose(fp);
     buf[len] = '\0';
     if (strlen(buf) != len) {
         free(buf);
-        set_err(err, errlen, "%s: not a text file (contains a NUL byte)", path);
+        ismpc_errmsg(err, errlen, "%s: not a text file (contains a NUL byte)", path);
         return ISMPC_ERR_PARSE;
     }
     *text = buf;
@@ -348,7 +337,7 @@ int ismpc_qp_file_read(const char *path, ismpc_qp_file_t *out, char *err, size_t
         memset(out, 0, sizeof(*out));
     }
     if (path == NULL || out == NULL) {
-        set_err(err, errlen, "ismpc_qp_file_read: NULL argument");
+        ismpc_errmsg(err, errlen, "ismpc_qp_file_read: NULL argument");
         return ISMPC_ERR_ARG;
     }
     memset(&r, 0, sizeof(r));
@@ -401,7 +390,7 @@ int ismpc_qp_file_read(const char *path, ismpc_qp_file_t *out, char *err, size_t
             + (size_t)min * (size_t)n + 2u * (size_t)min;
     s = malloc(total * sizeof(double));
     if (s == NULL) {
-        set_err(err, errlen, "%s: out of memory for dims %ld %ld %ld", path, n, meq, min);
+        ismpc_errmsg(err, errlen, "%s: out of memory for dims %ld %ld %ld", path, n, meq, min);
         rc = ISMPC_ERR_MEMORY;
         goto done;
     }

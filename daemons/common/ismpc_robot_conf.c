@@ -1,11 +1,11 @@
 #include "ismpc_robot_conf.h"
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "ismpc_errmsg.h"
 #include "ismpc_file.h"
 #include "ismpc_number.h"
 
@@ -40,16 +40,6 @@ const ismpc_conf_key_t ismpc_stabilizer_keys[] = {
     KEY(ismpc_stabilizer_conf_t, dcm_feedback_filter, 0.0, 10.0),
 };
 const int ismpc_stabilizer_key_count = (int)(sizeof ismpc_stabilizer_keys / sizeof ismpc_stabilizer_keys[0]);
-
-static void say(char *err, size_t errlen, const char *fmt, ...)
-{
-    va_list ap;
-    if (!err || !errlen)
-        return;
-    va_start(ap, fmt);
-    vsnprintf(err, errlen, fmt, ap);
-    va_end(ap);
-}
 
 const char *ismpc_models_dir(void)
 {
@@ -94,7 +84,7 @@ int ismpc_conf_route(const char *text, const char *source, const ismpc_conf_subj
     size_t out = 0;
     int line_no = 0;
     if (!text || !rest || rest_len < strlen(text) + 1) {
-        say(err, errlen, "%s: internal error: no room to route the configuration", source);
+        ismpc_errmsg(err, errlen, "%s: internal error: no room to route the configuration", source);
         return -1;
     }
     while (*line) {
@@ -127,19 +117,20 @@ int ismpc_conf_route(const char *text, const char *source, const ismpc_conf_subj
             while (ve > v && is_space(ve[-1]))
                 ve--;
             if ((size_t)(ve - v) >= sizeof value) {
-                say(err, errlen, "%s:%d: key '%s': value too long", source, line_no, key->key);
+                ismpc_errmsg(err, errlen, "%s:%d: key '%s': value too long", source, line_no,
+                    key->key);
                 return -1;
             }
             memcpy(value, v, (size_t)(ve - v));
             value[ve - v] = '\0';
             if (ismpc_number_double(value, &x) != 0) {
-                say(err, errlen, "%s:%d: key '%s': '%s' is not a number", source, line_no, key->key,
-                    value);
+                ismpc_errmsg(err, errlen, "%s:%d: key '%s': '%s' is not a number", source, line_no,
+                    key->key, value);
                 return -1;
             }
             if (x < key->lo || x > key->hi) {
-                say(err, errlen, "%s:%d: key '%s': %g is outside [%g, %g]", source, line_no,
-                    key->key, x, key->lo, key->hi);
+                ismpc_errmsg(err, errlen, "%s:%d: key '%s': %g is outside [%g, %g]", source,
+                    line_no, key->key, x, key->lo, key->hi);
                 return -1;
             }
             if (base)
@@ -172,7 +163,8 @@ int ismpc_conf_check_set(const ismpc_conf_key_t *keys, int n_keys, const void *b
         double x;
         memcpy(&x, (const char *)base + keys[k].offset, sizeof x);
         if (isnan(x)) {
-            say(err, errlen, "%s: key '%s' is not set (every robot gives it)", file, keys[k].key);
+            ismpc_errmsg(err, errlen, "%s: key '%s' is not set (every robot gives it)", file,
+                keys[k].key);
             return -1;
         }
     }
@@ -189,7 +181,7 @@ int ismpc_conf_apply_file(const char *path, ismpc_params_t *p, const ismpc_conf_
         return -1;
     rest = malloc(strlen(text) + 1);
     if (!rest) {
-        say(err, errlen, "%s: out of memory", path);
+        ismpc_errmsg(err, errlen, "%s: out of memory", path);
     } else if (ismpc_conf_route(text, path, subjects, n_subjects, rest, strlen(text) + 1, err,
                                 errlen) == 0 &&
                ismpc_scenario_parse_params(p, rest, path, err, errlen) == ISMPC_OK) {
@@ -209,16 +201,16 @@ int ismpc_conf_apply_robot(const char *models_dir, const char *robot, const char
     int i;
     for (i = 0; i < n_files; i++) {
         if (!ismpc_robot_file(models_dir, robot, files[i], path, sizeof path)) {
-            say(err, errlen, "--models %s: path too long", models_dir ? models_dir : "");
+            ismpc_errmsg(err, errlen, "--models %s: path too long", models_dir ? models_dir : "");
             return -1;
         }
         if (ismpc_conf_apply_file(path, p, subjects, n_subjects, why, sizeof why) != 0) {
-            say(err, errlen, "robot configuration: %s", why);
+            ismpc_errmsg(err, errlen, "robot configuration: %s", why);
             return -1;
         }
     }
     if (config && ismpc_conf_apply_file(config, p, subjects, n_subjects, why, sizeof why) != 0) {
-        say(err, errlen, "--config: %s", why);
+        ismpc_errmsg(err, errlen, "--config: %s", why);
         return -1;
     }
     return 0;

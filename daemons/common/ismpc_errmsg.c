@@ -1,0 +1,16 @@
+/* The error message into a caller's buffer (see ismpc_errmsg.h). */
+#include "ismpc_errmsg.h"
+
+#include <stdarg.h>
+#include <stdio.h>
+
+void ismpc_errmsg(char *err, size_t errlen, const char *fmt, ...)
+{
+    va_list ap;
+    if (err == NULL || errlen == 0) {
+        return;
+    }
+    va_start(ap, fmt);
+    vsnprintf(err, errlen, fmt, ap);
+    va_end(ap);
+}
