@@ -9,6 +9,7 @@
 #   ismpc_robot_conf the robot configuration reader (models/<robot>/*.conf); ISMPC_MODELS_DIR is
 #                    where it looks by default (the source tree's models/; $ISMPC_MODELS_DIR or
 #                    --models overrides it at run time)
+#   ismpc_seq_gap    messages lost on the way: gaps in each publisher's seq
 #   ismpc_signals    SIGINT/SIGTERM as a stop flag
 # C99 + POSIX; the headers have extern "C" guards for simd's C++.
 set(ISMPC_MODELS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/models" CACHE PATH "Default robot models folder")
@@ -21,6 +22,7 @@ add_library(ismpc_common STATIC
   daemons/common/ismpc_qp_file.c
   daemons/common/ismpc_realtime.c
   daemons/common/ismpc_robot_conf.c
+  daemons/common/ismpc_seq_gap.c
   daemons/common/ismpc_signals.c)
 target_include_directories(ismpc_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/daemons/common)
 # PUBLIC: the headers use POSIX types (struct timespec)

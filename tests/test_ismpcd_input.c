@@ -1,10 +1,11 @@
 /* ismpcd's input checks: commands rejected or clamped with the right fault code; states out of
  * order, jumping, from the future, starting a new epoch, non-finite or beyond the robot's bounds;
- * the finite check of plans; quaternion yaw. */
+ * the finite check of plans; quaternion yaw; messages lost, from the gaps in their seq. */
 #include <check.h>
 #include <math.h>
 #include <string.h>
 
+#include "ismpc_seq_gap.h"
 #include "ismpc_status_t.h"
 #include "ismpc_test_util.h"
 #include "ismpcd_input.h"
@@ -327,6 +328,41 @@ START_TEST(yaw_of_a_quaternion)
 }
 END_TEST
 
+START_TEST(lost_messages_are_the_gaps_in_seq)
+{
+    ismpc_seq_gap_t g;
+    ismpc_seq_gap_reset(&g);
+    /* one sender: 1, 2, 5, 6 -> 2 lost; a repetition is not a loss */
+    ck_assert_int_eq(ismpc_seq_gap_accept(&g, 1), 0);
+    ck_assert_int_eq(ismpc_seq_gap_accept(&g, 2), 0);
+    ck_assert_int_eq(ismpc_seq_gap_accept(&g, 5), 2);
+    ck_assert_int_eq(ismpc_seq_gap_accept(&g, 6), 0);
+    ck_assert_int_eq(ismpc_seq_gap_accept(&g, 6), 0);
+    /* a second sender interleaved, numbering from 0: its own stream, no false loss */
+    ck_assert_int_eq(ismpc_seq_gap_accept(&g, 0), 0);
+    ck_assert_int_eq(ismpc_seq_gap_accept(&g, 7), 0);
+    ck_assert_int_eq(ismpc_seq_gap_accept(&g, 1), 0);
+    ck_assert_int_eq(ismpc_seq_gap_accept(&g, 4), 2);
+    ck_assert_int_eq(ismpc_seq_gap_accept(&g, 8), 0);
+    /* a jump beyond ISMPC_SEQ_GAP_MAX is a new stream, not a loss; nor is INT64_MIN .. MAX */
+    ck_assert_int_eq(ismpc_seq_gap_accept(&g, 8 + 2 * ISMPC_SEQ_GAP_MAX), 0);
+    ck_assert_int_eq(ismpc_seq_gap_accept(&g, INT64_MIN), 0);
+    ck_assert_int_eq(ismpc_seq_gap_accept(&g, INT64_MAX), 0);
+    ck_assert_int_eq(ismpc_seq_gap_accept(&g, INT64_MIN + 3), 2);
+    /* rejected messages: the next seq advances its stream; any other was received, seq
+     * unknown, and is not counted as lost in the next gap */
+    ismpc_seq_gap_reset(&g);
+    ck_assert_int_eq(ismpc_seq_gap_accept(&g, 20), 0);
+    ismpc_seq_gap_reject(&g, 1, 21);      /* in sequence */
+    ismpc_seq_gap_reject(&g, 1, 9021);    /* a garbage seq */
+    ck_assert_int_eq(ismpc_seq_gap_accept(&g, 22), 0);
+    ismpc_seq_gap_reject(&g, 0, 0);       /* undecodable: 23 perhaps */
+    ck_assert_int_eq(ismpc_seq_gap_accept(&g, 26), 2);
+    ismpc_seq_gap_reject(&g, 1, 26);      /* a repetition */
+    ck_assert_int_eq(ismpc_seq_gap_accept(&g, 28), 1);
+}
+END_TEST
+
 int main(void)
 {
     Suite *s = suite_create("ismpcd_input");
@@ -341,6 +377,7 @@ int main(void)
     tcase_add_test(tc, new_epochs);
     tcase_add_test(tc, a_plan_with_nan_is_not_finite);
     tcase_add_test(tc, yaw_of_a_quaternion);
+    tcase_add_test(tc, lost_messages_are_the_gaps_in_seq);
     suite_add_tcase(s, tc);
     return tu_run_suite(s);
 }
