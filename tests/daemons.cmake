@@ -73,7 +73,7 @@ if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay AN
   # 6. the fault battery: one test per fault a fuzzing campaign found (daemons/README.md has the
   #    fault table). ismpcd's cases: drive_faults.py plays the robot and checks ismpcd's own
   #    counters; simd's: test_sim_faults.sh.
-  set(dt_port 7741) # 7741..7750; simd's cases 7751..7755, the decoder fuzz 7756
+  set(dt_port 7741) # 7741..7750, msg_lost 7758; simd's cases 7751..7755, the decoder fuzz 7756
   foreach(case absurd_state future_state nonfinite_state epoch counts_contacts second_publisher
                no_states)
     ismpc_daemon_test(daemon_fault_${case} ${dt_port} 60 test_faults.sh --case ${case})
@@ -84,6 +84,8 @@ if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay AN
     math(EXPR dt_port "${dt_port} + 1")
   endforeach()
 
+  # lost messages: gaps in the commands' and the states' seq, and a command flood into a stopped ismpcd
+  ismpc_daemon_test(daemon_fault_msg_lost 7758 60 test_faults.sh --case msg_lost)
   ismpc_daemon_test(daemon_fault_sim_reset_lockstep 7751 60 test_sim_faults.sh --case reset)
   ismpc_daemon_test(daemon_fault_sim_reset_realtime 7752 60 test_sim_faults.sh --case reset --realtime)
   ismpc_daemon_test(daemon_fault_sim_reset_paths 7753 60 test_sim_faults.sh --case reset_paths --at 0.5)

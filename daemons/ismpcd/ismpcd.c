@@ -68,6 +68,7 @@
 #include "ismpc_qp_file.h"
 #include "ismpc_robot_conf.h"
 #include "ismpc_robot_state_t.h"
+#include "ismpc_seq_gap.h"
 #include "ismpc_signals.h"
 #include "ismpc_status_t.h"
 #include "ismpcd_input.h"
@@ -145,6 +146,8 @@ typedef struct {
     int32_t last_fault;
     int64_t last_fault_utime;
     int64_t ticks, deadline_misses, fallbacks, pullbacks, msgs_rx, msgs_dropped, open_loop_ticks;
+    int64_t msgs_lost;       /* commands and states missing from their senders' seq */
+    ismpc_seq_gap_t cmd_gaps, state_gaps;
     double tick_us[TICK_RING];
     int ring_n, ring_pos;
     int failed;              /* the generator returned an error: exit with EXIT_FAULT */
@@ -158,6 +161,15 @@ static void raise_fault(ismpcd_t *d, int code)
         d->fault_count[code]++; /* codes from N_FAULTS on have no counter in status_t */
     d->last_fault = code;
     d->last_fault_utime = d->robot_utime;
+}
+
+/* @p lost messages found missing before the one just received (FAULT_MSG_LOST: one per gap). */
+static void count_lost(ismpcd_t *d, int64_t lost)
+{
+    if (lost <= 0)
+        return;
+    d->msgs_lost += lost;
+    raise_fault(d, ISMPC_STATUS_T_FAULT_MSG_LOST);
 }
 
 /* The generator's clock, s: the time of its last tick (ticks x delta since it started; 0 before
@@ -209,6 +221,7 @@ static void publish_status(ismpcd_t *d)
     s.pullbacks = d->pullbacks;
     s.msgs_rx = d->msgs_rx;
     s.msgs_dropped = d->msgs_dropped;
+    s.msgs_lost = d->msgs_lost;
     s.last_cmd_age = d->have_cmd ? gait_clock(d) - d->cmd_rx_time : -1.0;
     len = ismpc_status_t_encode(d->status_buf, 0, d->status_cap, &s);
     if (len > 0)
@@ -521,6 +534,7 @@ static void on_command(const lcm_recv_buf_t *rbuf, const char *channel, void *us
     d->msgs_rx++;
     if (ismpc_gait_command_t_decode(rbuf->data, 0, (int)rbuf->data_size, &m) != (int)rbuf->data_size) {
         d->msgs_dropped++;
+        ismpc_seq_gap_reject(&d->cmd_gaps, 0, 0);
         raise_fault(d, ISMPC_STATUS_T_FAULT_DECODE);
         return;
     }
@@ -530,6 +544,7 @@ static void on_command(const lcm_recv_buf_t *rbuf, const char *channel, void *us
         raise_fault(d, fault);
     if (fault != ISMPC_STATUS_T_FAULT_NONE && fault != ISMPC_STATUS_T_FAULT_CMD_CLAMPED) {
         d->msgs_dropped++;
+        ismpc_seq_gap_reject(&d->cmd_gaps, 1, m.seq);
         return; /* rejected: the last valid command stays */
     }
     if (d->gait && !d->fallen && !d->restart_gait) {
@@ -537,6 +552,7 @@ static void on_command(const lcm_recv_buf_t *rbuf, const char *channel, void *us
             /* the generator refused it: rejected as a bad preview, the last command stays */
             raise_fault(d, ISMPC_STATUS_T_FAULT_CMD_BAD_MODE);
             d->msgs_dropped++;
+            ismpc_seq_gap_reject(&d->cmd_gaps, 1, m.seq);
             return;
         }
     } else {
@@ -547,6 +563,7 @@ static void on_command(const lcm_recv_buf_t *rbuf, const char *channel, void *us
     d->have_cmd = 1;
     d->stale = 0;
     d->cmd_seq = c.seq;
+    count_lost(d, ismpc_seq_gap_accept(&d->cmd_gaps, c.seq));
 }
 
 /* Our own plan channel: LCM loops our plans back; any other plan there has another publisher (a
@@ -580,6 +597,7 @@ static void on_state(const lcm_recv_buf_t *rbuf, const char *channel, void *user
     d->msgs_rx++;
     if (ismpc_robot_state_t_decode(rbuf->data, 0, (int)rbuf->data_size, &m) != (int)rbuf->data_size) {
         d->msgs_dropped++;
+        ismpc_seq_gap_reject(&d->state_gaps, 0, 0);
         raise_fault(d, ISMPC_STATUS_T_FAULT_DECODE);
         return;
     }
@@ -589,8 +607,14 @@ static void on_state(const lcm_recv_buf_t *rbuf, const char *channel, void *user
     if (fault == ISMPC_STATUS_T_FAULT_STATE_BACKWARDS || fault == ISMPC_STATUS_T_FAULT_STATE_NONFINITE ||
         fault == ISMPC_STATUS_T_FAULT_STATE_IMPLAUSIBLE) {
         d->msgs_dropped++;
+        ismpc_seq_gap_reject(&d->state_gaps, 1, m.seq);
         return; /* the clock does not move: the next good state continues from the last one */
     }
+    /* lost: states missing from the seq of this epoch (a new epoch numbers afresh). In real
+     * time a state superseded by a newer one before a tick was received: not lost. */
+    if (d->track.new_epoch)
+        ismpc_seq_gap_reset(&d->state_gaps);
+    count_lost(d, ismpc_seq_gap_accept(&d->state_gaps, m.seq));
     if (d->track.new_epoch && d->gait)
         d->restart_gait = 1; /* the robot (or simd) restarted: start again where it stands */
     if (m.flags & ISMPC_ROBOT_STATE_T_FLAG_FALLEN) {

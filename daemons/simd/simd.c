@@ -38,6 +38,7 @@
 #include "ismpc_plan_t.h"
 #include "ismpc_realtime.h"
 #include "ismpc_robot_state_t.h"
+#include "ismpc_seq_gap.h"
 #include "ismpc_signals.h"
 #include "ismpc_sim_command_t.h"
 #include "ismpc_status_t.h"
@@ -96,7 +97,7 @@ typedef struct {
     int64_t old_epoch_plans; /* plans answering a state of before the last reset: dropped */
     int64_t last_plan_seq;   /* seq of the last plan decoded (-1: none) */
     int plans_in_window, seq_backs_in_window; /* second-publisher detection (on_plan()) */
-    int uncounted_printed;
+    unsigned uncounted_printed; /* the codes from NUM_FAULTS on that printed their line */
     long awaiting;       /* lockstep: seq of the state waiting for its answer, -1: none */
     int controller_ready;
 
@@ -115,6 +116,8 @@ typedef struct {
     int fault_prints[NUM_FAULTS];         /* lines printed in that window */
     int status_due;
     int64_t status_seq, ticks, deadline_misses, msgs_rx, msgs_dropped, stale_ticks, strays;
+    int64_t msgs_lost;       /* plans missing from ismpcd's plan seq */
+    ismpc_seq_gap_t plan_gaps;
     int in_timeout;       /* lockstep: waiting past the timeout */
     double timeout_since; /* s, monotonic: when the unanswered state was first published */
     simd_timing_t timing;
@@ -164,14 +167,15 @@ static void raise_fault(simd_t *s, int32_t code, const char *fmt, ...)
     s->status_due = 1;
     if (code >= NUM_FAULTS) {
         /* a code without a counter in status_t: fault_code says it; print its first line only */
-        if (!s->uncounted_printed && fmt) {
+        const unsigned bit = 1u << ((code - NUM_FAULTS) & 31);
+        if (!(s->uncounted_printed & bit) && fmt) {
             va_list ap;
             fprintf(stderr, "simd: t = %.3f s: ", 1e-6 * (double)robot_us(s));
             va_start(ap, fmt);
             vfprintf(stderr, fmt, ap);
             va_end(ap);
             fputc('\n', stderr);
-            s->uncounted_printed = 1;
+            s->uncounted_printed |= bit;
         }
         return;
     }
@@ -233,6 +237,7 @@ static void publish_status(simd_t *s)
     m->fallbacks = s->stale_ticks;
     m->msgs_rx = s->msgs_rx;
     m->msgs_dropped = s->msgs_dropped;
+    m->msgs_lost = s->msgs_lost;
     m->last_cmd_age = -1.0;
     n = ismpc_status_t_encode(s->status_buf, 0, s->status_buf_len, m);
     if (n > 0)
@@ -282,9 +287,20 @@ static void on_plan(const lcm_recv_buf_t *rbuf, const char *channel, void *user)
     s->msgs_rx++;
     if (n < 0 || (uint32_t)n != rbuf->data_size) {
         s->msgs_dropped++;
+        ismpc_seq_gap_reject(&s->plan_gaps, 0, 0);
         raise_fault(s, ISMPC_STATUS_T_FAULT_DECODE, "undecodable message on %s (%u bytes): dropped",
                     s->ch.plan, (unsigned)rbuf->data_size);
         return;
+    }
+    { /* every decoded plan carries its ismpcd's tick counter: its gaps are plans lost on the way
+       * (a restarted or a second ismpcd numbers its own stream) */
+        const int64_t lost = ismpc_seq_gap_accept(&s->plan_gaps, s->plan_rx.seq);
+        if (lost > 0) {
+            s->msgs_lost += lost;
+            raise_fault(s, ISMPC_STATUS_T_FAULT_MSG_LOST,
+                        "%lld plans on %s missing before seq %lld (never received: LCM queue or "
+                        "kernel drops)", (long long)lost, s->ch.plan, (long long)s->plan_rx.seq);
+        }
     }
     /* each ismpcd numbers its plans; plans whose seq goes back again and again come from two
      * publishers (a restarted ismpcd goes back once) */

@@ -31,6 +31,11 @@ Cases (the defects a fuzzing campaign found):
   second_publisher two ismpcd on the bus: each raises FAULT_SECOND_PUBLISHER (fault_code; the code
                    has no counter) on the other's plans
   no_states        (real time) states stop coming while a WALK is repeated: no FAULT_CMD_STALE
+  msg_lost         commands numbered 1, 2, garbage, 4, 7, 8 and states with seq 30..32 missing:
+                   msgs_lost 2 + 3 (the garbage may be the 3rd: not counted lost), FAULT_MSG_LOST
+                   the last fault; then 4000 commands in a burst while ismpcd is SIGSTOPped for 0.3 s
+                   (its command queue holds 100, the socket buffer a few hundred): msgs_lost > 0 and
+                   msgs_rx + msgs_lost == sent (msgs_dropped is part of msgs_rx)
   counts_contacts  num_joints -1 and 2^31-1, double support with no contact flag, left support with
                    both: FAULT_STATE_IMPLAUSIBLE each; then states flagged FLAG_FALLEN: FAULT_FALL
                    once, answered, the gait stopped (standing), commands held until the flag clears
@@ -41,6 +46,7 @@ import argparse
 import json
 import math
 import os
+import signal
 import sys
 import time
 
@@ -69,6 +75,8 @@ class Robot:
         self.realtime = False  # no_states: ismpcd in real time, the lockstep checks do not apply
         self.bad = []     # (what, expected fault code)
         self.cmd_seq = 100
+        self.lost = 0     # messages ismpcd must count as lost (None: only > 0)
+        self.skipped = 0  # seqs never sent on purpose: counted lost, not in self.sent
         self.bus.subscribe("ISMPC_PLAN", self._on_plan)
         self.bus.subscribe("ISMPC_STATUS_ISMPCD", self._on_status)
 
@@ -139,11 +147,11 @@ class Robot:
         return c.seq
 
     def final_status(self):
-        """The first status that has received every message sent."""
+        """The first status that has received (or counted lost) every message sent."""
         end = time.monotonic() + self.timeout * 5
         while time.monotonic() < end:
             self.bus.handle_timeout(50)
-            if self.status is not None and self.status.msgs_rx >= self.sent:
+            if self.status is not None and self.status.msgs_rx + self.status.msgs_lost >= self.sent + self.skipped:
                 return self.status
         return self.status
 
@@ -392,6 +400,58 @@ def case_no_states(r, S, c, args):
             st.ticks if st else None, "> 100")
 
 
+def case_msg_lost(r, S, c, args):
+    """Gaps in the commands' and the states' seq are messages lost on the way (msgs_lost,
+    FAULT_MSG_LOST); then a flood that overflows ismpcd's command queue while it is stopped."""
+    G = r.m.gait_command_t
+    k = 0
+    for k in range(60):
+        if 30 <= k <= 32:
+            continue  # lost on the way: the next state is 4 periods on, a jump (used)
+        r.good_state(r.standing(k, k * PERIOD_US))
+    r.bad.append(("state seq 29 -> 33, 4 periods on", S.FAULT_STATE_JUMP, None))
+    r.lost += 3
+    r.cmd_seq = 0
+    for seq in (1, 2, None, 4, 7, 8):
+        if seq is None:
+            r.publish("ISMPC_GAIT_CMD", b"garbage")  # perhaps the 3rd: received, not lost
+            r.bad.append(("undecodable command", S.FAULT_DECODE, None))
+            continue
+        r.cmd_seq = seq - 1
+        r.command(0.0, mode=G.MODE_STOP)
+    r.lost += 2
+    r.skipped = r.lost
+    for k in range(60, 70):
+        r.good_state(r.standing(k, k * PERIOD_US))
+    st = r.final_status()
+    c.check("gaps: msgs_lost", st is not None and st.msgs_lost == r.lost, st.msgs_lost if st else None,
+            f"== {r.lost}")
+    c.check("gaps: fault_code FAULT_MSG_LOST", st is not None and st.fault_code == S.FAULT_MSG_LOST,
+            st.fault_code if st else None, f"== {S.FAULT_MSG_LOST}")
+    if st is None:
+        return
+    # the flood: ismpcd stopped, 4000 commands at once, 0.3 s, then continued
+    burst = 4000
+    os.kill(st.pid, signal.SIGSTOP)
+    t0 = time.monotonic()
+    try:
+        for _ in range(burst):
+            r.command(0.0, mode=G.MODE_STOP)
+        time.sleep(max(0.0, 0.3 - (time.monotonic() - t0)))
+    finally:
+        os.kill(st.pid, signal.SIGCONT)
+    time.sleep(0.3)
+    r.command(0.0, mode=G.MODE_STOP)  # after the queue drained: it closes the last gap
+    for k in range(70, 80):
+        r.good_state(r.standing(k, k * PERIOD_US))
+    r.lost = None
+    st2 = r.final_status()
+    if st2 is not None:
+        c.info(f"flood of {burst + 1} commands: received {st2.msgs_rx - st.msgs_rx}, lost "
+               f"{st2.msgs_lost - st.msgs_lost}")
+        c.check("flood: msgs_lost grew", st2.msgs_lost > st.msgs_lost, st2.msgs_lost - st.msgs_lost, "> 0")
+
+
 CASES = {
     "no_states": case_no_states,
     "second_publisher": case_second_publisher,
@@ -403,6 +463,7 @@ CASES = {
     "time_jump": case_time_jump,
     "far_jump": case_far_jump,
     "counts_contacts": case_counts_contacts,
+    "msg_lost": case_msg_lost,
 }
 
 
@@ -433,10 +494,14 @@ def main():
     c.info(f"sent {r.sent} messages: {len(r.good)} good states, bad: "
            + "; ".join(f"{w} ({names[f]})" for w, f, _ in r.bad))
     st = r.final_status()
-    c.check("a status that received every message", st is not None and st.msgs_rx == r.sent,
-            st.msgs_rx if st else None, f"== {r.sent}")
+    c.check("a status that received every message or counted it lost (msgs_rx + msgs_lost)",
+            st is not None and st.msgs_rx + st.msgs_lost == r.sent + r.skipped,
+            f"{st.msgs_rx} + {st.msgs_lost}" if st else None,
+            f"== {r.sent}" + (f" + {r.skipped} never sent" if r.skipped else ""))
     if st is None:
         return c.done()
+    if r.lost is not None:
+        c.check("ismpcd msgs_lost", st.msgs_lost == r.lost, st.msgs_lost, f"== {r.lost}")
     if r.realtime:
         for code in (S.FAULT_CMD_STALE, S.FAULT_STATE_BACKWARDS, S.FAULT_STATE_IMPLAUSIBLE, S.FAULT_GAIT):
             c.check(f"ismpcd fault_count[{names[code]}]", st.fault_count[code] == 0, st.fault_count[code], "== 0")
