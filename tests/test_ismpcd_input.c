@@ -338,12 +338,31 @@ START_TEST(lost_messages_are_the_gaps_in_seq)
     ck_assert_int_eq(ismpc_seq_gap_accept(&g, 5), 2);
     ck_assert_int_eq(ismpc_seq_gap_accept(&g, 6), 0);
     ck_assert_int_eq(ismpc_seq_gap_accept(&g, 6), 0);
-    /* a second sender interleaved, numbering from 0: its own stream, no false loss */
-    ck_assert_int_eq(ismpc_seq_gap_accept(&g, 0), 0);
+    /* a second sender interleaved, numbering from 10^6 (beyond ISMPC_SEQ_GAP_MAX): its own stream, no false loss */
+    ck_assert_int_eq(ismpc_seq_gap_accept(&g, 1000000), 0);
     ck_assert_int_eq(ismpc_seq_gap_accept(&g, 7), 0);
-    ck_assert_int_eq(ismpc_seq_gap_accept(&g, 1), 0);
-    ck_assert_int_eq(ismpc_seq_gap_accept(&g, 4), 2);
+    ck_assert_int_eq(ismpc_seq_gap_accept(&g, 1000001), 0);
+    ck_assert_int_eq(ismpc_seq_gap_accept(&g, 1000004), 2);
     ck_assert_int_eq(ismpc_seq_gap_accept(&g, 8), 0);
+    /* a sender restarted from 0 (just below a stream: a repetition), then on from there */
+    ck_assert_int_eq(ismpc_seq_gap_accept(&g, 0), 0);
+    ck_assert_int_eq(ismpc_seq_gap_accept(&g, 9), 0);
+    /* two publishers numbering alongside, one a tick ahead of the other (two ismpcd answering
+     * the same states), their messages arriving in either order: no loss */
+    {
+        int64_t k, lost = 0;
+        ismpc_seq_gap_reset(&g);
+        for (k = 0; k < 200; k++) {
+            if (k % 3 == 0) {
+                lost += ismpc_seq_gap_accept(&g, k);
+                lost += ismpc_seq_gap_accept(&g, k + 1);
+            } else {
+                lost += ismpc_seq_gap_accept(&g, k + 1);
+                lost += ismpc_seq_gap_accept(&g, k);
+            }
+        }
+        ck_assert_int_eq(lost, 0);
+    }
     /* a jump beyond ISMPC_SEQ_GAP_MAX is a new stream, not a loss; nor is INT64_MIN .. MAX */
     ck_assert_int_eq(ismpc_seq_gap_accept(&g, 8 + 2 * ISMPC_SEQ_GAP_MAX), 0);
     ck_assert_int_eq(ismpc_seq_gap_accept(&g, INT64_MIN), 0);

@@ -29,12 +29,23 @@ static int find_stream(const ismpc_seq_gap_t *g, int64_t seq, int equal)
     return best;
 }
 
+/* A stream whose last seq is @p seq or just above it (within ISMPC_SEQ_GAP_LAG): -1 if none. */
+static int find_ahead(const ismpc_seq_gap_t *g, int64_t seq)
+{
+    int i;
+    for (i = 0; i < ISMPC_SEQ_GAP_STREAMS; i++)
+        if (g->used[i] && g->last[i] >= seq && (seq < 0 ? g->last[i] - ISMPC_SEQ_GAP_LAG < seq
+                                                        : g->last[i] < seq + ISMPC_SEQ_GAP_LAG))
+            return i;
+    return -1;
+}
+
 int64_t ismpc_seq_gap_accept(ismpc_seq_gap_t *g, int64_t seq)
 {
-    int i = find_stream(g, seq, 1);
+    int i = find_ahead(g, seq);
     int64_t lost = 0;
     g->clock++;
-    if (i >= 0) { /* a duplicate */
+    if (i >= 0) { /* a repetition, or a second publisher numbering alongside: not a loss */
         g->used[i] = g->clock;
         return 0;
     }

@@ -6,9 +6,10 @@
  * from n to n + 1 + g knows g messages of that publisher never reached it (liblcm's queue was
  * full, or the kernel's socket buffer). Messages carry no publisher id, so publishers are told
  * apart by their numbers, as the second-publisher checks do: a seq is placed on the stream whose
- * last seq is the largest below it (at most ISMPC_SEQ_GAP_MAX below); one that is below (or
- * too far above) every stream starts a new one (another sender, or one that restarted), with no
- * loss counted. ISMPC_SEQ_GAP_STREAMS streams are kept, the least recently used replaced.
+ * last seq is the largest below it (at most ISMPC_SEQ_GAP_MAX below); one at or just below a
+ * stream's last (within ISMPC_SEQ_GAP_LAG) is a repetition, or a second publisher numbering
+ * alongside (two ismpcd answering the same states): no loss; one further below (or too far
+ * above) every stream starts a new one (another sender, or one that restarted), no loss counted. ISMPC_SEQ_GAP_STREAMS streams are kept, the least recently used replaced.
  *
  * Received messages whose seq cannot be trusted (undecodable, or rejected by the receiver: a
  * garbage state may carry any number) are "unplaced": a rejected one still advances a stream
@@ -28,6 +29,7 @@ extern "C" {
 
 #define ISMPC_SEQ_GAP_STREAMS 4       /**< publishers told apart per channel */
 #define ISMPC_SEQ_GAP_MAX (1L << 16)  /**< a larger jump is a new stream, not a loss */
+#define ISMPC_SEQ_GAP_LAG 64          /**< this close behind a stream: not a new one */
 
 /** The streams of one channel (zero-initialised or ismpc_seq_gap_reset()). */
 typedef struct {

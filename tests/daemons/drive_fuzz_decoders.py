@@ -13,7 +13,9 @@ Messages go in batches; after each the driver waits until both daemons' statuses
 all of them (status_t.msgs_rx), so that nothing is lost in LCM's queues and no daemon can hang
 unnoticed. At the end, from the daemons' own counters: every message received, every one dropped
 counted under a fault code (msgs_dropped == the sum of the dropping codes), ismpcd ticked at most
-once per state, and both still running. Exit 0 when all checks passed, 1 otherwise.
+once per state, and both still running. msgs_lost is reported, not checked: the commands' seq is
+random and a mutation may flip a bit of any seq, so its gaps are invented (daemon_fault_msg_lost
+checks the count). Exit 0 when all checks passed, 1 otherwise.
 """
 
 import argparse
@@ -172,7 +174,8 @@ def main():
     if not g or not s:
         c.check("statuses of both daemons", False, [x for x in (g, s) if x], "both")
         return c.done()
-    c.info(f"ismpcd: {lcmtest.faults_str(g.fault_count)}; dropped {g.msgs_dropped}, ticks {g.ticks}")
+    c.info(f"ismpcd: {lcmtest.faults_str(g.fault_count)}; dropped {g.msgs_dropped}, ticks {g.ticks}, "
+           f"lost (invented by the random seqs) {g.msgs_lost}")
     c.info(f"simd: {lcmtest.faults_str(s.fault_count)}; dropped {s.msgs_dropped}")
     c.check("ismpcd received every message (msgs_rx)", g.msgs_rx == sent["ismpcd"], g.msgs_rx, f"== {sent['ismpcd']}")
     c.check("simd received every message (msgs_rx)", s.msgs_rx == sent["simd"], s.msgs_rx, f"== {sent['simd']}")

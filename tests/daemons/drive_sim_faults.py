@@ -116,7 +116,7 @@ def main():
     out = {"acted": acted, "done": done[0], **seen}
     for name, st in last.items():
         out[name] = {"state": st.state, "fault_count": list(st.fault_count), "fault_code": st.fault_code,
-                     "msgs_rx": st.msgs_rx, "msgs_dropped": st.msgs_dropped, "ticks": st.ticks,
+                     "msgs_rx": st.msgs_rx, "msgs_dropped": st.msgs_dropped, "msgs_lost": st.msgs_lost, "ticks": st.ticks,
                      "fallbacks": st.fallbacks, "utime": st.utime}
     with open(args.result, "w") as f:
         json.dump(out, f, indent=1)

@@ -244,8 +244,9 @@ def check_qp_solved(c, log, allow_not_run_first=False, allow_deadline=False):
     c.check("no plan used the soft fallback", fb == 0, fb, "0")
 
 
-def check_final_faults(c, st, daemon, expected=None, dropped=0, exact=True):
-    """The daemon's last status: fault counts as expected (code -> count), msgs_dropped."""
+def check_final_faults(c, st, daemon, expected=None, dropped=0, exact=True, lost=0):
+    """The daemon's last status: fault counts as expected (code -> count), msgs_dropped, msgs_lost
+    (messages missing from their senders' seq; None: not checked)."""
     expected = expected or {}
     if not c.check(f"{daemon} published a status", st is not None, "yes" if st else "no status", "yes"):
         return
@@ -261,6 +262,8 @@ def check_final_faults(c, st, daemon, expected=None, dropped=0, exact=True):
     if not any(got):
         c.check(f"{daemon} faults", True, "none", "none")
     c.check(f"{daemon} msgs_dropped", st.msgs_dropped == dropped, st.msgs_dropped, f"== {dropped}")
+    if lost is not None:
+        c.check(f"{daemon} msgs_lost", st.msgs_lost == lost, st.msgs_lost, f"== {lost}")
 
 
 def state_at(log, t):
