@@ -97,6 +97,13 @@ set_tests_properties(plot_plan PROPERTIES TIMEOUT 300)
 add_test(NAME run_ctest_skips COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_run_ctest.sh
          ${CMAKE_CURRENT_SOURCE_DIR}/run_ctest.sh ${PROJECT_BINARY_DIR}/run-ctest-test
          WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+# the library sketch of lib/README.md compiles and walks (release build: the sanitizer build's
+# library needs the sanitizer runtime)
+if(NOT ISMPC_SANITIZE)
+  add_test(NAME readme_sketch COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/test_readme_sketch.sh
+           ${CMAKE_C_COMPILER} ${PROJECT_SOURCE_DIR}/lib/README.md ${PROJECT_SOURCE_DIR}/lib
+           $<TARGET_FILE:ismpc> ${PROJECT_BINARY_DIR}/readme-sketch)
+endif()
 # ismpc-qpsolve on the QP fixtures: answers, and one line naming the fault for each bad file.
 add_test(NAME qpsolve_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/test_qpsolve.sh
          $<TARGET_FILE:ismpc-qpsolve> ${CMAKE_CURRENT_SOURCE_DIR}/data/qp
