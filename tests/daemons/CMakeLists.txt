@@ -118,8 +118,9 @@ if(TARGET ismpcd AND TARGET simd AND TARGET ismpc-cmd AND TARGET ismpc-replay AN
   #    every tick, and the shifted plans run out (ISMPC_MPC_MAX_SHIFTED) into 60-220 ms solves.
   set_tests_properties(daemon_timing_nao daemon_timing_hrp4 PROPERTIES RUN_SERIAL ON)
   #    HRP-4's in make bench, not make test, until the solve has a bounded worst case (issue of
-  #    the O(C) solver): its slowest ticks take 3-4 ms of the 5 ms period, and on this 2-core
-  #    machine 2 to 3 of 20 runs (with or without SCHED_FIFO) missed 1-3 deadlines in 4000 ticks.
+  #    the O(C) solver): its slowest ticks take 3-4 ms of the 5 ms period, and on this idle 2-core
+  #    machine 4 of 20 runs (2 of 10 with SCHED_FIFO, 2 of 10 without) missed 1-3 deadlines in
+  #    4000 ticks.
   set_tests_properties(daemon_timing_hrp4 PROPERTIES LABELS "daemons;bench")
   #    In make bench, not make test: with a 0.5 ms budget a single late release of the process on
   #    a shared machine is a miss; the guard's behaviour is asserted deterministically by the unit

@@ -32,8 +32,6 @@ ALPHA, V_BAR, T_INIT_DS = 0.1, 0.15, 1.0
 END_TOL = 0.1  # m, see the module docstring
 REST_SPEED = 0.01  # m/s: "at rest" at the end
 FIRST_CMD_TICKS = 10  # the first command applied within this many ticks of the start
-# Fraction of the states / plans the recording may miss (as tests/sim/check_closed_loop.py).
-RECORDER_LOSS = 0.0
 
 
 def read_scenario(path):
@@ -90,7 +88,7 @@ def main():
 
     # the protocol from the log (which ismpc-record keeps whole) and from the daemons' own
     # counters below
-    n = lcmtest.check_lockstep(c, log, max_recorder_loss=RECORDER_LOSS)
+    n = lcmtest.check_lockstep(c, log)
     ticks = round(args.duration / PRESETS[args.robot]["delta"])
     sim_status = log.last_status("simd")
     sim_ticks = sim_status.ticks if sim_status is not None else n

@@ -162,57 +162,35 @@ def faults_str(counts):
 
 # ---- checks shared by the tests ---------------------------------------------------------------
 
-def check_lockstep(c, log, allow_repeated=(), max_recorder_loss=0.0):
+def check_lockstep(c, log, allow_repeated=()):
     """Every state seq 0..N-1 answered by exactly one plan with that state_seq, plans in order.
 
     allow_repeated: state seqs that may be published more than once (simd's republication while
-    it waits for a restarted ismpcd); every other seq must appear once.
-    max_recorder_loss: fraction of the states (and of the plans) that may be missing from the log
-    (0: none; a recorder that drops messages, as lcm-logger 1.3.1 does when starved of CPU for a
-    few tens of ms, needs more). A caller that allows it must check the protocol from the daemons' own statuses too (simd in
-    lockstep faults every state it does not get its answer to: check_final_faults). With a loss,
-    what is in the log must still be consistent: states and answers strictly increasing, nothing
-    answered twice, nothing answered that simd did not publish as far as the log shows.
+    it waits for a restarted ismpcd); every other seq must appear once. Nothing may be missing
+    from the log: ismpc-record keeps every message (tests/daemons/test_record.sh).
     """
     seqs = [s.seq for s in log.states()]
     distinct = sorted(set(seqs))
     answers = [p.state_seq for p in log.plans()]
     n = distinct[-1] + 1 if distinct else 0
-    if max_recorder_loss > 0.0 and answers and distinct:
-        # the recorder may have lost the last states but not their answers: the run went as far
-        # as the last state anything in the log refers to
-        n = max(n, min(max(answers), distinct[-1] + int(max_recorder_loss * n) + 1) + 1)
     lost_states = n - len(distinct)
     counts = collections.Counter(answers)
-    lost_plans = n - len(counts.keys() & set(range(n)))
-    allowed = int(max_recorder_loss * n)
-    if max_recorder_loss > 0.0 and (lost_states or lost_plans):
-        print(f"info: the log misses {lost_states} of {n} states and {lost_plans} plans "
-              f"(the recorder dropped them); allowed: {allowed} each, the protocol is checked "
-              "from the daemons' statuses")
-    c.check("states are seq 0..N-1 without gaps" +
-            (" (but for the recorder's losses)" if max_recorder_loss else ""),
-            distinct[:1] == [0] and lost_states <= allowed,
+    c.check("states are seq 0..N-1 without gaps", distinct[:1] == [0] and lost_states == 0,
             f"N = {n}, first {distinct[:1]}, last {distinct[-1:]}, {lost_states} missing",
-            f"contiguous from 0, <= {allowed} missing")
+            "contiguous from 0, <= 0 missing")
     repeated = sorted(q for q, k in collections.Counter(seqs).items() if k > 1)
     unexpected = [q for q in repeated if q not in allow_repeated]
     c.check("no state published twice (except as expected)", not unexpected,
             f"repeated {repeated[:10]}", f"only {list(allow_repeated)}")
     missing = [q for q in range(n) if counts.get(q, 0) == 0]
     double = [q for q in distinct if counts.get(q, 0) > 1]
-    stray = sorted(q for q in counts if not 0 <= q < n)
-    if not max_recorder_loss:
-        stray = sorted(q for q in counts if q not in set(distinct))
-    c.check("every state answered by a plan", len(missing) <= allowed,
-            f"{len(missing)} unanswered {missing[:10]}", f"<= {allowed}")
+    stray = sorted(q for q in counts if q not in set(distinct))
+    c.check("every state answered by a plan", not missing,
+            f"{len(missing)} unanswered {missing[:10]}", "<= 0")
     c.check("no state answered twice", not double, f"{len(double)} answered twice {double[:10]}", "0")
     c.check("no plan answers a state that was not published", not stray,
             f"{len(stray)} stray {stray[:10]}", "0")
-    if max_recorder_loss:
-        in_order = all(b > a for a, b in zip(answers, answers[1:]))
-    else:
-        in_order = all(b == a + 1 for a, b in zip(answers, answers[1:])) and answers[:1] == [0]
+    in_order = all(b == a + 1 for a, b in zip(answers, answers[1:])) and answers[:1] == [0]
     c.check("plans in state order", in_order, f"{len(answers)} plans", "state_seq 0, 1, 2, ...")
     return n
 

@@ -1,6 +1,7 @@
 """The burst of tests/daemons/test_record.sh.
 
-publish: COUNT messages on ISMPC_RECORD_TEST, each SIZE bytes: an 8-byte index then a pattern
+publish: first, messages on ISMPC_RECORD_SYNC every 20 ms until the recorder's file --log has
+data (it is subscribed and writing); then COUNT messages on ISMPC_RECORD_TEST, each SIZE bytes: an 8-byte index then a pattern
 derived from it, published back to back; after message PAUSE_AT the process PAUSE_PID is stopped
 (SIGSTOP) for PAUSE_S seconds while publishing goes on, then continued (SIGCONT).
 check: the log holds exactly COUNT such messages, indices 0..COUNT-1 in order, each intact.
@@ -15,6 +16,7 @@ import time
 import lcm
 
 CHANNEL = "ISMPC_RECORD_TEST"
+SYNC_CHANNEL = "ISMPC_RECORD_SYNC"
 
 
 def payload(i, size):
@@ -23,9 +25,22 @@ def payload(i, size):
     return head + body
 
 
+def wait_recording(lc, log, timeout=10.0):
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        lc.publish(SYNC_CHANNEL, b"sync")
+        time.sleep(0.02)
+        if os.path.exists(log) and os.path.getsize(log) > 0:
+            return True
+    return False
+
+
 def publish(args):
     lc = lcm.LCM()
     stopped_at = None
+    if not wait_recording(lc, args.log):
+        print(f"record_burst: {args.log} still empty after 10 s of sync messages")
+        return 1
     for i in range(args.count):
         if i == args.pause_at and args.pause_pid:
             os.kill(args.pause_pid, signal.SIGSTOP)

@@ -12,17 +12,13 @@ prepare
 N=4000
 
 start_logger
-wait_logging_start() { # the recorder is subscribed: its log file exists
-    local i
-    for i in $(seq 100); do [ -e "$LOG" ] && return 0; sleep 0.05; done
-    fail "ismpc-record did not create $LOG"
-    return 1
-}
-wait_logging_start || exit 1
-sleep 0.3 # subscribed (the file is created just before the subscription)
-rec=$(child_pid logger)
+rec=
+for _ in $(seq 100); do rec=$(child_pid logger); [ -n "$rec" ] && break; sleep 0.05; done
+[ -n "$rec" ] || { fail "no ismpc-record process under timeout(1)"; exit 1; }
+# record_burst.py waits until the recorder writes (sync messages), then sends the burst
 "$PY" "$HERE/record_burst.py" publish --count "$N" --size 1500 --pause-pid "$rec" \
-    --pause-at $((N / 2)) --pause-s 0.5 >"$OUT/burst.out" 2>&1 || fail "record_burst.py publish failed"
+    --pause-at $((N / 2)) --pause-s 0.5 --log "$LOG" >"$OUT/burst.out" 2>&1 ||
+    fail "record_burst.py publish failed"
 stop logger INT 0
 "$PY" "$HERE/record_burst.py" check --count "$N" --size 1500 --log "$LOG" 2>&1 | tee -a "$OUT/check.out"
 [ "${PIPESTATUS[0]}" = 0 ] || fail "the log does not hold the burst"

@@ -51,13 +51,8 @@ ROBOTS = {r: {"sole": (ismpc_robot.figures(r)["sole_length"], ismpc_robot.figure
           for r in ismpc_robot.ROBOTS}
 
 # ---- bounds -------------------------------------------------------------------------------------
-# Fraction of the states / plans the recording may miss: none. ismpc-record queues what it
-# cannot write yet (tests/daemons/test_record.sh), so a gap in the log is a message that was not
-# published; the recorder's stderr (logger.err) names any datagram the kernel dropped. Survival
-# and the protocol's counts come from the daemons' own counters as well.
-RECORDER_LOSS = 0.0
 # Real time: the fraction of simd's ticks that may start late or get no fresh plan because the
-# process was scheduled late (no real-time priorities inside the test's user namespace; one
+# process was scheduled late (without SCHED_FIFO, or with the machine's vCPU descheduled; one
 # such tick in 1600 was seen on an otherwise idle 2-core machine). ismpcd's own overruns stay 0.
 RT_JITTER = 0.002
 
@@ -427,7 +422,7 @@ def main():
     if args.realtime:
         n = len(run.seqs)
     else:
-        n = lcmtest.check_lockstep(c, log, max_recorder_loss=RECORDER_LOSS)
+        n = lcmtest.check_lockstep(c, log)
     ticks = round(args.duration / period)
     lcmtest.check_decodes(c, log)
     fallen = [run.t[q] for q in run.seqs if run.states[q].flags & ismpc.robot_state_t.FLAG_FALLEN]
